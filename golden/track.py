@@ -42,11 +42,18 @@ Why two: a track that must warn is young (a plate becomes detectable at ~70 m, T
 the warning is due 0.7-1 s later). Over so short a history a model with an acceleration state has the noise of
 a quadratic fit's end slope, several times that of a line (measured: TTC sigma 0.4 s instead of 0.1 s at 48 m).
 So a constant-velocity filter (white acceleration, scale_cv_accel_psd) gives the constant-closing-speed rate,
-and a constant-acceleration filter (the range filter's jerk density) gives the rate and acceleration for the
+and a constant-acceleration filter (white jerk, scale_jerk_psd) gives the rate and acceleration for the
 enhanced TTC; golden.ttc uses the latter only where the acceleration is significant (a braking lead). Process
-noise densities are the physical ones over K^2. The width is the scale only while the plate's attitude to the
-line of sight holds still: a lead turning away (cut-out) narrows its plate, which reads as opening, the safe
-side for a warning.
+noise densities are the physical ones over K^2. scale_jerk_psd trades the acceleration's noise against its lag
+after a braking onset (measured on NCAP LVD and FMVSS 127's 80 km/h / 0.5 g case): at the range filter's
+10 m^2/s^5 the enhanced TTC's sigma is 0.3-0.4 s when the warning is due; at 0.3 it is ~0.15 s and the lag
+leaves +0.10..+0.17 s of TTC error at the 0.5 g onset; at 0.1, +0.25..+0.29 s.
+The width is the scale only while the plate's attitude to the line of sight holds still: a lead turning away
+(cut-out) narrows its plate, which reads as opening, the safe side for a warning. The width noise is learnt
+per track (covariance matching on the constant-velocity filter's innovations: E[nu^2 R / S] = R), starting
+from width_sigma_px: the detector's corner noise is not the tracker's to know (0.1 px for a clean synthetic
+frame, more for a blurred real one), and the TTC's sigma, on which the warning waits (golden.warn), is only as
+honest as that noise.
 
 IPPE's two-fold ambiguity (golden/pose, pose-math.md): beyond ~10 m both candidates have nearly the same
 position but mirror-image yaws, and the wrong one often has the lower reprojection error. Each track carries
@@ -120,7 +127,9 @@ class TrackerConfig:
     max_misses: int = 5  # K: a confirmed track dies after K consecutive missed frames
     view_margin_px: float = 0.0  # a missed track dies once its predicted plate is this far (px) past the border
     width_history_s: float = 1.0  # plate width samples kept for the windowed scale-change TTC
-    width_sigma_px: float = 0.25  # image width noise per frame behind the scale filters (as golden.ttc's)
+    width_sigma_px: float = 0.25  # image width noise per frame: the scale filters' prior (as golden.ttc's)
+    width_noise_prior_frames: int = 15  # ... worth this many frames against the noise learnt from the innovations
+    width_noise_memory_frames: int = 60  # the learnt noise forgets with this time constant (frames)
     scale_cv_accel_psd: float = 0.5  # m^2/s^3: the constant-velocity scale filter's white relative acceleration
     scale_jerk_psd: float = 0.3  # m^2/s^5: the constant-acceleration scale filter's white jerk
     # IPPE ambiguity: log-likelihood-ratio score (units of nats)
@@ -335,14 +344,21 @@ class _ScaleFilters:
         # K = w Z (px m) turns speeds and accelerations into u's units; with the pose's depth it carries the pose's
         # bias, which only scales the assumed process and initial noise by a few per cent
         self.k = w * ob.depth_m
+        # learnt width noise (px^2): an exponentially forgetting mean of innovation samples, the prior first
+        self.noise_w = float(cfg.width_noise_prior_frames)
+        self.noise_sum = self.noise_w * cfg.width_sigma_px ** 2
         vu, vv = self._var_u(w), (cfg.init_speed_sigma_mps / self.k) ** 2
         self.cv = np.array([1.0 / w, 0.0])
         self.P_cv = np.diag([vu, vv])
         self.ca = np.array([1.0 / w, 0.0, 0.0])
         self.P_ca = np.diag([vu, vv, (cfg.init_accel_sigma_mps2 / self.k) ** 2])
 
+    @property
+    def width_noise_px(self) -> float:
+        return math.sqrt(self.noise_sum / self.noise_w)
+
     def _var_u(self, w: float) -> float:
-        return (self.cfg.width_sigma_px / (w * w)) ** 2  # d(1/w) = -dw / w^2
+        return self.noise_sum / self.noise_w / (w * w) ** 2  # d(1/w) = -dw / w^2
 
     def predict(self, dt: float) -> None:
         k2 = self.k * self.k
@@ -352,13 +368,20 @@ class _ScaleFilters:
     def update(self, ob: _Obs) -> None:
         w = ob.width_px
         r = self._var_u(w)
-        self.cv, self.P_cv, _ = _update_first(self.cv, self.P_cv, 1.0 / w - float(self.cv[0]), r)
+        nu = 1.0 / w - float(self.cv[0])
+        # the measurement's share of the innovation, back in px^2, is an unbiased sample of the width noise
+        sample = nu * nu * r / (float(self.P_cv[0, 0]) + r) * (w * w) ** 2
+        lam = 1.0 - 1.0 / self.cfg.width_noise_memory_frames
+        self.noise_w = lam * self.noise_w + 1.0
+        self.noise_sum = lam * self.noise_sum + sample
+        self.cv, self.P_cv, _ = _update_first(self.cv, self.P_cv, nu, r)
         self.ca, self.P_ca, _ = _update_first(self.ca, self.P_ca, 1.0 / w - float(self.ca[0]), r)
         self.k = w * ob.depth_m
 
     def estimate(self) -> tuple[float, ...]:
         """(CV rate, its variance, CA rate, its variance, CA acceleration over depth, its variance, their
-        covariance): rate = -u'/u (1/s), acceleration over depth = -u''/u (1/s^2), first-order propagation."""
+        covariance, learnt width noise): rate = -u'/u (1/s), acceleration over depth = -u''/u (1/s^2),
+        first-order propagation; noise in px."""
         u, du = float(self.cv[0]), float(self.cv[1])
         ua, dua, ddua = (float(v) for v in self.ca)
         if not (u > 0.0 and ua > 0.0):
@@ -368,7 +391,7 @@ class _ScaleFilters:
         j_acc = np.array([ddua / (ua * ua), 0.0, -1.0 / ua])
         P = self.P_ca
         return (-du / u, float(j @ self.P_cv @ j), -dua / ua, float(j_rate @ P @ j_rate), -ddua / ua,
-                float(j_acc @ P @ j_acc), float(j_rate @ P @ j_acc))
+                float(j_acc @ P @ j_acc), float(j_rate @ P @ j_acc), self.width_noise_px)
 
 
 class _KalmanEstimator:
@@ -561,6 +584,7 @@ class TrackState:
     scale_accel_hz2: float = math.nan  # ... and closing acceleration / camera depth (1/s^2), > 0 speeding up
     var_scale_accel: float = math.nan
     cov_scale_ca_rate_accel: float = math.nan
+    width_noise_px: float = math.nan  # the width noise the scale filters learnt (px)
 
     @property
     def range_m(self) -> float:
@@ -580,7 +604,7 @@ class TrackState:
 
 
 _SCALE_FIELDS = ("scale_rate_hz", "var_scale_rate", "scale_ca_rate_hz", "var_scale_ca_rate", "scale_accel_hz2",
-                 "var_scale_accel", "cov_scale_ca_rate_accel")
+                 "var_scale_accel", "cov_scale_ca_rate_accel", "width_noise_px")
 
 
 def _scale_fields(scale: tuple[float, ...]) -> dict[str, float]:

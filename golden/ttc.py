@@ -2,10 +2,10 @@
 
 (a) range TTC     = range / closing speed, from the track filter (golden.track).
 (b) scale TTC     = 1 / (d log w / dt), from the plate's image width w (no plate-size prior at all): the
-                    track's scale filter (golden.track: a Kalman filter on 1/w over the whole track) where the
-                    track has one, else a weighted least-squares line through log w(t) over a window of
-                    ~0.4 s. It times the plate's approach to the camera; ttc_for_track refers it to the body
-                    origin like (a).
+                    track's constant-velocity scale filter (golden.track: a Kalman filter on 1/w over the
+                    whole track) where the track has one, else a weighted least-squares line through log w(t)
+                    over a window of ~0.4 s. It times the plate's approach to the camera; ttc_for_track refers
+                    it to the body origin like (a).
 (c) enhanced TTC  = smallest positive root of 0.5 a t^2 + v t - d = 0 (relative acceleration a).
 
 Everything is carried as the inverse TTC, the "closing rate" rho = closing speed / range (1/s), because that
@@ -21,13 +21,17 @@ Combination rule (ttc_for_track):
    error of L (1 - 1/s) / v (0.03 s at 72 km/h for L = 2 m, s = 1.47). The bias lands on the distance-based
    warning models (golden/warn), which compare range with speeds from CAN, not on TTC.
    Why the scale filter usually dominates: the pose range is biased short by an amount that grows with range
-   (golden.track), which makes rho_a read 5-10 % low at 40-60 m; the scale filter has no such bias and a
-   smaller variance there, so the inverse-variance weights lean on it where it matters.
-2. enhanced TTC from the fused rho and the relative acceleration over range A = a / d, itself the
-   inverse-variance mean of the range filter's a / d and the scale filter's, so it is also independent of the
-   plate prior: 0.5 A t^2 + rho t - 1 = 0. Its sigma carries both the rate's and A's uncertainty.
+   (golden.track), which makes rho_a read 5-10 % low at 40-60 m; the tracker reports that bias as part of
+   rho_a's variance and the width is the less noisy measurement, so the weights lean on (b) where it matters.
+2. enhanced TTC from the closing rate rho and the relative acceleration over range A = a / d of the track's
+   constant-acceleration scale filter (both with their covariance; also independent of the plate prior):
+   0.5 A t^2 + rho t - 1 = 0. Its sigma carries the uncertainty of rho, of A and their correlation. The
+   range filter's rho and A are used only for a track without scale filters: the pose range's bias, shrinking
+   with the range, fakes a closing acceleration (~2 b v^2 / r^2, 0.5 m/s^2 at 20 m/s) of the size to be
+   detected, and its acceleration is no less noisy.
 3. best = enhanced when the relative acceleration is significant (|A| > accel_significance_sigma x its sigma),
-   else the fused constant-velocity TTC. An enhanced NO_COLLISION (the approach stops before contact) is then
+   else the fused constant-velocity TTC; TtcResult.closing_rate_hz is the rate of that model (for the warning
+   models' closing speed). An enhanced NO_COLLISION (the approach stops before contact) is then
    the honest answer. Known limit: (c) keeps the relative acceleration constant, so it extrapolates a braking
    lead's deceleration past its standstill and comes early (conservative) for a lead braking to a stop; the
    ISO required-deceleration criterion (golden/warn/models) models the stop.

@@ -415,14 +415,8 @@ def test_metrics_of_one_frame_by_hand() -> None:
     assert m[Metric.HONDA_MARGIN_M] == pytest.approx(50.0 - (2.2 * V + 6.2))
 
 
-def test_default_criteria_on_the_ncap_stopped_lead_approach() -> None:
-    # 72.4 km/h towards a stopped car, 30 Hz; hand-computed onsets with the defaults:
-    # preliminary when d < Berkeley d_w = 62.8 m (TTC 3.12 s), before TTC < 3.0 s;
-    # collision when the ISO required deceleration (1.0 s reaction) passes 0.68 g:
-    # d = v tau + v^2 / (2 x 0.68 g) = 50.4 m (TTC 2.51 s), before TTC < 2.4 s; NCAP wants >= 2.1 s
-    cfg = WarnConfig()
-    d_prelim = 0.5 * V ** 2 / 6.0 + 1.2 * V + 5.0
-    d_coll = V * 1.0 + V ** 2 / (2 * 0.68 * G_MPS2)
+def _ncap_stopped_lead_onsets(cfg: WarnConfig) -> dict[WarnLevel, tuple[float, Reason]]:
+    """72.4 km/h towards a stopped car from 90 m at 30 Hz, a precise track: (range, reason) at each onset."""
     sm = WarningStateMachine(cfg)
     onset: dict[WarnLevel, tuple[float, Reason]] = {}
     for k in range(int(4.0 * 30)):
@@ -430,11 +424,31 @@ def test_default_criteria_on_the_ncap_stopped_lead_approach() -> None:
         d = 90.0 - V * t
         o = sm.update(t, track(d, V, t=t), OwnMotion(speed_mps=V))
         onset.setdefault(o.level, (d, o.reason))
+    return onset
+
+
+def test_default_criteria_on_the_ncap_stopped_lead_approach() -> None:
+    # hand-computed onsets with the defaults:
+    # preliminary when d < Berkeley d_w = 62.8 m (TTC 3.12 s), before TTC < 3.0 s;
+    # collision when the TTC passes 2.6 s (52.3 m), before the ISO required deceleration (1.0 s reaction)
+    # passes 0.68 g at d = v tau + v^2 / (2 x 0.68 g) = 50.4 m (TTC 2.51 s); NCAP wants >= 2.1 s
+    cfg = WarnConfig()
+    d_prelim = 0.5 * V ** 2 / 6.0 + 1.2 * V + 5.0
+    d_ttc = 2.6 * V
+    d_iso = V * 1.0 + V ** 2 / (2 * 0.68 * G_MPS2)
+    assert d_ttc > d_iso
+    onset = _ncap_stopped_lead_onsets(cfg)
     assert onset[WarnLevel.PRELIMINARY][1] == Reason.BERKELEY_W
     assert d_prelim - V / 30.0 <= onset[WarnLevel.PRELIMINARY][0] < d_prelim
-    assert onset[WarnLevel.COLLISION][1] == Reason.ISO_DECEL_G
-    assert d_coll - V / 30.0 <= onset[WarnLevel.COLLISION][0] < d_coll
+    assert onset[WarnLevel.COLLISION][1] == Reason.TTC
+    assert d_ttc - V / 30.0 <= onset[WarnLevel.COLLISION][0] < d_ttc
     assert onset[WarnLevel.COLLISION][0] / V >= 2.1
+    # the ISO rule alone
+    iso_only = warn_config_from_dict({"collision": {"rules": [{"metric": "iso_decel_g", "enter": 0.68,
+                                                                "leave": 0.55}]}})
+    d, reason = _ncap_stopped_lead_onsets(iso_only)[WarnLevel.COLLISION]
+    assert reason == Reason.ISO_DECEL_G
+    assert d_iso - V / 30.0 <= d < d_iso
 
 
 def test_select_threat_picks_the_most_urgent_in_path_car() -> None:

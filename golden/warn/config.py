@@ -160,13 +160,15 @@ class ConfidenceParams:
     at range + k sigma, closing speed rate x range - k sigma and the lead's deceleration from the relative
     acceleration - k sigma (so an acceleration within its noise counts as none). 0 tests point estimates.
     max_ttc_sigma_s: a TTC rule fires only on a TTC with a sigma at most this (s), and no collision rule starts
-    unless the best TTC is this certain (golden.warn.state). 0.15 s keeps the TTC at a warning's onset within
-    0.3 s of the truth at 2 sigma.
+    unless the best TTC is this certain (golden.warn.state). 0.13 s keeps the TTC at a warning's onset within
+    0.3 s of the truth at 2.3 sigma (the onset is where the noise happens to favour the alarm, so the error
+    there is larger than sigma suggests: measured up to 0.25 s in 40 seeded runs per NCAP case; at 0.15 s,
+    0.42 s).
     min_track_age_s: no rule is tested on a track younger than this (s).
     """
 
     sigmas: float = 1.0
-    max_ttc_sigma_s: float = 0.15
+    max_ttc_sigma_s: float = 0.13
     min_track_age_s: float = 0.5
 
     def __post_init__(self) -> None:
@@ -275,8 +277,11 @@ def _default_preliminary() -> LevelParams:
 
 
 def _default_collision() -> LevelParams:
-    # NCAP wants the alert at TTC >= 2.1 s: 2.4 s leaves margin for latency; ISO at its 0.68 g cap
-    return LevelParams((Rule(Metric.TTC, 2.4, 2.7), Rule(Metric.ISO_DECEL_G, ISO_MAX_THRESHOLD_G, 0.55)), hold_s=1.5)
+    # NCAP wants the alert at TTC >= 2.1 s. The rule tests the TTC's upper confidence bound, and a young track's
+    # TTC reaches the confidence limit only at 2.2-2.4 s (a plate is first seen at ~70 m): 2.6 s keeps the onset
+    # at >= 2.1 s (measured over 40 seeded runs each, truth corners + 0.25 px: onset TTC >= 2.29 s at 72 km/h,
+    # >= 2.13 s at 80 km/h, where the plate is first seen at TTC 3.1 s). ISO at its 0.68 g cap.
+    return LevelParams((Rule(Metric.TTC, 2.6, 2.9), Rule(Metric.ISO_DECEL_G, ISO_MAX_THRESHOLD_G, 0.55)), hold_s=1.5)
 
 
 @dataclass(frozen=True)
