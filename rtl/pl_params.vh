@@ -500,7 +500,3 @@ localparam [31:0] PL_STREAM_BAD_LENGTH = 32'd4;
 localparam [31:0] PL_STREAM_BAD_CRC = 32'd5;
 // stream status: a field is out of range (bbox outside the frame, count above limit)
 localparam [31:0] PL_STREAM_BAD_RECORD = 32'd6;
-// s32, unit px: pixel coordinates in 1/64 px
-localparam [31:0] PL_Q_PIX_Q6_FRAC_BITS = 32'd6;
-// s32, unit m: range in metres, Q11.20
-localparam [31:0] PL_Q_RANGE_Q20_FRAC_BITS = 32'd20;

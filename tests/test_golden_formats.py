@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from golden.formats import TABLE, TABLE_PATH, FormatsTableError, parse_table
+from golden.formats import TABLE, TABLE_PATH, FormatsTable, FormatsTableError, load_table, parse_table
 from golden.formats.generate import (
     DOC_SECTIONS,
     c_header,
@@ -48,8 +48,41 @@ def expected_symbols() -> dict[str, int]:
             e[f"{prefix}_{f.name.upper()}_SIZE"] = int(f.type[1:]) // 8
     e |= {f"FLAG_{f.name}": 1 << f.bit for f in t.flags}
     e |= {f"STREAM_{c.name}": c.value for c in t.stream_status}
-    e |= {f"Q_{q.name}_FRAC_BITS": q.frac_bits for q in t.q_formats}
     return e
+
+
+def expected_dsp_symbols(t: FormatsTable = TABLE) -> dict[str, int]:
+    """The DSP fragments' symbols (C and Python only): Q formats, constants, message layouts, enum values."""
+    e: dict[str, int] = {}
+    for q in t.q_formats:
+        e |= {f"Q_{q.name}_FRAC_BITS": q.frac_bits, f"Q_{q.name}_ONE": 2 ** q.frac_bits}
+    e |= {c.name: c.value for c in t.dsp_constants}
+    for m in t.messages:
+        e[f"MSG_{m.name.upper()}_BYTES"] = m.bytes
+        for f in m.fields:
+            e[f"MSG_{m.name.upper()}_{f.name.upper()}_OFFSET"] = f.offset
+            e[f"MSG_{m.name.upper()}_{f.name.upper()}_SIZE"] = int(f.type[1:]) // 8
+    e |= {f"{en.name.upper()}_{v.name.upper()}": v.value for en in t.enums for v in en.values}
+    return e
+
+
+SAMPLE_FRAGMENT = {
+    "q_formats": [{"name": "RANGE_Q16", "type": "s32", "frac_bits": 16, "unit": "m", "meaning": "range"}],
+    "dsp_constants": [{"name": "SAMPLE_MAX_TRACKS", "value": 8, "meaning": "tracks"}],
+    "enums": [{"name": "sample_status", "meaning": "a module's status", "values": [
+        {"name": "ok", "value": 0, "meaning": "fine"}, {"name": "degenerate", "value": 3, "meaning": "bad quad"}]}],
+    "messages": [{"name": "own_speed", "meaning": "own motion", "bytes": 8, "fields": [
+        {"name": "speed", "offset": 0, "type": "s32", "meaning": "m/s Q16"},
+        {"name": "yaw_rate", "offset": 4, "type": "s32", "meaning": "rad/s Q16"}]}],
+}
+
+
+def sample_table(tmp_path: Path, *fragments: dict) -> FormatsTable:  # type: ignore[type-arg]
+    d = tmp_path / "dsp"
+    d.mkdir(exist_ok=True)
+    for i, f in enumerate(fragments):
+        (d / f"m{i}.yaml").write_text(yaml.safe_dump(f))
+    return load_table.__wrapped__(TABLE_PATH, d)
 
 
 # ------------------------------------------------------------------------------------------ the table
@@ -112,6 +145,7 @@ def test_c_header_compiles_and_carries_every_value(tmp_path: Path) -> None:
                if n not in status]
     asserts += [f'_Static_assert((int)PFCW_STREAM_{c.name} == {c.value}, "{c.name}");'
                 for c in TABLE.stream_status]
+    asserts += [f'_Static_assert((int)PFCW_{n} == {v}, "{n}");' for n, v in expected_dsp_symbols().items()]
     src = '#include "pfcw_formats.h"\n#include "pfcw_formats.h"\n' + "\n".join(asserts) + \
         "\nint main(void) { pfcw_stream_status_t s = PFCW_STREAM_OK; return (int)s; }\n"
     (tmp_path / "t.c").write_text(src)
@@ -142,7 +176,47 @@ def test_python_constants_equal_the_table() -> None:
     ns: dict[str, object] = {}
     exec(compile(python_constants(), "pfcw_formats.py", "exec"), ns)
     got = {k: v for k, v in ns.items() if k.isupper()}
-    assert got == expected_symbols()
+    assert got == expected_symbols() | expected_dsp_symbols()
+
+
+# ------------------------------------------------------------------------------------------ DSP fragments
+def test_a_dsp_fragment_reaches_c_and_python_but_not_verilog(tmp_path: Path) -> None:
+    t = sample_table(tmp_path, SAMPLE_FRAGMENT)
+    assert t.q("RANGE_Q16").frac_bits == 16 and t.const("SAMPLE_MAX_TRACKS") == 8
+    assert t.enum("sample_status").value("degenerate") == 3 and t.message("own_speed").bytes == 8
+    (tmp_path / "pfcw_formats.h").write_text(c_header(t))
+    asserts = "\n".join(f'_Static_assert((long long)PFCW_{n} == {v}, "{n}");'
+                        for n, v in expected_dsp_symbols(t).items())
+    src = ('#include "pfcw_formats.h"\n' + asserts +
+           "\nint main(void) { pfcw_sample_status_t s = PFCW_SAMPLE_STATUS_DEGENERATE; return (int)s - 3; }\n")
+    (tmp_path / "t.c").write_text(src)
+    r = subprocess.run(["gcc", "-Wall", "-Wextra", "-Werror", "-pedantic", "-std=c11", "t.c", "-o", "t"],
+                       cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert subprocess.run([str(tmp_path / "t")]).returncode == 0
+    ns: dict[str, object] = {}
+    exec(compile(python_constants(t), "pfcw_formats.py", "exec"), ns)
+    assert ns["SAMPLE_STATUS_DEGENERATE"] == 3 and ns["MSG_OWN_SPEED_YAW_RATE_OFFSET"] == 4
+    assert "RANGE_Q16" not in verilog_include(t) and "SAMPLE" not in verilog_include(t)
+
+
+@pytest.mark.parametrize(("frag", "match"), [
+    ({"registers": []}, "only"),  # registers belong in table.yaml
+    ({"enums": [{"name": "e", "meaning": "m", "values": [{"name": "a", "value": 0, "meaning": ""},
+                                                         {"name": "b", "value": 0, "meaning": ""}]}]}, "twice"),
+    ({"messages": [{"name": "m", "meaning": "", "bytes": 8, "fields": [
+        {"name": "a", "offset": 0, "type": "s16", "meaning": ""},
+        {"name": "b", "offset": 4, "type": "s32", "meaning": ""}]}]}, "expected 2"),  # a gap
+    ({"q_formats": [{"name": "X", "type": "s32", "frac_bits": 32, "unit": "", "meaning": ""}]}, "frac_bits"),
+])
+def test_an_inconsistent_fragment_is_refused(tmp_path: Path, frag: dict, match: str) -> None:  # type: ignore[type-arg]
+    with pytest.raises(FormatsTableError, match=match):
+        sample_table(tmp_path, frag)
+
+
+def test_names_are_unique_across_fragments(tmp_path: Path) -> None:
+    with pytest.raises(FormatsTableError, match="twice"):
+        sample_table(tmp_path, SAMPLE_FRAGMENT, {"dsp_constants": SAMPLE_FRAGMENT["dsp_constants"]})
 
 
 def test_markdown_lists_every_field() -> None:
@@ -165,5 +239,6 @@ def test_docs_hold_the_current_generated_tables(doc: str) -> None:
 def test_main_writes_all_outputs(tmp_path: Path) -> None:
     written = main(tmp_path / "gen")
     assert sorted(p.name for p in written) == sorted(
-        ["pfcw_formats.h", "pl_params.vh", "pfcw_formats.py", "registers.md", "record-layout.md"])
+        ["pfcw_formats.h", "pl_params.vh", "pfcw_formats.py", "registers.md", "record-layout.md",
+         "dsp-formats.md"])
     assert (tmp_path / "gen" / "pfcw_formats.h").read_text() == c_header()

@@ -489,10 +489,6 @@
 #define PFCW_FLAG_THR_ADAPTIVE UINT32_C(4)
 /* header flag bit 3: candidate mask was gated by the dilated plate-colour mask */
 #define PFCW_FLAG_COLOUR_GATE UINT32_C(8)
-/* s32, unit px: pixel coordinates in 1/64 px */
-#define PFCW_Q_PIX_Q6_FRAC_BITS UINT32_C(6)
-/* s32, unit m: range in metres, Q11.20 */
-#define PFCW_Q_RANGE_Q20_FRAC_BITS UINT32_C(20)
 
 /* Stream decoder status; golden raises StreamError with the same codes. */
 typedef enum pfcw_stream_status {
@@ -504,5 +500,14 @@ typedef enum pfcw_stream_status {
     PFCW_STREAM_BAD_CRC = 5,
     PFCW_STREAM_BAD_RECORD = 6,
 } pfcw_stream_status_t;
+
+
+/* sticky flags of the fixed-point primitives, OR-ed into a pfcw_fx_flags_t as they happen (like the Cortex-M Q flag) */
+typedef enum pfcw_fx_status {
+    PFCW_FX_STATUS_OK = 0, /* no flag */
+    PFCW_FX_STATUS_SATURATED = 1, /* a result was clamped to its destination type's range */
+    PFCW_FX_STATUS_DIV_ZERO = 2, /* a division by zero: the result is 0 and must not be used */
+    PFCW_FX_STATUS_DOMAIN = 4, /* an argument outside the primitive's stated range: the result is 0 */
+} pfcw_fx_status_t;
 
 #endif /* PFCW_FORMATS_H */

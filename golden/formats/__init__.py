@@ -1,8 +1,14 @@
-"""The one formats table (table.yaml beside this file), loaded, checked and typed.
+"""The one formats table (table.yaml beside this file, plus the DSP fragments in dsp/), loaded, checked, typed.
 
 Everything that two layers must agree on lives in the table: stage parameters, register fields, the
-FPGA -> DSP record stream, flag bits, stream status codes and (later) the DSP Q formats. golden reads it
-here; generate.py turns it into C, Verilog, Python and Markdown so the layers cannot drift.
+FPGA -> DSP record stream, flag bits, stream status codes, and the DSP side's fixed-point formats, status
+enums, buffer sizes and link message layouts. golden reads it here; generate.py turns it into C, Verilog,
+Python and Markdown so the layers cannot drift.
+
+The DSP part is split into one fragment per firmware module (dsp/<module>.yaml, read in name order) so
+each module's formats sit beside each other; a fragment may hold the lists `q_formats`, `enums`,
+`dsp_constants` and `messages`, which are appended to the table's own. One table all the same: names are
+checked unique across every file.
 """
 
 from __future__ import annotations
@@ -15,6 +21,8 @@ from typing import Any
 import yaml
 
 TABLE_PATH = Path(__file__).with_name("table.yaml")
+DSP_DIR = Path(__file__).with_name("dsp")
+_FRAGMENT_KEYS = ("q_formats", "enums", "dsp_constants", "messages")
 
 _TYPE_BYTES = {"u8": 1, "u16": 2, "u32": 4, "u64": 8, "s8": 1, "s16": 2, "s32": 4, "s64": 8}
 
@@ -107,11 +115,54 @@ class StatusCode:
 
 @dataclass(frozen=True)
 class QFormat:
+    """A fixed-point format: value = stored integer / 2^frac_bits, stored as `type`."""
+
     name: str
     type: str
     frac_bits: int
     unit: str
     meaning: str
+
+
+@dataclass(frozen=True)
+class EnumValue:
+    name: str
+    value: int
+    meaning: str
+
+
+@dataclass(frozen=True)
+class EnumDef:
+    """A status or kind enum shared by C (typedef enum pfcw_<name>) and golden (TABLE.enum(name))."""
+
+    name: str
+    meaning: str
+    values: tuple[EnumValue, ...]
+
+    def value(self, name: str) -> int:
+        for v in self.values:
+            if v.name == name:
+                return v.value
+        raise KeyError(f"enum {self.name} has no value {name!r}")
+
+
+@dataclass(frozen=True)
+class Constant:
+    """A DSP-side size or limit (buffer depths, counts): C macro PFCW_<name>, golden TABLE.const(name)."""
+
+    name: str
+    value: int
+    meaning: str
+
+
+@dataclass(frozen=True)
+class Message:
+    """A fixed-layout little-endian message (FPGA/host -> DSP link payloads), fields contiguous and aligned."""
+
+    name: str
+    meaning: str
+    fields: tuple[StreamField, ...]
+    bytes: int
 
 
 @dataclass(frozen=True)
@@ -137,6 +188,33 @@ class FormatsTable:
     flags: tuple[Flag, ...]
     stream_status: tuple[StatusCode, ...]
     q_formats: tuple[QFormat, ...]
+    enums: tuple[EnumDef, ...] = ()
+    dsp_constants: tuple[Constant, ...] = ()
+    messages: tuple[Message, ...] = ()
+
+    def q(self, name: str) -> QFormat:
+        for f in self.q_formats:
+            if f.name == name:
+                return f
+        raise KeyError(f"no Q format {name!r} in the formats table")
+
+    def enum(self, name: str) -> EnumDef:
+        for e in self.enums:
+            if e.name == name:
+                return e
+        raise KeyError(f"no enum {name!r} in the formats table")
+
+    def const(self, name: str) -> int:
+        for c in self.dsp_constants:
+            if c.name == name:
+                return c.value
+        raise KeyError(f"no DSP constant {name!r} in the formats table")
+
+    def message(self, name: str) -> Message:
+        for m in self.messages:
+            if m.name == name:
+                return m
+        raise KeyError(f"no message {name!r} in the formats table")
 
     def param(self, name: str) -> int:
         for p in self.parameters:
@@ -190,24 +268,42 @@ def _items(data: Any, key: str, where: str, spec: dict[str, type]) -> list[dict[
     return [_entry(d, f"{key}[{i}]", spec) for i, d in enumerate(_need(data, key, list, where))]
 
 
-def _stream_fields(s: dict[str, Any], block: str) -> tuple[StreamField, ...]:
-    size = _need(s, f"{block}_bytes", int, "stream")
+def _stream_fields(s: dict[str, Any], block: str, where: str = "stream",
+                   size_key: str | None = None) -> tuple[StreamField, ...]:
+    size_key = size_key or f"{block}_bytes"
+    size = _need(s, size_key, int, where)
     out = []
     pos = 0
-    for e in _items(s, block, "stream", {"name": str, "offset": int, "type": str, "meaning": str}):
+    key = block if size_key.startswith(block) else "fields"
+    for e in _items(s, key, where, {"name": str, "offset": int, "type": str, "meaning": str}):
         f = StreamField(e["name"], block, e["offset"], e["type"], e["meaning"])
         if f.type not in _TYPE_BYTES:
-            raise FormatsTableError(f"stream.{block}.{f.name}: unknown type {f.type!r}; use one of "
+            raise FormatsTableError(f"{where}.{block}.{f.name}: unknown type {f.type!r}; use one of "
                                     f"{sorted(_TYPE_BYTES)}")
         # contiguous, naturally aligned fields: a C or DSP reader may then overlay a struct on a DMA buffer
         if f.offset != pos or f.offset % f.size:
-            raise FormatsTableError(f"stream.{block}.{f.name}: offset {f.offset}, expected {pos}, "
+            raise FormatsTableError(f"{where}.{block}.{f.name}: offset {f.offset}, expected {pos}, "
                                     f"aligned to {f.size}")
         pos += f.size
         out.append(f)
     if pos != size:
-        raise FormatsTableError(f"stream.{block}: fields cover {pos} bytes but {block}_bytes is {size}")
+        raise FormatsTableError(f"{where}.{block}: fields cover {pos} bytes but {size_key} is {size}")
     return tuple(out)
+
+
+def _enum(d: Any, where: str) -> EnumDef:
+    e = _entry(d, where, {"name": str, "meaning": str})
+    values = tuple(EnumValue(**v) for v in _items(d, "values", f"{where} ({e['name']})",
+                                                  {"name": str, "value": int, "meaning": str}))
+    _check_names_unique([v.name for v in values], f"enum {e['name']}")
+    _check_names_unique([str(v.value) for v in values], f"enum {e['name']} values")
+    return EnumDef(e["name"], e["meaning"], values)
+
+
+def _message(d: Any, where: str) -> Message:
+    e = _entry(d, where, {"name": str, "meaning": str, "bytes": int})
+    return Message(e["name"], e["meaning"], _stream_fields(d, e["name"], f"{where} ({e['name']})", "bytes"),
+                   e["bytes"])
 
 
 def _check_names_unique(names: list[str], where: str) -> None:
@@ -264,6 +360,18 @@ def parse_table(data: Any) -> FormatsTable:
     qf = tuple(QFormat(**e) for e in _items(data, "q_formats", "table",
                                             {"name": str, "type": str, "frac_bits": int, "unit": str,
                                              "meaning": str}))
+    for q in qf:
+        if q.type not in _TYPE_BYTES or not 0 <= q.frac_bits < 8 * _TYPE_BYTES[q.type]:
+            raise FormatsTableError(f"q_formats {q.name}: need a known type and 0 <= frac_bits < its bits")
+    enums = tuple(_enum(d, f"enums[{i}]") for i, d in enumerate(data.get("enums", [])))
+    consts = tuple(Constant(**e) for e in _items(data, "dsp_constants", "table",
+                                                 {"name": str, "value": int, "meaning": str})
+                   ) if "dsp_constants" in data else ()
+    msgs = tuple(_message(d, f"messages[{i}]") for i, d in enumerate(data.get("messages", [])))
+    _check_names_unique([q.name for q in qf], "q_formats")
+    _check_names_unique([e.name for e in enums], "enums")
+    _check_names_unique([c.name for c in consts] + [p.name for p in params], "dsp_constants and parameters")
+    _check_names_unique([m.name for m in msgs], "messages")
     _check_names_unique([p.name for p in params], "parameters")
     _check_names_unique([r.name for r in regs], "registers")
     _check_names_unique([f.name for r in regs for f in r.fields], "register fields")
@@ -274,14 +382,38 @@ def parse_table(data: Any) -> FormatsTable:
     _check_names_unique([str(c.value) for c in status], "stream_status values")
     if any(not 0 <= f.bit < 16 for f in flags):
         raise FormatsTableError("flags: every bit must fit the u16 header flags field")
-    return FormatsTable(_need(data, "table_version", int, "table"), params, regs, stream, flags, status, qf)
+    return FormatsTable(_need(data, "table_version", int, "table"), params, regs, stream, flags, status, qf,
+                        enums, consts, msgs)
+
+
+def merge_fragments(data: dict[str, Any], fragments: list[tuple[str, Any]]) -> dict[str, Any]:
+    """table.yaml's mapping with each (file name, mapping) fragment's lists appended, in the order given."""
+    out = dict(data)
+    for fname, frag in fragments:
+        if not isinstance(frag, dict):
+            raise FormatsTableError(f"{fname}: expected a mapping at the top level")
+        extra = sorted(set(frag) - set(_FRAGMENT_KEYS))
+        if extra:
+            raise FormatsTableError(f"{fname}: a DSP fragment may hold only {list(_FRAGMENT_KEYS)}, not {extra}")
+        for k in _FRAGMENT_KEYS:
+            if k in frag:
+                if not isinstance(frag[k], list):
+                    raise FormatsTableError(f"{fname}.{k}: expected a list")
+                out[k] = list(out.get(k, [])) + frag[k]
+    return out
 
 
 @cache
-def load_table(path: str | Path = TABLE_PATH) -> FormatsTable:
-    """The parsed, checked table (cached: it is read once per process)."""
+def load_table(path: str | Path = TABLE_PATH, dsp_dir: str | Path | None = DSP_DIR) -> FormatsTable:
+    """The parsed, checked table with its DSP fragments (cached: it is read once per process)."""
     with open(path, encoding="utf-8") as fh:
-        return parse_table(yaml.safe_load(fh))
+        data = yaml.safe_load(fh)
+    frags = []
+    if dsp_dir is not None and Path(dsp_dir).is_dir():
+        for f in sorted(Path(dsp_dir).glob("*.yaml")):
+            with open(f, encoding="utf-8") as fh:
+                frags.append((f"dsp/{f.name}", yaml.safe_load(fh)))
+    return parse_table(merge_fragments(data, frags) if isinstance(data, dict) else data)
 
 
 TABLE = load_table()

@@ -55,13 +55,37 @@ def constants(t: FormatsTable = TABLE) -> list[tuple[str, int, str]]:
                     (f"{p}_{_sym(f.name)}_SIZE", f.size, "")]
     out += [(f"FLAG_{f.name}", 1 << f.bit, f"header flag bit {f.bit}: {f.meaning}") for f in t.flags]
     out += [(f"STREAM_{c.name}", c.value, f"stream status: {c.meaning}") for c in t.stream_status]
-    out += [(f"Q_{q.name}_FRAC_BITS", q.frac_bits, f"{q.type}, unit {q.unit}: {q.meaning}")
-            for q in t.q_formats]
+    _check_symbols(out + dsp_constants(t))
+    return out
+
+
+def dsp_constants(t: FormatsTable = TABLE) -> list[tuple[str, int, str]]:
+    """The DSP side's named numbers (Q formats, sizes, message layouts; enums separately): C and Python only,
+    the FPGA has no use for them."""
+    out: list[tuple[str, int, str]] = []
+    for q in t.q_formats:
+        out += [(f"Q_{q.name}_FRAC_BITS", q.frac_bits, f"{q.type}, unit {q.unit}: {q.meaning}"),
+                (f"Q_{q.name}_ONE", 1 << q.frac_bits, "")]
+    out += [(c.name, c.value, c.meaning) for c in t.dsp_constants]
+    for m in t.messages:
+        n = _sym(m.name)
+        out.append((f"MSG_{n}_BYTES", m.bytes, f"message {m.name}: {m.meaning}"))
+        for f in m.fields:
+            out += [(f"MSG_{n}_{_sym(f.name)}_OFFSET", f.offset, f"{m.name} {f.name} ({f.type}): {f.meaning}"),
+                    (f"MSG_{n}_{_sym(f.name)}_SIZE", f.size, "")]
+    return out
+
+
+def enum_constants(t: FormatsTable = TABLE) -> list[tuple[str, int, str]]:
+    """Every enum value as (ENUM_VALUE, value, meaning), the names the C enums and Python constants use."""
+    return [(f"{_sym(e.name)}_{_sym(v.name)}", v.value, v.meaning) for e in t.enums for v in e.values]
+
+
+def _check_symbols(out: list[tuple[str, int, str]]) -> None:
     names = [n for n, _, _ in out]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
         raise ValueError(f"formats table gives clashing generated symbols {dup}; rename the entries")
-    return out
 
 
 def _c_comment(text: str) -> str:
@@ -84,7 +108,20 @@ def c_header(t: FormatsTable = TABLE) -> str:
     lines += ["", "/* Stream decoder status; golden raises StreamError with the same codes. */",
               "typedef enum pfcw_stream_status {"]
     lines += [f"    PFCW_STREAM_{c.name} = {c.value}," for c in t.stream_status]
-    lines += ["} pfcw_stream_status_t;", "", "#endif /* PFCW_FORMATS_H */", ""]
+    lines += ["} pfcw_stream_status_t;", ""]
+    _check_symbols(constants(t) + dsp_constants(t) + enum_constants(t))
+    if t.q_formats or t.dsp_constants or t.messages:
+        lines += ["/* ---- DSP side: fixed-point formats, sizes, link messages (golden/formats/dsp/) ---- */"]
+    for name, value, comment in dsp_constants(t):
+        if comment:
+            lines.append(f"/* {_c_comment(comment)} */")
+        lines.append(f"#define PFCW_{name} {'UINT32_C' if value < 1 << 32 else 'UINT64_C'}({value})")
+    for e in t.enums:
+        lines += ["", f"/* {_c_comment(e.meaning)} */", f"typedef enum pfcw_{e.name} {{"]
+        lines += [f"    PFCW_{_sym(e.name)}_{_sym(v.name)} = {v.value}, /* {_c_comment(v.meaning)} */"
+                  for v in e.values]
+        lines.append(f"}} pfcw_{e.name}_t;")
+    lines += ["", "#endif /* PFCW_FORMATS_H */", ""]
     return "\n".join(lines)
 
 
@@ -107,7 +144,7 @@ def verilog_include(t: FormatsTable = TABLE) -> str:
 def python_constants(t: FormatsTable = TABLE) -> str:
     """A Python module of plain int constants, for consumers that must not parse YAML."""
     lines = [f'"""{_BANNER}"""', "", "from __future__ import annotations", ""]
-    for name, value, comment in constants(t):
+    for name, value, comment in constants(t) + dsp_constants(t) + enum_constants(t):
         lit = f"{value:#x}" if name.endswith(("_MASK", "_MAGIC", "_RESET")) else str(value)
         lines.append(f"{name} = {lit}" + (f"  # {comment}" if comment and len(comment) < 80 else ""))
     return "\n".join(lines) + "\n"
@@ -144,15 +181,34 @@ def record_layout_markdown(t: FormatsTable = TABLE) -> str:
     flags += [f"| {f.bit} | `{f.name}` | {_md(f.meaning)} |" for f in t.flags]
     status = ["| code | status | meaning |", "|---|---|---|"]
     status += [f"| {c.value} | `{c.name}` | {_md(c.meaning)} |" for c in t.stream_status]
+    parts += ["Header flags:\n", "\n".join(flags) + "\n", "Stream status codes:\n", "\n".join(status) + "\n"]
+    return "\n".join(parts)
+
+
+def dsp_formats_markdown(t: FormatsTable = TABLE) -> str:
+    """The DSP fragments as tables: Q formats, sizes, enums, messages."""
+    parts = []
     qf = ["| format | type | fractional bits | unit | meaning |", "|---|---|---|---|---|"]
     qf += [f"| `{q.name}` | {q.type} | {q.frac_bits} | {q.unit} | {_md(q.meaning)} |" for q in t.q_formats]
-    parts += ["Header flags:\n", "\n".join(flags) + "\n", "Stream status codes:\n", "\n".join(status) + "\n",
-              "DSP fixed-point formats (placeholders):\n", "\n".join(qf) + "\n"]
+    parts += ["Fixed-point formats (value = stored integer / 2^fractional bits):\n", "\n".join(qf) + "\n"]
+    if t.dsp_constants:
+        cs = ["| constant | value | meaning |", "|---|---|---|"]
+        cs += [f"| `{c.name}` | {c.value} | {_md(c.meaning)} |" for c in t.dsp_constants]
+        parts += ["Sizes and limits:\n", "\n".join(cs) + "\n"]
+    for e in t.enums:
+        rows = ["| value | name | meaning |", "|---|---|---|"]
+        rows += [f"| {v.value} | `{v.name}` | {_md(v.meaning)} |" for v in e.values]
+        parts += [f"Enum `pfcw_{e.name}_t`: {_md(e.meaning)}\n", "\n".join(rows) + "\n"]
+    for m in t.messages:
+        rows = ["| offset | field | type | meaning |", "|---|---|---|---|"]
+        rows += [f"| {f.offset} | `{f.name}` | {f.type} | {_md(f.meaning)} |" for f in m.fields]
+        parts += [f"Message `{m.name}` ({m.bytes} bytes, little-endian): {_md(m.meaning)}\n", "\n".join(rows) + "\n"]
     return "\n".join(parts)
 
 
 DOC_SECTIONS = {"registers.md": ("registers", registers_markdown),
-                "record-layout.md": ("record-layout", record_layout_markdown)}
+                "record-layout.md": ("record-layout", record_layout_markdown),
+                "dsp-formats.md": ("dsp-formats", dsp_formats_markdown)}
 
 
 def _markers(name: str) -> tuple[str, str]:
@@ -184,7 +240,8 @@ def main(outdir: str | Path, docs_dir: str | Path | None = None) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     files = {"pfcw_formats.h": c_header(), "pl_params.vh": verilog_include(),
              "pfcw_formats.py": python_constants(),
-             "registers.md": registers_markdown(), "record-layout.md": record_layout_markdown()}
+             "registers.md": registers_markdown(), "record-layout.md": record_layout_markdown(),
+             "dsp-formats.md": dsp_formats_markdown()}
     written = []
     for name, text in files.items():
         (out / name).write_text(text, encoding="utf-8")

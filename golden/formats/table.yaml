@@ -218,7 +218,6 @@ stream_status:
   - {name: BAD_CRC, value: 5, meaning: "CRC-32 does not match"}
   - {name: BAD_RECORD, value: 6, meaning: "a field is out of range (bbox outside the frame, count above limit)"}
 
-# Placeholders for the DSP fixed-point formats; a later issue fills this section in.
-q_formats:
-  - {name: PIX_Q6, type: s32, frac_bits: 6, unit: px, meaning: "pixel coordinates in 1/64 px"}
-  - {name: RANGE_Q20, type: s32, frac_bits: 20, unit: m, meaning: "range in metres, Q11.20"}
+# The DSP side's fixed-point formats, status enums, sizes and link messages live in dsp/<module>.yaml, one
+# fragment per firmware module, appended here by the loader (golden/formats/__init__.py).
+q_formats: []
