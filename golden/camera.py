@@ -158,6 +158,11 @@ PRESETS: dict[str, Camera] = {
     "eyeq3": _from_hfov("eyeq3", 1280, 960, 52.0,
                         description="Mobileye EyeQ3-class front module, 1280x960, HFOV 52 deg, 1.3 m high"),
     "hd": _from_hfov("hd", 1920, 1080, 50.0, description="1080p front camera, HFOV 50 deg, 1.3 m high"),
+    # the NCAP approaches need the plate at 55-60 m (an onset by TTC 2.1 s at 72 km/h is 42 m, and a track
+    # needs ~0.7 s to be certain): 19 px of plate width there, where eyeq3 gives 9.6 px (below what the
+    # locator finds, golden/locate bench: recall 1.0 from 20 px)
+    "narrow": _from_hfov("narrow", 1928, 1208, 40.0,
+                         description="narrow forward camera (comma-class), 1928x1208, HFOV 40 deg, 1.3 m high"),
     "paper": Camera("paper", 512, 512, 986.0, 986.0, 255.5, 255.5,
                     description="the seed paper's camera: 512x512, 9.86 mm lens at a 10 um pitch (f = 986 px)"),
     "eyeq3-rear": replace(

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +36,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-hmi", action="store_true", help="skip the HMI emulator subprocess")
     p.add_argument("--strict", action="store_true", help="exit 1 when the scenario fails its criteria")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--workers", type=positive_int, default=min(2, os.cpu_count() or 1),
+                   help="trials run in this many processes (default: up to 2); results do not depend on it")
     p.set_defaults(func=run)
 
 
@@ -53,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
     rep = out / spec.name
     print(f"demo: scenario {spec.name} ({spec.trials} trial(s), engine {spec.detection.engine}, camera "
           f"{spec.camera.name} {spec.camera.width}x{spec.camera.height}): {spec.description}", flush=True)
-    res = run_scenario(spec, progress=not args.quiet)
+    res = run_scenario(spec, progress=not args.quiet, workers=args.workers)
     summary = write_report(res, rep)
 
     cmp = compare_solvers(res.trials[0], spec.camera)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -37,6 +38,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--camera", metavar="PRESET|FILE", help="override the spec's camera")
     p.add_argument("--list", action="store_true", help="list the built-in scenarios and exit")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--workers", type=positive_int, default=min(2, os.cpu_count() or 1),
+                   help="trials run in this many processes (default: up to 2); results do not depend on it")
     p.set_defaults(func=run)
 
 
@@ -57,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
     root = Path(args.report)
     results = []
     for spec in specs:
-        res = run_scenario(spec, progress=not args.quiet)
+        res = run_scenario(spec, progress=not args.quiet, workers=args.workers)
         summary = write_report(res, root / spec.name)
         results.append(summary)
         verdict = "passed" if summary["passed"] else "FAILED"

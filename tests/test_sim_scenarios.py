@@ -448,3 +448,15 @@ def test_demo_runs_a_scenario_end_to_end_with_the_hmi_in_another_process(tmp_pat
     for name in ("demo-lvs/pose_solvers.png", "demo-lvs/summary.json", "hmi/hmi_timeline.png", "hmi/hmi_audio.wav",
                  "demo.md"):
         assert (out / name).exists(), name
+
+
+def test_trials_in_parallel_processes_give_the_serial_result() -> None:
+    spec = spec_from_dict(short_lvs(name="par", duration_s=1.0, trials=2))
+    serial = run_scenario(spec, progress=False, thumbs=False)
+    parallel = run_scenario(spec, progress=False, thumbs=False, workers=2)
+    for a, b in zip(serial.trials, parallel.trials, strict=True):
+        assert a.seed == b.seed and len(a.logs) == len(b.logs) > 0
+        for la, lb in zip(a.logs, b.logs, strict=True):
+            assert (la.t_s, la.range_est_m, la.level, la.ttc_est_s) == pytest.approx(
+                (lb.t_s, lb.range_est_m, lb.level, lb.ttc_est_s), rel=0, abs=0, nan_ok=True)
+        assert a.hmi.frames == b.hmi.frames

@@ -42,12 +42,15 @@ class SpeedProfile:
             target = e.to_speed_mps
             if a < 0.0:
                 target = 0.0 if target is None else max(target, 0.0)
+            t_target = math.inf
             if target is not None and a != 0.0:
-                t_end = min(t_end, e.at_s + max((target - v) / a, 0.0))  # a target behind us: no change
+                t_target = e.at_s + max((target - v) / a, 0.0)  # a target behind us: no change
+                t_end = min(t_end, t_target)
             self._push(e.at_s, s, v, a)
             if t_end < t_next:
                 s2, v2, _ = self._eval(t_end)
-                self._push(t_end, s2, v2, 0.0)
+                # at the target, hold it exactly: v + a (target - v) / a is off by rounding (a stop at 4e-15 m/s)
+                self._push(t_end, s2, target if t_end == t_target and target is not None else v2, 0.0)
 
     def _push(self, t0: float, s0: float, v0: float, a: float) -> None:
         while self._t0s and self._t0s[-1] >= t0:  # a later event replaces a segment starting at the same time

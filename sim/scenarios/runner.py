@@ -254,19 +254,44 @@ class ScenarioResult:
     elapsed_s: float
 
 
-def run_scenario(spec: ScenarioSpec, *, progress: bool = True, thumbs: bool = True) -> ScenarioResult:
-    """Every trial of a scenario (seeds spec.seed, spec.seed + 1, ...); thumbnails of the first trial."""
+def _trial_job(args: tuple[ScenarioSpec, int, bool]) -> TrialResult:
+    spec, i, thumbs = args
+    return run_trial(spec, i, keep_thumbs=thumbs)
+
+
+def run_scenario(spec: ScenarioSpec, *, progress: bool = True, thumbs: bool = True,
+                 workers: int = 1) -> ScenarioResult:
+    """Every trial of a scenario (seeds spec.seed, spec.seed + 1, ...); thumbnails of the first trial.
+
+    workers > 1 runs trials in that many processes. Each trial depends only on its own seed, so the result
+    is the same as a serial run; the progress bar then advances a trial at a time."""
     from tqdm import tqdm
 
     t0 = time.perf_counter()
     bar = tqdm(total=spec.trials * spec.frames, desc=f"scenario {spec.name}", unit="frame", disable=not progress,
                file=sys.stderr, leave=False)
+
+    def done(tr: TrialResult) -> None:
+        bar.total -= spec.frames - len(tr.logs)  # a run that ended at contact has fewer frames
+        bar.refresh()
+
     try:
-        trials = []
-        for i in range(spec.trials):
-            trials.append(run_trial(spec, i, keep_thumbs=thumbs and i == 0, progress=bar))
-            bar.total -= spec.frames - len(trials[-1].logs)  # a run that ended at contact has fewer frames
-            bar.refresh()
+        trials: list[TrialResult] = []
+        if workers <= 1 or spec.trials <= 1:
+            for i in range(spec.trials):
+                trials.append(run_trial(spec, i, keep_thumbs=thumbs and i == 0, progress=bar))
+                done(trials[-1])
+        else:
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor
+
+            # spawn: a forked OpenCV or BLAS thread pool can deadlock the child
+            with ProcessPoolExecutor(min(workers, spec.trials), mp_context=mp.get_context("spawn")) as pool:
+                jobs = [(spec, i, thumbs and i == 0) for i in range(spec.trials)]
+                for tr in pool.map(_trial_job, jobs):
+                    trials.append(tr)
+                    bar.update(len(tr.logs))
+                    done(tr)
     finally:
         bar.close()
     return ScenarioResult(spec, trials, time.perf_counter() - t0)

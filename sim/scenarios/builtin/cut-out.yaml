@@ -5,7 +5,7 @@ description: >-
   left lane from 0.5 s to 3.5 s; no collision warning allowed.
 duration_s: 6.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 1001
 trials: 3
 own:

@@ -5,7 +5,7 @@ description: >-
   FMVSS 127 decelerating lead: both at 80 km/h, 40 m apart, the lead brakes at 0.5 g at 1.5 s; no braking.
 duration_s: 7.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 701
 trials: 3
 own:

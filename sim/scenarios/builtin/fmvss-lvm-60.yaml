@@ -5,7 +5,7 @@ description: >-
   FMVSS 127 slower lead: 60 km/h closing on 20 km/h from 61 m, no braking; collision warning by TTC 2.0 s.
 duration_s: 6.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 601
 trials: 3
 own:

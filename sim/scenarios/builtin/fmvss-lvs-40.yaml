@@ -6,7 +6,7 @@ description: >-
   FMVSS 127 stopped lead at 40 km/h, manual brake at 0.6 g 1.0 s after the collision warning; must not touch.
 duration_s: 8.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 401
 trials: 3
 own:

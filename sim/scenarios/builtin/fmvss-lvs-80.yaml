@@ -5,7 +5,7 @@ description: >-
   FMVSS 127 stopped lead at 80 km/h from 120 m, no braking; collision warning required by TTC 2.1 s.
 duration_s: 6.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 501
 trials: 3
 own:

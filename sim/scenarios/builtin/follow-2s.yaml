@@ -4,7 +4,7 @@ description: >-
   Steady following: both cars at 80 km/h, 44.4 m (2 s) apart, for 8 s; no collision warning allowed.
 duration_s: 8.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 801
 trials: 3
 own:

@@ -6,7 +6,7 @@ description: >-
   (contact about 4.5 s later without braking; FCW only).
 duration_s: 7.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 301
 trials: 7
 own:

@@ -5,7 +5,7 @@ description: >-
   lane, starting 5.2 s before contact; no braking (FCW only).
 duration_s: 6.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 201
 trials: 7
 own:

@@ -6,7 +6,7 @@ description: >-
   (TTC 5 s) until past them; no collision warning allowed.
 duration_s: 5.6
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 1101
 trials: 3
 own:

@@ -5,7 +5,7 @@ description: >-
   is beside us; no collision warning allowed.
 duration_s: 8.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 901
 trials: 3
 own:

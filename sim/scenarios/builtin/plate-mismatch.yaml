@@ -6,7 +6,7 @@ description: >-
   LVS at 72.4 km/h with a 300 x 150 mm NHTSA plate on the lead and the cn-blue (440 x 140 mm) size prior.
 duration_s: 6.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 1201
 trials: 3
 own:

@@ -7,7 +7,7 @@ description: >-
   sine at 3 Hz; plate pose against the classic flat-road range.
 duration_s: 6.0
 fps: 30
-camera: eyeq3
+camera: narrow
 seed: 1301
 trials: 3
 own:
