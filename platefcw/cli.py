@@ -20,7 +20,9 @@ COMMANDS = {
     "vectors": "platefcw.cmd_vectors",
     "hmi": "platefcw.cmd_hmi",
     "scenario": "platefcw.cmd_scenario",
+    "sweep": "platefcw.cmd_sweep",
     "bench": "platefcw.cmd_bench",
+    "synth": "platefcw.cmd_synth",
     "demo": "platefcw.cmd_demo",
 }
 
@@ -41,6 +43,7 @@ examples:
   platefcw locate data/ccpd-dev/images/ccpd_001.jpg --json plates.json --annotate plates.png
   platefcw bench pose --json build/bench/pose.json
   platefcw scenario lvs --report build/scenarios --trials 1
+  platefcw sweep fmvss127 --out build/sweeps/fmvss127 --workers 2
   platefcw demo --out build/demo
 run `platefcw <command> --help` for each command's options.
 """

@@ -61,6 +61,16 @@ def _rtl(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     return dict(result), markdown(result)
 
 
+def _sweep(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from sim.sweeps.bench import markdown, run_sweep_bench
+
+    kw: dict[str, Any] = {"progress": not args.quiet}
+    if args.n:
+        kw["n_trials"] = args.n
+    result = run_sweep_bench(**kw)
+    return result, markdown(result)
+
+
 BENCHES: dict[str, tuple[Callable[[argparse.Namespace], tuple[dict[str, Any], str]], str]] = {
     "pose": (_pose, "pose solvers: range RMS error and rotation error by range band and corner noise, "
                     "ratio to the Cramer-Rao bound, speed against OpenCV's IPPE"),
@@ -70,6 +80,8 @@ BENCHES: dict[str, tuple[Callable[[argparse.Namespace], tuple[dict[str, Any], st
     "hls": (_hls, "HLS C-simulation frames/s at 1280x960 against the golden numpy stages, side by side"),
     "rtl": (_rtl, "RTL in the Verilator harness: cycles per frame vs W x H, last pixel -> last record latency, "
                   "simulation cycles/s"),
+    "sweep": (_sweep, "scenario sweep: trials/min in process and on LocalClusters of 1 and 2 workers (golden "
+                      "engine, LVS cut to 2 s; --n trials, default 8)"),
 }
 
 

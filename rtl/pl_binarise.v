@@ -33,12 +33,11 @@ module pl_binarise #(
     input  wire [YW-1:0] in_y,
     input  wire          in_inside,
     input  wire          in_first,
-    output reg           out_bin = 1'b0,
-    output reg  [7:0]    out_edge = 8'd0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0,
+    output wire          out_bin,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first,
     output wire [7:0]    thr,           // threshold of this frame
     output wire          thr_adaptive,  // thr came from the previous frame's mean
     output reg  [7:0]    mean_edge = 8'd0,
@@ -60,26 +59,21 @@ assign thr = thr_adaptive ? t_lo : cfg_thr_fixed;
 reg [31:0] sum_reg = 32'd0;
 reg [31:0] rem_reg = 32'd0;
 reg [24:0] den_reg = 25'd0;
-reg [3:0]  div_cnt = 4'd0;
+reg [2:0]  div_bit = 3'd0;   // the quotient bit the next divide step decides, 7 down to 0
 reg        div_busy = 1'b0;
 
 wire last = in_inside && (in_x == width - 1'b1) && (in_y == {{(YW-XW){1'b0}}, height} - 1'b1);
 wire [31:0] sum_next = sum_reg + {24'd0, in_inside ? in_edge : 8'd0};
-wire [31:0] den_sh = {7'd0, den_reg} << (div_cnt - 1'b1);
+wire [31:0] den_sh = {7'd0, den_reg} << div_bit;
+
+pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(in_inside && (in_edge >= thr)),
+    .in_x(in_x), .in_y(in_y), .in_inside(in_inside), .in_first(in_first),
+    .out_val(out_bin), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
+);
 
 always @(posedge clk) begin
-    if (ce) begin
-        out_bin    <= in_inside && (in_edge >= thr);
-        out_edge   <= in_inside ? in_edge : 8'd0;
-        out_x      <= in_x;
-        out_y      <= in_y;
-        out_inside <= in_inside;
-        out_first  <= in_first;
-    end
     if (clr) begin
-        out_inside <= 1'b0;
-        out_first  <= 1'b0;
-        out_bin    <= 1'b0;
         sum_reg    <= 32'd0;
         div_busy   <= 1'b0;
         mean_valid <= 1'b0;
@@ -89,19 +83,19 @@ always @(posedge clk) begin
             if (last) begin
                 rem_reg   <= sum_next;
                 den_reg   <= width * height;
-                div_cnt   <= 4'd8;
+                div_bit   <= 3'd7;
                 div_busy  <= 1'b1;
                 mean_edge <= 8'd0;
             end
         end
         if (div_busy && !(ce && last)) begin
-            // quotient < 256 because every edge <= 255: 8 restoring steps, bit div_cnt-1 per clock
+            // quotient < 256 because every edge <= 255: 8 restoring steps, one bit per clock
             if (rem_reg >= den_sh) begin
                 rem_reg <= rem_reg - den_sh;
-                mean_edge[div_cnt - 1'b1] <= 1'b1;
+                mean_edge[div_bit] <= 1'b1;
             end
-            div_cnt <= div_cnt - 1'b1;
-            if (div_cnt == 4'd1) begin
+            div_bit <= div_bit - 1'b1;
+            if (div_bit == 3'd0) begin
                 div_busy   <= 1'b0;
                 mean_valid <= 1'b1;
             end

@@ -41,119 +41,74 @@ module pl_candidate #(
     input  wire          gate_bit,
     input  wire          gate_first,
     // aligned output
-    output reg           out_cand = 1'b0,
-    output reg  [7:0]    out_edge = 8'd0,
-    output reg           out_ebin = 1'b0,
-    output reg           out_trans = 1'b0,
-    output reg  [3:0]    out_colours = 4'd0,
-    output reg           out_plate = 1'b0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0,
-    output reg           out_last = 1'b0
+    output wire          out_cand,
+    output wire [7:0]    out_edge,
+    output wire          out_ebin,
+    output wire          out_trans,
+    output wire [3:0]    out_colours,
+    output wire          out_plate,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first,
+    output wire          out_last
 );
-
-localparam L = 1 << RAW;
-
-reg [3:0] ring_col  [0:L-1];
-reg [7:0] ring_edge [0:L-1];
-reg       ring_open [0:L-1];
-reg       ring_gate [0:L-1];
-
-// write counters: raster index of the position each stream shows in this step
-reg [RAW-1:0] wc_col = 0, wc_edge = 0, wc_open = 0, wc_gate = 0;
-reg           on_col = 1'b0, on_edge = 1'b0, on_open = 1'b0, on_gate = 1'b0;
-wire [RAW-1:0] a_col  = col_first  ? {RAW{1'b0}} : wc_col;
-wire [RAW-1:0] a_edge = edge_first ? {RAW{1'b0}} : wc_edge;
-wire [RAW-1:0] a_open = open_first ? {RAW{1'b0}} : wc_open;
-wire [RAW-1:0] a_gate = gate_first ? {RAW{1'b0}} : wc_gate;
-
-always @(posedge clk) begin
-    if (clr) begin
-        on_col <= 1'b0; on_edge <= 1'b0; on_open <= 1'b0; on_gate <= 1'b0;
-    end else if (ce) begin
-        if (col_first)  on_col  <= 1'b1;
-        if (edge_first) on_edge <= 1'b1;
-        if (open_first) on_open <= 1'b1;
-        if (gate_first) on_gate <= 1'b1;
-    end
-    if (ce) begin
-        wc_col  <= a_col + 1'b1;
-        wc_edge <= a_edge + 1'b1;
-        wc_open <= a_open + 1'b1;
-        wc_gate <= a_gate + 1'b1;
-        if (on_col || col_first)   ring_col[a_col]   <= col_bits;
-        if (on_edge || edge_first) ring_edge[a_edge] <= edge_val;
-        if (on_open || open_first) ring_open[a_open] <= open_bit;
-        if (on_gate || gate_first) ring_gate[a_gate] <= gate_bit;
-    end
-end
 
 // read position q: D = 7 W + 128 steps behind the colour stream
 wire [XW-1:0] qx;
 wire [YW-1:0] qy;
 wire [RAW-1:0] qi;
 wire q_inside, q_first;
-wire [XW+3:0] lag_d = 4'd7 * width + 8'd128;
+wire [XW+3:0] lag_d = 4'd7 * width + {{(XW-4){1'b0}}, 8'd128};
 pl_pos #(.XW(XW), .YW(YW), .IW(RAW), .LW(XW+4)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag(lag_d), .in_first(col_first),
     .x(qx), .y(qy), .idx(qi), .active(), .inimg(q_inside), .first(q_first)
 );
+wire q_last = q_inside && (qx == width - 1'b1) && (qy == {{(YW-XW){1'b0}}, height} - 1'b1);
 
-reg [3:0] r_col = 4'd0;
-reg [7:0] r_edge = 8'd0;
-reg r_open = 1'b0, r_gate = 1'b0;
-reg [XW-1:0] r_x = 0;
-reg [YW-1:0] r_y = 0;
-reg r_inside = 1'b0, r_first = 1'b0;
-reg prev_ebin = 1'b0;
+// each stream into its ring at its own raster index, all read back at q (registered with q's position)
+wire [3:0] r_col;
+wire [7:0] r_edge;
+wire r_open, r_gate;
+pl_ring #(.DW(4), .RAW(RAW)) ring_col (
+    .clk(clk), .clr(clr), .ce(ce), .in_first(col_first), .in_data(col_bits), .rd_addr(qi), .rd_data(r_col)
+);
+pl_ring #(.DW(8), .RAW(RAW)) ring_edge (
+    .clk(clk), .clr(clr), .ce(ce), .in_first(edge_first), .in_data(edge_val), .rd_addr(qi), .rd_data(r_edge)
+);
+pl_ring #(.DW(1), .RAW(RAW)) ring_open (
+    .clk(clk), .clr(clr), .ce(ce), .in_first(open_first), .in_data(open_bit), .rd_addr(qi), .rd_data(r_open)
+);
+pl_ring #(.DW(1), .RAW(RAW)) ring_gate (
+    .clk(clk), .clr(clr), .ce(ce), .in_first(gate_first), .in_data(gate_bit), .rd_addr(qi), .rd_data(r_gate)
+);
 
-always @(posedge clk) begin
-    if (ce) begin
-        r_col    <= ring_col[qi];
-        r_edge   <= ring_edge[qi];
-        r_open   <= ring_open[qi];
-        r_gate   <= ring_gate[qi];
-        r_x      <= qx;
-        r_y      <= qy;
-        r_inside <= q_inside;
-        r_first  <= q_first;
-    end
-    if (clr) begin
-        r_inside <= 1'b0;
-        r_first  <= 1'b0;
-    end
-end
+wire r_last, r_inside, r_first;
+wire [XW-1:0] r_x;
+wire [YW-1:0] r_y;
+pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) r_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(q_last), .in_x(qx), .in_y(qy), .in_inside(q_inside),
+    .in_first(q_first), .out_val(r_last), .out_x(r_x), .out_y(r_y), .out_inside(r_inside), .out_first(r_first)
+);
 
 wire in_roi = ({{(XW-12){1'b0}}, cfg_roi_x0} <= r_x) && (r_x <= {{(XW-12){1'b0}}, cfg_roi_x1})
            && ({{(YW-12){1'b0}}, cfg_roi_y0} <= r_y) && (r_y <= {{(YW-12){1'b0}}, cfg_roi_y1});
 wire ebin = r_inside && (r_edge >= thr);
+reg prev_ebin = 1'b0;
 wire left_ebin = (r_x != 0) && prev_ebin;
-
 always @(posedge clk) begin
-    if (ce) begin
-        prev_ebin   <= ebin;
-        out_cand    <= r_inside && r_open && (r_gate || !cfg_colour_gate) && in_roi;
-        out_edge    <= r_inside ? r_edge : 8'd0;
-        out_ebin    <= ebin;
-        out_trans   <= ebin && !left_ebin;
-        out_colours <= r_inside ? r_col : 4'd0;
-        out_plate   <= r_inside && |(r_col & cfg_colour_enable);
-        out_x       <= r_x;
-        out_y       <= r_y;
-        out_inside  <= r_inside;
-        out_first   <= r_first;
-        out_last    <= r_inside && (r_x == width - 1'b1) && (r_y == {{(YW-XW){1'b0}}, height} - 1'b1);
-    end
-    if (clr) begin
-        out_inside <= 1'b0;
-        out_first  <= 1'b0;
-        out_last   <= 1'b0;
-        out_cand   <= 1'b0;
-    end
+    if (ce) prev_ebin <= ebin;
 end
+
+pl_stage_reg #(.DW(17), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce),
+    .in_val({r_last, r_inside && |(r_col & cfg_colour_enable), r_inside ? r_col : 4'd0, ebin && !left_ebin,
+             ebin, r_inside ? r_edge : 8'd0, r_inside && r_open && (r_gate || !cfg_colour_gate) && in_roi}),
+    .in_x(r_x), .in_y(r_y), .in_inside(r_inside), .in_first(r_first),
+    .out_val({out_last, out_plate, out_colours, out_trans, out_ebin, out_edge, out_cand}),
+    .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
+);
 
 endmodule
 

@@ -25,12 +25,12 @@ module pl_colour #(
     input  wire [7:0]    cfg_green_dom,
     input  wire [7:0]    cfg_white_min,
     input  wire [7:0]    cfg_white_spread,
-    output reg  [3:0]    out_colours = 4'd0,  // bit 0 blue, 1 yellow, 2 green, 3 white
-    output reg           out_plate = 1'b0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0
+    output wire [3:0]    out_colours,  // bit 0 blue, 1 yellow, 2 green, 3 white
+    output wire          out_plate,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first
 );
 
 function [7:0] max2(input [7:0] a, input [7:0] b);
@@ -60,20 +60,12 @@ wire green  = (g >= cfg_green_min) && (subs(g, max2(r, b)) >= cfg_green_dom);
 wire white  = (lo >= cfg_white_min) && ((hi - lo) <= cfg_white_spread);
 wire [3:0] cls = in_inside ? {white, green, yellow, blue} : 4'd0;
 
-always @(posedge clk) begin
-    if (ce) begin
-        out_colours <= cls;
-        out_plate   <= |(cls & cfg_colour_enable);
-        out_x       <= in_x;
-        out_y       <= in_y;
-        out_inside  <= in_inside;
-        out_first   <= in_first;
-    end
-    if (clr) begin
-        out_inside <= 1'b0;
-        out_first  <= 1'b0;
-    end
-end
+pl_stage_reg #(.DW(5), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val({|(cls & cfg_colour_enable), cls}),
+    .in_x(in_x), .in_y(in_y), .in_inside(in_inside), .in_first(in_first),
+    .out_val({out_plate, out_colours}), .out_x(out_x), .out_y(out_y), .out_inside(out_inside),
+    .out_first(out_first)
+);
 
 endmodule
 

@@ -160,7 +160,6 @@ wire          fifo_empty = (fifo_count == 0);
 assign in_ready = (fifo_count < (1 << FAW));
 
 reg [RRW-1:0] R = {RRW{1'b0}};
-reg           pop;
 
 always @(posedge clk) begin
     if (clr) begin
@@ -203,15 +202,15 @@ wire [LBW-1:0] p_l = runs_q[24 +: LBW];
 
 assign overflow_labels = (top_runs > LABELS);
 
-function [31:0] min32(input [31:0] a, input [31:0] b);
-    min32 = (a < b) ? a : b;
+function [11:0] min12(input [11:0] a, input [11:0] b);
+    min12 = (a < b) ? a : b;
 endfunction
-function [31:0] max32(input [31:0] a, input [31:0] b);
-    max32 = (a > b) ? a : b;
+function [11:0] max12(input [11:0] a, input [11:0] b);
+    max12 = (a > b) ? a : b;
 endfunction
 
-// accumulator of a new label from its first (top) run
-function [ACW-1:0] acc_init(input [RRW-1:0] r);
+// accumulator of a new label from its first (top) run (the record without its EOF and RUN flags)
+function [ACW-1:0] acc_init(input [R_EOF-1:0] r);
     begin
         acc_init = {ACW{1'b0}};
         acc_init[A_X0 +: 12] = r[R_A +: 12];
@@ -239,9 +238,9 @@ endfunction
 function [ACW-1:0] acc_merge(input [ACW-1:0] a, input [ACW-1:0] b);
     begin
         acc_merge = a;
-        acc_merge[A_X0 +: 12] = min32(a[A_X0 +: 12], b[A_X0 +: 12]);
-        acc_merge[A_X1 +: 12] = max32(a[A_X1 +: 12], b[A_X1 +: 12]);
-        acc_merge[A_Y1 +: 12] = max32(a[A_Y1 +: 12], b[A_Y1 +: 12]);
+        acc_merge[A_X0 +: 12] = min12(a[A_X0 +: 12], b[A_X0 +: 12]);
+        acc_merge[A_X1 +: 12] = max12(a[A_X1 +: 12], b[A_X1 +: 12]);
+        acc_merge[A_Y1 +: 12] = max12(a[A_Y1 +: 12], b[A_Y1 +: 12]);
         acc_merge[A_TOP +: 11] = a[A_TOP +: 11] + b[A_TOP +: 11];
         acc_merge[A_AREA +: 32] = a[A_AREA +: 32] + b[A_AREA +: 32];
         acc_merge[A_RUNS +: 32] = a[A_RUNS +: 32] + b[A_RUNS +: 32];
@@ -259,7 +258,7 @@ function [ACW-1:0] acc_merge(input [ACW-1:0] a, input [ACW-1:0] b);
     end
 endfunction
 
-wire [ACW-1:0] run_acc = acc_init(R);
+wire [ACW-1:0] run_acc = acc_init(R[R_EOF-1:0]);
 // the same run added to an existing label: not a top run
 wire [ACW-1:0] run_add = {poison_flag, run_acc[ACW-2:A_TOP+11], 11'd0, run_acc[A_TOP-1:0]};
 

@@ -22,43 +22,39 @@ module pl_edges #(
     input  wire [XW-1:0] height,
     input  wire [7:0]    in_grey,
     input  wire [XW-1:0] in_x,
-    input  wire [YW-1:0] in_y,
-    input  wire          in_inside,
+    input  wire          in_inside,  // (no in_y: the output position comes from pl_pos)
     input  wire          in_first,
-    output reg  [7:0]    out_edge = 8'd0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0
+    output wire [7:0]    out_edge,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first
 );
 
 `include "pl_params.vh"
 
-reg [7:0] lb0 [0:MAX_WIDTH-1];  // row y-1
-reg [7:0] lb1 [0:MAX_WIDTH-1];  // row y-2
-reg [7:0] q0_reg = 8'd0, q1_reg = 8'd0, p1_reg = 8'd0;
-reg [XW-1:0] x1_reg = 0;
+reg [7:0] p1_reg = 8'd0;
+reg [XW-1:0] x1_reg = 0;   // column of one step ago: the line buffers' write address
 // window columns: c1 = one step older than the current column, c2 = two steps older
 reg [7:0] c1_t = 8'd0, c1_m = 8'd0, c1_b = 8'd0;
 reg [7:0] c2_t = 8'd0, c2_m = 8'd0, c2_b = 8'd0;
 
 // current column (raster position of the input one step ago): top row y-2, middle y-1, bottom y
-wire [7:0] c0_t = q1_reg;
-wire [7:0] c0_m = q0_reg;
+wire [7:0] c0_t, c0_m;
 wire [7:0] c0_b = p1_reg;
 
-wire [AW-1:0] rd_addr = in_x[AW-1:0];
-wire [AW-1:0] wr_addr = x1_reg[AW-1:0];
-wire bypass = (in_x == x1_reg);  // only when width = 1: read and write the same column in one step
+// lb0 holds row y-1 (written with the pixel of one step ago), lb1 row y-2 (written with what lb0 held)
+pl_linebuf #(.DW(8), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb0 (
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(p1_reg), .q(c0_m)
+);
+pl_linebuf #(.DW(8), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb1 (
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(c0_m), .q(c0_t)
+);
 
 always @(posedge clk) begin
     if (ce) begin
-        q0_reg <= bypass ? p1_reg : lb0[rd_addr];
-        q1_reg <= bypass ? q0_reg : lb1[rd_addr];
         p1_reg <= in_inside ? in_grey : 8'd0;
         x1_reg <= in_x;
-        lb0[wr_addr] <= p1_reg;
-        lb1[wr_addr] <= q0_reg;
         c1_t <= c0_t; c1_m <= c0_m; c1_b <= c0_b;
         c2_t <= c1_t; c2_m <= c1_m; c2_b <= c1_b;
     end
@@ -78,25 +74,17 @@ wire [YW-1:0] cy;
 wire c_inside, c_first;
 pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+1)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
-    .lag({1'b0, width} + 2'd2), .in_first(in_first),
+    .lag({1'b0, width} + {{(XW-1){1'b0}}, 2'd2}), .in_first(in_first),
     .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first)
 );
 
 wire border = (cx == 0) || (cx == width - 1'b1) || (cy == 0) || (cy == {{(YW-XW){1'b0}}, height} - 1'b1);
 
-always @(posedge clk) begin
-    if (ce) begin
-        out_edge   <= (c_inside && !border) ? edge_val : 8'd0;
-        out_x      <= cx;
-        out_y      <= cy;
-        out_inside <= c_inside;
-        out_first  <= c_first;
-    end
-    if (clr) begin
-        out_inside <= 1'b0;
-        out_first  <= 1'b0;
-    end
-end
+pl_stage_reg #(.DW(8), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val((c_inside && !border) ? edge_val : 8'd0),
+    .in_x(cx), .in_y(cy), .in_inside(c_inside), .in_first(c_first),
+    .out_val(out_edge), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
+);
 
 endmodule
 

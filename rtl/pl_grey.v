@@ -16,11 +16,11 @@ module pl_grey #(
     input  wire [YW-1:0] in_y,
     input  wire          in_inside,
     input  wire          in_first,
-    output reg  [7:0]    out_grey = 8'd0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0
+    output wire [7:0]    out_grey,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first
 );
 
 `include "pl_params.vh"
@@ -40,23 +40,14 @@ end
 wire [15:0] r = {8'd0, in_rgb[7:0]};
 wire [15:0] g = {8'd0, in_rgb[15:8]};
 wire [15:0] b = {8'd0, in_rgb[23:16]};
-// the weights sum to 2^SH, so the sum stays below 2^(8+SH): 16 bits for SH = 8
+// the weights sum to 2^SH, so the sum stays below 2^(8+SH): 16 bits for SH = 8, and the grey is acc[SH+7:SH]
 wire [15:0] acc = WR * r + WG * g + WB * b + (16'd1 << (SH - 1));
-wire [15:0] acc_sh = acc >> SH;
 
-always @(posedge clk) begin
-    if (ce) begin
-        out_grey   <= in_inside ? acc_sh[7:0] : 8'd0;
-        out_x      <= in_x;
-        out_y      <= in_y;
-        out_inside <= in_inside;
-        out_first  <= in_first;
-    end
-    if (clr) begin
-        out_inside <= 1'b0;
-        out_first  <= 1'b0;
-    end
-end
+pl_stage_reg #(.DW(8), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(in_inside ? acc[SH +: 8] : 8'd0),
+    .in_x(in_x), .in_y(in_y), .in_inside(in_inside), .in_first(in_first),
+    .out_val(out_grey), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
+);
 
 endmodule
 

@@ -30,17 +30,16 @@ module pl_close_rows #(
     input  wire [5:0]    cfg_close_gap,
     input  wire          in_bit,
     input  wire [XW-1:0] in_x,
-    input  wire [YW-1:0] in_y,
-    input  wire          in_inside,
+    input  wire          in_inside,  // (no in_y: the output position comes from pl_pos)
     input  wire          in_first,
-    output reg           out_bit = 1'b0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0
+    output wire          out_bit,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first
 );
 
-reg [63:0] d_reg = 64'd0;   // bit k: the pixel k steps before the current one
+reg [62:0] d_reg = 63'd0;   // bit k: the pixel k + 1 steps before the current one
 reg [6:0]  zc_reg = 7'd0;   // zeros since the last 1 of this row (saturates at 64)
 reg        seen_reg = 1'b0; // a 1 has been seen in this row
 
@@ -50,7 +49,7 @@ wire seen = seen_reg && !row_start;
 wire [6:0] zc = row_start ? 7'd0 : zc_reg;
 wire fill = b && seen && (zc != 0) && (zc <= {1'b0, cfg_close_gap});
 wire [63:0] fill_mask = fill ? ((64'd1 << zc) - 64'd1) << 1 : 64'd0;
-wire [63:0] d_next = {d_reg[62:0], b} | fill_mask;
+wire [63:0] d_next = {d_reg, b} | fill_mask;  // bit k: the pixel k steps back, gaps filled
 
 wire [XW-1:0] cx;
 wire [YW-1:0] cy;
@@ -63,26 +62,21 @@ pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(7)) pos_inst (
 
 always @(posedge clk) begin
     if (clr) begin
-        d_reg    <= 64'd0;
+        d_reg    <= 63'd0;
         zc_reg   <= 7'd0;
         seen_reg <= 1'b0;
     end else if (ce) begin
-        d_reg    <= d_next;
+        d_reg    <= d_next[62:0];
         seen_reg <= seen || b;
         zc_reg   <= b ? 7'd0 : ((zc == 7'd64) ? zc : zc + 1'b1);
     end
-    if (ce) begin
-        out_bit    <= c_inside && d_next[cfg_close_gap];
-        out_x      <= cx;
-        out_y      <= cy;
-        out_inside <= c_inside;
-        out_first  <= c_first;
-    end
-    if (clr) begin
-        out_inside <= 1'b0;
-        out_first  <= 1'b0;
-    end
 end
+
+pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(c_inside && d_next[cfg_close_gap]),
+    .in_x(cx), .in_y(cy), .in_inside(c_inside), .in_first(c_first),
+    .out_val(out_bit), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
+);
 
 endmodule
 
@@ -103,48 +97,49 @@ module pl_erode_rect #(
     input  wire [YW-1:0] in_y,
     input  wire          in_inside,
     input  wire          in_first,
-    output reg           out_bit = 1'b0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0
+    output wire          out_bit,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first
 );
 
-reg [2:0] lb [0:MAX_WIDTH-1];  // per column: consecutive ones ending in the previous row (saturates at 7)
-reg [2:0] q_reg = 3'd0;
+wire [2:0] q;                 // per column: consecutive ones ending in the previous row (saturates at 7)
 reg       b1_reg = 1'b0;
 reg [XW-1:0] x1_reg = 0;
 reg [YW-1:0] y1_reg = 0;
 reg       in1_reg = 1'b0, f1_reg = 1'b0;
 reg [3:0] hc_reg = 4'd0;      // columns in a row whose count reaches M (saturates at 15)
 
-wire [2:0] vc_above = (y1_reg == 0) ? 3'd0 : q_reg;
+wire [2:0] vc_above = (y1_reg == 0) ? 3'd0 : q;
 wire [2:0] vc_new = b1_reg ? ((vc_above == 3'd7) ? vc_above : vc_above + 1'b1) : 3'd0;
 wire vok = (vc_new >= cfg_rows);
 wire [3:0] hc = (x1_reg == 0) ? 4'd0 : hc_reg;
 wire [3:0] hc_new = vok ? ((hc == 4'd15) ? hc : hc + 1'b1) : 4'd0;
-wire bypass = (in_x == x1_reg);
+
+pl_linebuf #(.DW(3), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(vc_new), .q(q)
+);
 
 always @(posedge clk) begin
     if (ce) begin
-        q_reg   <= bypass ? vc_new : lb[in_x[AW-1:0]];
         b1_reg  <= in_inside && in_bit;
         x1_reg  <= in_x;
         y1_reg  <= in_y;
         in1_reg <= in_inside;
         f1_reg  <= in_first;
-        lb[x1_reg[AW-1:0]] <= vc_new;
         hc_reg  <= hc_new;
-        out_bit    <= in1_reg && (hc_new >= cfg_cols);
-        out_x      <= x1_reg;
-        out_y      <= y1_reg;
-        out_inside <= in1_reg;
-        out_first  <= f1_reg;
     end
     if (clr) begin
-        in1_reg <= 1'b0; f1_reg <= 1'b0; b1_reg <= 1'b0; out_inside <= 1'b0; out_first <= 1'b0;
+        in1_reg <= 1'b0; f1_reg <= 1'b0; b1_reg <= 1'b0;
     end
 end
+
+pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(in1_reg && (hc_new >= cfg_cols)),
+    .in_x(x1_reg), .in_y(y1_reg), .in_inside(in1_reg), .in_first(f1_reg),
+    .out_val(out_bit), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
+);
 
 endmodule
 
@@ -169,45 +164,51 @@ module pl_dilate_rect #(
     input  wire [YW-1:0] in_y,
     input  wire          in_inside,
     input  wire          in_first,
-    output reg           out_bit = 1'b0,
-    output reg  [XW-1:0] out_x = 0,
-    output reg  [YW-1:0] out_y = 0,
-    output reg           out_inside = 1'b0,
-    output reg           out_first = 1'b0
+    output wire          out_bit,
+    output wire [XW-1:0] out_x,
+    output wire [YW-1:0] out_y,
+    output wire          out_inside,
+    output wire          out_first
 );
 
-reg [3:0] lb [0:MAX_WIDTH-1];  // per column: rows since the last 1 (saturates at 15)
-reg [3:0] q_reg = 4'd0;
+wire [3:0] q;                  // per column: rows since the last 1 (saturates at 15)
 reg       b1_reg = 1'b0;
-reg [XW-1:0] x1_reg = 0;
+reg [XW-1:0] x1_reg = 0;   // column of one step ago: the line buffer's write address
 reg [YW-1:0] y1_reg = 0;
-reg [14:0] sr_reg = 15'd0;     // bit j: the column j steps back is within M rows of a 1
+reg [13:0] sr_reg = 14'd0;     // bit j: the column j + 1 steps back is within M rows of a 1
 
-wire [3:0] d_above = (y1_reg == 0) ? 4'd15 : q_reg;
+wire [3:0] d_above = (y1_reg == 0) ? 4'd15 : q;
 wire [3:0] d_new = b1_reg ? 4'd0 : ((d_above == 4'd15) ? d_above : d_above + 1'b1);
 wire g = (d_new < cfg_rows);
-wire [14:0] sr_new = {sr_reg[13:0], g};
-wire bypass = (in_x == x1_reg);
+wire [14:0] sr_new = {sr_reg, g};
+
+pl_linebuf #(.DW(4), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(d_new), .q(q)
+);
 
 // position being computed: a_r rows and a_c columns behind the input, plus the line-buffer read
 wire [XW-1:0] cx;
 wire [YW-1:0] cy;
 wire c_inside, c_first;
-wire [XW+3:0] lag = cfg_ar * width + cfg_ac + 1'b1;
+wire [XW+3:0] lag = cfg_ar * width + {{XW{1'b0}}, cfg_ac} + 1'b1;
 pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+4)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag(lag), .in_first(in_first),
     .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first)
 );
 
-// bit j of sr_new is column cx + a_c - j of the output's row when that column is inside the row
-wire [XW:0] right_room = {1'b0, width} - 1'b1 - cx;  // columns right of cx
+// bit j of sr_new is column cx + a_c - j of the output's row; it counts when j < K and that column lies
+// inside the row: j <= cx + a_c (not left of column 0) and j + (W - 1 - cx) >= a_c (not right of W - 1)
+wire [31:0] k_cols = {28'd0, cfg_cols};
+wire [31:0] a_cols = {28'd0, cfg_ac};
+wire [31:0] left_room = {{(32-XW){1'b0}}, cx} + a_cols;
+wire [31:0] right_room = {{(32-XW){1'b0}}, width} - 32'd1 - {{(32-XW){1'b0}}, cx};
 reg any;
 integer j;
 always @(*) begin
     any = 1'b0;
     for (j = 0; j < 15; j = j + 1) begin
-        if (j < cfg_cols && j <= cx + cfg_ac && j + right_room >= cfg_ac && sr_new[j]) begin
+        if (j < k_cols && j <= left_room && j + right_room >= a_cols && sr_new[j]) begin
             any = 1'b1;
         end
     end
@@ -215,28 +216,25 @@ end
 
 always @(posedge clk) begin
     if (clr) begin
-        sr_reg <= 15'd0;
+        sr_reg <= 14'd0;
     end else if (ce) begin
-        sr_reg <= sr_new;
+        sr_reg <= sr_new[13:0];
     end
     if (ce) begin
-        q_reg  <= bypass ? d_new : lb[in_x[AW-1:0]];
         b1_reg <= in_inside && in_bit;
         x1_reg <= in_x;
         y1_reg <= in_y;
-        lb[x1_reg[AW-1:0]] <= d_new;
-        out_bit    <= c_inside && any;
-        out_x      <= cx;
-        out_y      <= cy;
-        out_inside <= c_inside;
-        out_first  <= c_first;
     end
     if (clr) begin
         b1_reg <= 1'b0;
-        out_inside <= 1'b0;
-        out_first  <= 1'b0;
     end
 end
+
+pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(c_inside && any),
+    .in_x(cx), .in_y(cy), .in_inside(c_inside), .in_first(c_first),
+    .out_val(out_bit), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
+);
 
 endmodule
 
@@ -257,7 +255,6 @@ module pl_morph #(
     input  wire [3:0]    cfg_open_w,
     input  wire          in_bin,
     input  wire [XW-1:0] in_x,
-    input  wire [YW-1:0] in_y,
     input  wire          in_inside,
     input  wire          in_first,
     output wire          closed_bit,
@@ -278,7 +275,7 @@ wire [YW-1:0] f_y;
 
 pl_close_rows #(.XW(XW), .YW(YW)) close_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height), .cfg_close_gap(cfg_close_gap),
-    .in_bit(in_bin), .in_x(in_x), .in_y(in_y), .in_inside(in_inside), .in_first(in_first),
+    .in_bit(in_bin), .in_x(in_x), .in_inside(in_inside), .in_first(in_first),
     .out_bit(closed_bit), .out_x(closed_x), .out_y(closed_y), .out_inside(closed_inside),
     .out_first(closed_first)
 );

@@ -358,6 +358,70 @@ localparam [31:0] PL_FRAME_COUNT_MASK = 32'hFFFFFFFF;
 localparam [31:0] PL_FRAME_COUNT_RESET = 32'h00000000;
 localparam [31:0] PL_FRAME_COUNT_MIN = 32'd0;
 localparam [31:0] PL_FRAME_COUNT_MAX = 32'd4294967295;
+// ERRORS: malformed video input (read only; cleared by reset only)
+localparam [31:0] PL_REG_ERRORS_OFFSET = 32'd76;
+// ERRORS reset word
+localparam [31:0] PL_REG_ERRORS_RESET = 32'h00000000;
+// ERRORS[0:0] err_long_line (ro): last aborted frame: no tlast on pixel frame_width - 1 of a line (line too long, or tlast missing)
+localparam [31:0] PL_ERR_LONG_LINE_LSB = 32'd0;
+localparam [31:0] PL_ERR_LONG_LINE_WIDTH = 32'd1;
+localparam [31:0] PL_ERR_LONG_LINE_MASK = 32'h00000001;
+localparam [31:0] PL_ERR_LONG_LINE_RESET = 32'h00000000;
+localparam [31:0] PL_ERR_LONG_LINE_MIN = 32'd0;
+localparam [31:0] PL_ERR_LONG_LINE_MAX = 32'd1;
+// ERRORS[1:1] err_short_line (ro): last aborted frame: tlast before pixel frame_width - 1 (line too short)
+localparam [31:0] PL_ERR_SHORT_LINE_LSB = 32'd1;
+localparam [31:0] PL_ERR_SHORT_LINE_WIDTH = 32'd1;
+localparam [31:0] PL_ERR_SHORT_LINE_MASK = 32'h00000002;
+localparam [31:0] PL_ERR_SHORT_LINE_RESET = 32'h00000000;
+localparam [31:0] PL_ERR_SHORT_LINE_MIN = 32'd0;
+localparam [31:0] PL_ERR_SHORT_LINE_MAX = 32'd1;
+// ERRORS[2:2] err_sof_mid (ro): last aborted frame: tuser inside the frame (also a frame cut short); that beat starts the next frame
+localparam [31:0] PL_ERR_SOF_MID_LSB = 32'd2;
+localparam [31:0] PL_ERR_SOF_MID_WIDTH = 32'd1;
+localparam [31:0] PL_ERR_SOF_MID_MASK = 32'h00000004;
+localparam [31:0] PL_ERR_SOF_MID_RESET = 32'h00000000;
+localparam [31:0] PL_ERR_SOF_MID_MIN = 32'd0;
+localparam [31:0] PL_ERR_SOF_MID_MAX = 32'd1;
+// ERRORS[3:3] err_frame_size (ro): last aborted frame: FRAME_SIZE invalid at its start (0, or above the synthesised MAX_WIDTH / MAX_HEIGHT)
+localparam [31:0] PL_ERR_FRAME_SIZE_LSB = 32'd3;
+localparam [31:0] PL_ERR_FRAME_SIZE_WIDTH = 32'd1;
+localparam [31:0] PL_ERR_FRAME_SIZE_MASK = 32'h00000008;
+localparam [31:0] PL_ERR_FRAME_SIZE_RESET = 32'h00000000;
+localparam [31:0] PL_ERR_FRAME_SIZE_MIN = 32'd0;
+localparam [31:0] PL_ERR_FRAME_SIZE_MAX = 32'd1;
+// ERRORS[4:4] err_orphan (ro): pixels arrived outside a frame and were dropped (the rest of an aborted frame, a stream joined mid-frame)
+localparam [31:0] PL_ERR_ORPHAN_LSB = 32'd4;
+localparam [31:0] PL_ERR_ORPHAN_WIDTH = 32'd1;
+localparam [31:0] PL_ERR_ORPHAN_MASK = 32'h00000010;
+localparam [31:0] PL_ERR_ORPHAN_RESET = 32'h00000000;
+localparam [31:0] PL_ERR_ORPHAN_MIN = 32'd0;
+localparam [31:0] PL_ERR_ORPHAN_MAX = 32'd1;
+// ERRORS[31:16] err_aborts (ro): frames aborted since reset (wraps)
+localparam [31:0] PL_ERR_ABORTS_LSB = 32'd16;
+localparam [31:0] PL_ERR_ABORTS_WIDTH = 32'd16;
+localparam [31:0] PL_ERR_ABORTS_MASK = 32'hFFFF0000;
+localparam [31:0] PL_ERR_ABORTS_RESET = 32'h00000000;
+localparam [31:0] PL_ERR_ABORTS_MIN = 32'd0;
+localparam [31:0] PL_ERR_ABORTS_MAX = 32'd65535;
+// FRAME_SIZE: size of the incoming frames, sampled at each frame's first pixel
+localparam [31:0] PL_REG_FRAME_SIZE_OFFSET = 32'd80;
+// FRAME_SIZE reset word
+localparam [31:0] PL_REG_FRAME_SIZE_RESET = 32'h00000000;
+// FRAME_SIZE[12:0] frame_width (rw): W; 0 (the reset value): every frame is refused until the DSP writes the size
+localparam [31:0] PL_FRAME_WIDTH_LSB = 32'd0;
+localparam [31:0] PL_FRAME_WIDTH_WIDTH = 32'd13;
+localparam [31:0] PL_FRAME_WIDTH_MASK = 32'h00001FFF;
+localparam [31:0] PL_FRAME_WIDTH_RESET = 32'h00000000;
+localparam [31:0] PL_FRAME_WIDTH_MIN = 32'd0;
+localparam [31:0] PL_FRAME_WIDTH_MAX = 32'd4096;
+// FRAME_SIZE[28:16] frame_height (rw): H; 0: every frame is refused
+localparam [31:0] PL_FRAME_HEIGHT_LSB = 32'd16;
+localparam [31:0] PL_FRAME_HEIGHT_WIDTH = 32'd13;
+localparam [31:0] PL_FRAME_HEIGHT_MASK = 32'h1FFF0000;
+localparam [31:0] PL_FRAME_HEIGHT_RESET = 32'h00000000;
+localparam [31:0] PL_FRAME_HEIGHT_MIN = 32'd0;
+localparam [31:0] PL_FRAME_HEIGHT_MAX = 32'd4096;
 // record stream version
 localparam [31:0] PL_STREAM_VERSION = 32'd1;
 // header magic, bytes 'PFCL'

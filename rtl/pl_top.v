@@ -1,13 +1,15 @@
 // pl_top: the FPGA plate locator (docs/locate-stages.md): RGB888 video in, one message of candidate records
-// per frame out (docs/record-layout.md), registers on a simple bus (pl_regs).
+// per frame out (docs/record-layout.md), registers on a simple bus (pl_regs; pl_top_axil puts them on
+// AXI4-Lite).
 //
 // Video in: AXI4-Stream, tdata = {B, G, R} (R in bits 7:0), tuser[0] = start of frame, tlast = end of line.
 // Records out: AXI4-Stream of bytes (pl_records). One pixel per clock while the run FIFO of pl_components has
 // room; after the last pixel of a frame the core flushes its pipeline (7 W + 128 + a few clocks, tready low)
 // and emits the message; the next frame is accepted when the message has been sent.
-// Malformed input (a line shorter or longer than width, tuser in the middle of a frame, frame size register
-// invalid) aborts the frame: no message, the sticky error bits and the abort counter are set, and the core
-// waits for the next tuser. Pixels outside a frame are dropped (sticky "orphan" bit).
+// Malformed input (a line shorter or longer than width, tuser in the middle of a frame, FRAME_SIZE invalid at
+// the frame's start) aborts the frame: no message, the state and frame number stay, ERRORS shows the cause
+// and counts the abort, and the core waits for the next tuser. Pixels outside a frame are dropped (the
+// ERRORS orphan bit).
 // The t_* ports are the stage taps (each a stream position and its value, valid in a clock with ce = 1 and
 // t_*_inside = 1) for the test benches; leave them open in a product.
 `resetall
@@ -108,53 +110,68 @@ initial begin
 end
 
 // ---------------------------------------------------------------- registers
-wire [14*32-1:0] img;
-wire [31:0] frame_size;
-wire err_clear;
+localparam integer IMG_WORDS = PL_REG_LIMITS_OFFSET / 4 + 1;
+wire [IMG_WORDS*32-1:0] img;
+wire [12:0] fs_w, fs_h;  // FRAME_SIZE
 reg  [7:0] st_flags_reg = 8'd0, st_thr_reg = 8'd0, st_records_reg = 8'd0;
 reg  [31:0] frame_count_reg = 32'd0;
 reg  [7:0] err_flags_reg = 8'd0;
-reg  [15:0] err_frames_reg = 16'd0;
+reg  [15:0] err_aborts_reg = 16'd0;
 
-pl_regs regs_inst (
+pl_regs #(.N(IMG_WORDS)) regs_inst (
     .clk(clk), .rst(rst), .bus_valid(bus_valid), .bus_write(bus_write), .bus_addr(bus_addr),
     .bus_wdata(bus_wdata), .bus_rdata(bus_rdata), .bus_rvalid(bus_rvalid), .cfg_image(img),
-    .cfg_frame_size(frame_size), .st_flags(st_flags_reg), .st_thr(st_thr_reg), .st_records(st_records_reg),
-    .st_frame_count(frame_count_reg), .st_err_flags(err_flags_reg), .st_err_frames(err_frames_reg),
-    .err_clear(err_clear)
+    .cfg_frame_width(fs_w), .cfg_frame_height(fs_h), .st_flags(st_flags_reg), .st_thr(st_thr_reg),
+    .st_records(st_records_reg), .st_frame_count(frame_count_reg), .st_err_flags(err_flags_reg),
+    .st_err_aborts(err_aborts_reg)
 );
 
-// the register image sampled at the start of a frame
-reg [14*32-1:0] fimg = {14*32{1'b0}};
+// the register image sampled at the start of a frame; a field is read at its table position
+reg [IMG_WORDS*32-1:0] fimg = {IMG_WORDS*32{1'b0}};
 reg [XW-1:0] width = 1, height = 1;
-`define PL_W(reg_off) fimg[8*(reg_off) +: 32]
-wire [31:0] w_ctrl  = `PL_W(PL_REG_CTRL_OFFSET);
-wire [31:0] w_blue  = `PL_W(PL_REG_COLOUR_BLUE_OFFSET);
-wire [31:0] w_yel   = `PL_W(PL_REG_COLOUR_YELLOW_OFFSET);
-wire [31:0] w_grn   = `PL_W(PL_REG_COLOUR_GREEN_OFFSET);
-wire [31:0] w_wht   = `PL_W(PL_REG_COLOUR_WHITE_OFFSET);
-wire [31:0] w_thr   = `PL_W(PL_REG_EDGE_THR_OFFSET);
-wire [31:0] w_adapt = `PL_W(PL_REG_EDGE_ADAPT_OFFSET);
-wire [31:0] w_morph = `PL_W(PL_REG_MORPH_OFFSET);
-wire [31:0] w_roix  = `PL_W(PL_REG_ROI_X_OFFSET);
-wire [31:0] w_roiy  = `PL_W(PL_REG_ROI_Y_OFFSET);
-wire [31:0] w_sizew = `PL_W(PL_REG_SIZE_W_OFFSET);
-wire [31:0] w_sizeh = `PL_W(PL_REG_SIZE_H_OFFSET);
-wire [31:0] w_area  = `PL_W(PL_REG_SIZE_AREA_OFFSET);
-wire [31:0] w_lim   = `PL_W(PL_REG_LIMITS_OFFSET);
-`undef PL_W
+`define PL_FIELD(reg_off, f_lsb, f_width) fimg[8*(reg_off) + (f_lsb) +: (f_width)]
+wire [3:0]  cfg_colour_enable = `PL_FIELD(PL_REG_CTRL_OFFSET, PL_COLOUR_ENABLE_LSB, PL_COLOUR_ENABLE_WIDTH);
+wire        cfg_colour_gate   = `PL_FIELD(PL_REG_CTRL_OFFSET, PL_COLOUR_GATE_LSB, PL_COLOUR_GATE_WIDTH);
+wire        cfg_thr_adaptive  = `PL_FIELD(PL_REG_CTRL_OFFSET, PL_THR_ADAPTIVE_LSB, PL_THR_ADAPTIVE_WIDTH);
+wire [7:0]  cfg_blue_min      = `PL_FIELD(PL_REG_COLOUR_BLUE_OFFSET, PL_BLUE_MIN_LSB, PL_BLUE_MIN_WIDTH);
+wire [7:0]  cfg_blue_dom      = `PL_FIELD(PL_REG_COLOUR_BLUE_OFFSET, PL_BLUE_DOM_LSB, PL_BLUE_DOM_WIDTH);
+wire [7:0]  cfg_yellow_min    = `PL_FIELD(PL_REG_COLOUR_YELLOW_OFFSET, PL_YELLOW_MIN_LSB, PL_YELLOW_MIN_WIDTH);
+wire [7:0]  cfg_yellow_dom    = `PL_FIELD(PL_REG_COLOUR_YELLOW_OFFSET, PL_YELLOW_DOM_LSB, PL_YELLOW_DOM_WIDTH);
+wire [7:0]  cfg_green_min     = `PL_FIELD(PL_REG_COLOUR_GREEN_OFFSET, PL_GREEN_MIN_LSB, PL_GREEN_MIN_WIDTH);
+wire [7:0]  cfg_green_dom     = `PL_FIELD(PL_REG_COLOUR_GREEN_OFFSET, PL_GREEN_DOM_LSB, PL_GREEN_DOM_WIDTH);
+wire [7:0]  cfg_white_min     = `PL_FIELD(PL_REG_COLOUR_WHITE_OFFSET, PL_WHITE_MIN_LSB, PL_WHITE_MIN_WIDTH);
+wire [7:0]  cfg_white_spread  = `PL_FIELD(PL_REG_COLOUR_WHITE_OFFSET, PL_WHITE_SPREAD_LSB, PL_WHITE_SPREAD_WIDTH);
+wire [7:0]  cfg_thr_fixed     = `PL_FIELD(PL_REG_EDGE_THR_OFFSET, PL_THR_FIXED_LSB, PL_THR_FIXED_WIDTH);
+wire [7:0]  cfg_thr_min       = `PL_FIELD(PL_REG_EDGE_THR_OFFSET, PL_THR_MIN_LSB, PL_THR_MIN_WIDTH);
+wire [7:0]  cfg_thr_max       = `PL_FIELD(PL_REG_EDGE_THR_OFFSET, PL_THR_MAX_LSB, PL_THR_MAX_WIDTH);
+wire [7:0]  cfg_thr_gain      = `PL_FIELD(PL_REG_EDGE_ADAPT_OFFSET, PL_THR_GAIN_LSB, PL_THR_GAIN_WIDTH);
+wire [3:0]  cfg_thr_shift     = `PL_FIELD(PL_REG_EDGE_ADAPT_OFFSET, PL_THR_SHIFT_LSB, PL_THR_SHIFT_WIDTH);
+wire [5:0]  cfg_close_gap     = `PL_FIELD(PL_REG_MORPH_OFFSET, PL_CLOSE_GAP_LSB, PL_CLOSE_GAP_WIDTH);
+wire [2:0]  cfg_open_h        = `PL_FIELD(PL_REG_MORPH_OFFSET, PL_OPEN_H_LSB, PL_OPEN_H_WIDTH);
+wire [3:0]  cfg_open_w        = `PL_FIELD(PL_REG_MORPH_OFFSET, PL_OPEN_W_LSB, PL_OPEN_W_WIDTH);
+wire [2:0]  cfg_colour_dil    = `PL_FIELD(PL_REG_MORPH_OFFSET, PL_COLOUR_DIL_LSB, PL_COLOUR_DIL_WIDTH);
+wire [11:0] cfg_roi_x0        = `PL_FIELD(PL_REG_ROI_X_OFFSET, PL_ROI_X0_LSB, PL_ROI_X0_WIDTH);
+wire [11:0] cfg_roi_x1        = `PL_FIELD(PL_REG_ROI_X_OFFSET, PL_ROI_X1_LSB, PL_ROI_X1_WIDTH);
+wire [11:0] cfg_roi_y0        = `PL_FIELD(PL_REG_ROI_Y_OFFSET, PL_ROI_Y0_LSB, PL_ROI_Y0_WIDTH);
+wire [11:0] cfg_roi_y1        = `PL_FIELD(PL_REG_ROI_Y_OFFSET, PL_ROI_Y1_LSB, PL_ROI_Y1_WIDTH);
+wire [12:0] cfg_min_w         = `PL_FIELD(PL_REG_SIZE_W_OFFSET, PL_MIN_W_LSB, PL_MIN_W_WIDTH);
+wire [12:0] cfg_max_w         = `PL_FIELD(PL_REG_SIZE_W_OFFSET, PL_MAX_W_LSB, PL_MAX_W_WIDTH);
+wire [12:0] cfg_min_h         = `PL_FIELD(PL_REG_SIZE_H_OFFSET, PL_MIN_H_LSB, PL_MIN_H_WIDTH);
+wire [12:0] cfg_max_h         = `PL_FIELD(PL_REG_SIZE_H_OFFSET, PL_MAX_H_LSB, PL_MAX_H_WIDTH);
+wire [23:0] cfg_min_area      = `PL_FIELD(PL_REG_SIZE_AREA_OFFSET, PL_MIN_AREA_LSB, PL_MIN_AREA_WIDTH);
+wire [7:0]  cfg_record_limit  = `PL_FIELD(PL_REG_LIMITS_OFFSET, PL_RECORD_LIMIT_LSB, PL_RECORD_LIMIT_WIDTH);
+wire [7:0]  cfg_min_aspect    = `PL_FIELD(PL_REG_LIMITS_OFFSET, PL_MIN_ASPECT_LSB, PL_MIN_ASPECT_WIDTH);
+`undef PL_FIELD
 
-wire [3:0]  cfg_colour_enable = w_ctrl[PL_COLOUR_ENABLE_LSB +: 4];
-wire        cfg_colour_gate   = w_ctrl[PL_COLOUR_GATE_LSB];
-wire        cfg_thr_adaptive  = w_ctrl[PL_THR_ADAPTIVE_LSB];
-wire [5:0]  cfg_close_gap     = w_morph[PL_CLOSE_GAP_LSB +: 6];
-wire [2:0]  cfg_open_h        = w_morph[PL_OPEN_H_LSB +: 3];
-wire [3:0]  cfg_open_w        = w_morph[PL_OPEN_W_LSB +: 4];
-wire [2:0]  cfg_colour_dil    = w_morph[PL_COLOUR_DIL_LSB +: 3];
+// MW, MH <= 4096 (checked above), so 13 bits hold them
+wire size_ok = (fs_w >= 13'd1) && (fs_w <= MW[12:0]) && (fs_h >= 13'd1) && (fs_h <= MH[12:0]);
 
-wire [12:0] fs_w = frame_size[12:0];
-wire [12:0] fs_h = frame_size[28:16];
-wire size_ok = (fs_w >= 1) && (fs_w <= MW) && (fs_h >= 1) && (fs_h <= MH);
+// ERRORS bits 7:0 (cause of the last aborted frame, orphan pixels), at their table positions
+localparam [7:0] E_LONG   = 8'd1 << PL_ERR_LONG_LINE_LSB;
+localparam [7:0] E_SHORT  = 8'd1 << PL_ERR_SHORT_LINE_LSB;
+localparam [7:0] E_SOF    = 8'd1 << PL_ERR_SOF_MID_LSB;
+localparam [7:0] E_SIZE   = 8'd1 << PL_ERR_FRAME_SIZE_LSB;
+localparam [7:0] E_ORPHAN = 8'd1 << PL_ERR_ORPHAN_LSB;
 
 // ---------------------------------------------------------------- frame control
 localparam T_IDLE = 2'd0, T_RUN = 2'd1, T_FLUSH = 2'd2, T_EMIT = 2'd3;
@@ -170,7 +187,8 @@ wire sof_mid = (tstate == T_RUN) && s_axis_tvalid && s_axis_tuser && !at_origin;
 wire line_end = (px == width - 1'b1);
 wire frame_end = line_end && (py == {{(YW-XW){1'b0}}, height} - 1'b1);
 
-assign s_axis_tready = (tstate == T_IDLE) ? !s_axis_tuser
+// idle: a start of frame waits for T_RUN, unless FRAME_SIZE is invalid (that frame is dropped from its SOF on)
+assign s_axis_tready = (tstate == T_IDLE) ? !(s_axis_tuser && size_ok)
                      : (tstate == T_RUN) ? (comp_ready && !sof_mid) : 1'b0;
 wire accept = (tstate == T_RUN) && s_axis_tvalid && s_axis_tready;
 wire bad_line = accept && (s_axis_tlast != line_end);
@@ -179,36 +197,32 @@ wire ce = pix_ok || ((tstate == T_FLUSH) && comp_ready);
 wire clr = rst || (tstate == T_IDLE);
 wire commit = msg_done;
 
+// an abort replaces the cause bits (the orphan bit stays) and counts; nothing else clears them but reset
+reg [7:0] abort_cause;
+always @(*) begin
+    abort_cause = 8'd0;
+    if (tstate == T_IDLE) abort_cause = E_SIZE;
+    else if (sof_mid) abort_cause = E_SOF;
+    else if (s_axis_tlast) abort_cause = E_SHORT;
+    else abort_cause = E_LONG;
+end
+wire abort = ((tstate == T_IDLE) && s_axis_tvalid && s_axis_tuser && !size_ok) || sof_mid || bad_line;
+
 always @(posedge clk) begin
-    if (err_clear) begin
-        err_flags_reg <= 8'd0;
-        err_frames_reg <= 16'd0;
-    end
     case (tstate)
         T_IDLE: begin
             px <= 0;
             py <= 0;
-            if (s_axis_tvalid && !s_axis_tuser) begin
-                err_flags_reg[4] <= 1'b1;  // orphan pixel
-            end
-            if (s_axis_tvalid && s_axis_tuser) begin
-                if (size_ok) begin
-                    fimg   <= img;
-                    width  <= fs_w;
-                    height <= fs_h;
-                    tstate <= T_RUN;
-                end else begin
-                    err_flags_reg[3] <= 1'b1;
-                    if (!(&err_frames_reg)) err_frames_reg <= err_frames_reg + 1'b1;
-                end
+            if (s_axis_tvalid && !s_axis_tuser) err_flags_reg <= err_flags_reg | E_ORPHAN;
+            if (s_axis_tvalid && s_axis_tuser && size_ok) begin
+                fimg   <= img;
+                width  <= fs_w;
+                height <= fs_h;
+                tstate <= T_RUN;
             end
         end
         T_RUN: begin
             if (sof_mid || bad_line) begin
-                if (sof_mid) err_flags_reg[2] <= 1'b1;
-                if (bad_line && s_axis_tlast) err_flags_reg[1] <= 1'b1;   // line too short
-                if (bad_line && !s_axis_tlast) err_flags_reg[0] <= 1'b1;  // line too long
-                if (!(&err_frames_reg)) err_frames_reg <= err_frames_reg + 1'b1;
                 tstate <= T_IDLE;
             end else if (pix_ok) begin
                 if (line_end) begin
@@ -235,10 +249,14 @@ always @(posedge clk) begin
             if (msg_done) tstate <= T_IDLE;
         end
     endcase
+    if (abort) begin
+        err_flags_reg  <= (err_flags_reg & E_ORPHAN) | abort_cause;
+        err_aborts_reg <= err_aborts_reg + 1'b1;
+    end
     if (rst) begin
         tstate <= T_IDLE;
         err_flags_reg <= 8'd0;
-        err_frames_reg <= 16'd0;
+        err_aborts_reg <= 16'd0;
     end
 end
 
@@ -264,7 +282,7 @@ end
 assign frame_count = frame_count_reg;
 assign frame_busy = (tstate != T_IDLE);
 assign err_flags = err_flags_reg;
-assign err_frames = err_frames_reg;
+assign err_frames = err_aborts_reg;
 
 // ---------------------------------------------------------------- pixel pipeline
 wire in_inside = pix_ok;
@@ -286,11 +304,9 @@ wire [XW-1:0] c_x;
 wire [YW-1:0] c_y;
 pl_colour #(.XW(XW), .YW(YW)) colour_inst (
     .clk(clk), .clr(clr), .ce(ce), .in_rgb(in_rgb), .in_x(px), .in_y(py), .in_inside(in_inside), .in_first(in_first),
-    .cfg_colour_enable(cfg_colour_enable),
-    .cfg_blue_min(w_blue[PL_BLUE_MIN_LSB +: 8]), .cfg_blue_dom(w_blue[PL_BLUE_DOM_LSB +: 8]),
-    .cfg_yellow_min(w_yel[PL_YELLOW_MIN_LSB +: 8]), .cfg_yellow_dom(w_yel[PL_YELLOW_DOM_LSB +: 8]),
-    .cfg_green_min(w_grn[PL_GREEN_MIN_LSB +: 8]), .cfg_green_dom(w_grn[PL_GREEN_DOM_LSB +: 8]),
-    .cfg_white_min(w_wht[PL_WHITE_MIN_LSB +: 8]), .cfg_white_spread(w_wht[PL_WHITE_SPREAD_LSB +: 8]),
+    .cfg_colour_enable(cfg_colour_enable), .cfg_blue_min(cfg_blue_min), .cfg_blue_dom(cfg_blue_dom),
+    .cfg_yellow_min(cfg_yellow_min), .cfg_yellow_dom(cfg_yellow_dom), .cfg_green_min(cfg_green_min),
+    .cfg_green_dom(cfg_green_dom), .cfg_white_min(cfg_white_min), .cfg_white_spread(cfg_white_spread),
     .out_colours(c_col), .out_plate(c_plate), .out_x(c_x), .out_y(c_y), .out_inside(c_in), .out_first(c_first)
 );
 
@@ -300,35 +316,32 @@ wire [YW-1:0] e_y;
 wire e_in, e_first;
 pl_edges #(.MAX_WIDTH(MW), .XW(XW), .YW(YW), .AW(AW)) edges_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
-    .in_grey(g_grey), .in_x(g_x), .in_y(g_y), .in_inside(g_in), .in_first(g_first),
+    .in_grey(g_grey), .in_x(g_x), .in_inside(g_in), .in_first(g_first),
     .out_edge(e_edge), .out_x(e_x), .out_y(e_y), .out_inside(e_in), .out_first(e_first)
 );
 
 wire b_bin, b_in, b_first;
-wire [7:0] b_edge;
 wire [XW-1:0] b_x;
 wire [YW-1:0] b_y;
 pl_binarise #(.XW(XW), .YW(YW)) bin_inst (
     .clk(clk), .rst(rst), .clr(clr), .ce(ce), .width(width), .height(height),
-    .cfg_thr_adaptive(cfg_thr_adaptive),
-    .cfg_thr_fixed(w_thr[PL_THR_FIXED_LSB +: 8]), .cfg_thr_min(w_thr[PL_THR_MIN_LSB +: 8]),
-    .cfg_thr_max(w_thr[PL_THR_MAX_LSB +: 8]), .cfg_thr_gain(w_adapt[PL_THR_GAIN_LSB +: 8]),
-    .cfg_thr_shift(w_adapt[PL_THR_SHIFT_LSB +: 4]),
+    .cfg_thr_adaptive(cfg_thr_adaptive), .cfg_thr_fixed(cfg_thr_fixed), .cfg_thr_min(cfg_thr_min),
+    .cfg_thr_max(cfg_thr_max), .cfg_thr_gain(cfg_thr_gain), .cfg_thr_shift(cfg_thr_shift),
     .in_edge(e_edge), .in_x(e_x), .in_y(e_y), .in_inside(e_in), .in_first(e_first),
-    .out_bin(b_bin), .out_edge(b_edge), .out_x(b_x), .out_y(b_y), .out_inside(b_in), .out_first(b_first),
+    .out_bin(b_bin), .out_x(b_x), .out_y(b_y), .out_inside(b_in), .out_first(b_first),
     .thr(thr), .thr_adaptive(thr_adaptive), .mean_edge(mean_edge), .mean_valid(mean_valid),
     .commit(commit), .st_load(st_load), .st_has_prev(st_has_prev), .st_prev_mean(st_prev_mean),
     .has_prev(state_has_prev), .prev_mean(state_prev_mean)
 );
 
-wire m_closed, m_cin, m_cfirst, m_opened, m_oin, m_ofirst;
+wire m_closed, m_cin, m_opened, m_oin, m_ofirst;
 wire [XW-1:0] m_cx, m_ox;
 wire [YW-1:0] m_cy, m_oy;
 pl_morph #(.MAX_WIDTH(MW), .XW(XW), .YW(YW), .AW(AW)) morph_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .cfg_close_gap(cfg_close_gap), .cfg_open_h(cfg_open_h), .cfg_open_w(cfg_open_w),
-    .in_bin(b_bin), .in_x(b_x), .in_y(b_y), .in_inside(b_in), .in_first(b_first),
-    .closed_bit(m_closed), .closed_x(m_cx), .closed_y(m_cy), .closed_inside(m_cin), .closed_first(m_cfirst),
+    .in_bin(b_bin), .in_x(b_x), .in_inside(b_in), .in_first(b_first),
+    .closed_bit(m_closed), .closed_x(m_cx), .closed_y(m_cy), .closed_inside(m_cin), .closed_first(),
     .opened_bit(m_opened), .opened_x(m_ox), .opened_y(m_oy), .opened_inside(m_oin), .opened_first(m_ofirst)
 );
 
@@ -341,7 +354,7 @@ pl_dilate_rect #(.MAX_WIDTH(MW), .XW(XW), .YW(YW), .AW(AW)) gate_inst (
     .out_bit(gt_bit), .out_x(), .out_y(), .out_inside(), .out_first(gt_first)
 );
 
-wire a_cand, a_ebin, a_trans, a_plate, a_in, a_first, a_last;
+wire a_cand, a_ebin, a_trans, a_plate, a_in, a_last;
 wire [7:0] a_edge;
 wire [3:0] a_col;
 wire [XW-1:0] a_x;
@@ -349,32 +362,28 @@ wire [YW-1:0] a_y;
 pl_candidate #(.XW(XW), .YW(YW), .RAW(RAW)) cand_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height), .thr(thr),
     .cfg_colour_gate(cfg_colour_gate), .cfg_colour_enable(cfg_colour_enable),
-    .cfg_roi_x0(w_roix[PL_ROI_X0_LSB +: 12]), .cfg_roi_x1(w_roix[PL_ROI_X1_LSB +: 12]),
-    .cfg_roi_y0(w_roiy[PL_ROI_Y0_LSB +: 12]), .cfg_roi_y1(w_roiy[PL_ROI_Y1_LSB +: 12]),
+    .cfg_roi_x0(cfg_roi_x0), .cfg_roi_x1(cfg_roi_x1), .cfg_roi_y0(cfg_roi_y0), .cfg_roi_y1(cfg_roi_y1),
     .col_bits(c_col), .col_first(c_first), .edge_val(e_edge), .edge_first(e_first),
     .open_bit(m_opened), .open_first(m_ofirst), .gate_bit(gt_bit), .gate_first(gt_first),
     .out_cand(a_cand), .out_edge(a_edge), .out_ebin(a_ebin), .out_trans(a_trans), .out_colours(a_col),
-    .out_plate(a_plate), .out_x(a_x), .out_y(a_y), .out_inside(a_in), .out_first(a_first), .out_last(a_last)
+    .out_plate(a_plate), .out_x(a_x), .out_y(a_y), .out_inside(a_in), .out_first(), .out_last(a_last)
 );
 assign cand_last_step = ce && a_last;
 
-wire blk_valid, blk_ready, blk_trailer, comp_done;
+wire blk_valid, blk_ready, blk_trailer;
 wire [575:0] blk_data;
 wire [6:0] blk_len;
-wire [31:0] hdr_top_runs;
 pl_components #(.XW(XW), .YW(YW), .AW(AW), .LABELS(LABELS), .LBW(LBW), .FAW(FIFO_AW)) comp_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .in_cand(a_cand), .in_edge(a_edge), .in_ebin(a_ebin), .in_trans(a_trans), .in_colours(a_col),
     .in_plate(a_plate), .in_x(a_x), .in_y(a_y), .in_inside(a_in), .in_last(a_last), .in_ready(comp_ready),
     .frame_number(frame_count_reg), .thr(thr), .thr_adaptive(thr_adaptive), .mean_edge(mean_edge),
     .mean_valid(mean_valid), .cfg_colour_gate(cfg_colour_gate),
-    .cfg_min_w(w_sizew[PL_MIN_W_LSB +: 13]), .cfg_max_w(w_sizew[PL_MAX_W_LSB +: 13]),
-    .cfg_min_h(w_sizeh[PL_MIN_H_LSB +: 13]), .cfg_max_h(w_sizeh[PL_MAX_H_LSB +: 13]),
-    .cfg_min_area(w_area[PL_MIN_AREA_LSB +: 24]), .cfg_record_limit(w_lim[PL_RECORD_LIMIT_LSB +: 8]),
-    .cfg_min_aspect(w_lim[PL_MIN_ASPECT_LSB +: 8]),
+    .cfg_min_w(cfg_min_w), .cfg_max_w(cfg_max_w), .cfg_min_h(cfg_min_h), .cfg_max_h(cfg_max_h),
+    .cfg_min_area(cfg_min_area), .cfg_record_limit(cfg_record_limit), .cfg_min_aspect(cfg_min_aspect),
     .blk_valid(blk_valid), .blk_ready(blk_ready), .blk_data(blk_data), .blk_len(blk_len),
-    .blk_trailer(blk_trailer), .busy(), .done(comp_done), .hdr_flags(hdr_flags), .hdr_records(hdr_records),
-    .hdr_top_runs(hdr_top_runs), .overflow_labels()
+    .blk_trailer(blk_trailer), .busy(), .done(), .hdr_flags(hdr_flags), .hdr_records(hdr_records),
+    .hdr_top_runs(), .overflow_labels()
 );
 
 pl_records records_inst (

@@ -10,6 +10,8 @@ APT_PACKAGES=(
   python3 python3-venv python3-pip   # the venv itself
   make gcc g++ git                   # host builds (firmware host port, HLS C-sim, Verilator harness)
   iverilog                           # Icarus 11 for cocotb benches
+  gcc-arm-none-eabi libnewlib-arm-none-eabi  # DSP firmware target build (Cortex-M4F)
+  qemu-system-arm                    # runs the firmware on the emulated netduinoplus2 (STM32F405)
 )
 
 missing=()

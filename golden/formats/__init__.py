@@ -67,6 +67,9 @@ class Register:
     offset: int
     meaning: str
     fields: tuple[RegisterField, ...]
+    # False for an rw register that is not configuration (FRAME_SIZE: golden takes the size from the frame
+    # itself), so it stays out of the register image that LocatorConfig, HLS and the firmware share
+    image: bool = True
 
     @property
     def access(self) -> str:
@@ -232,11 +235,13 @@ class FormatsTable:
 
     @property
     def rw_fields(self) -> tuple[RegisterField, ...]:
-        return tuple(f for f in self.fields if f.access == "rw")
+        """The rw fields of the register image (registers with image: false are left out)."""
+        return tuple(f for r in self.registers if r.image for f in r.fields if f.access == "rw")
 
     @property
     def rw_registers(self) -> tuple[Register, ...]:
-        return tuple(r for r in self.registers if r.access == "rw")
+        """The rw registers of the register image, i.e. LocatorConfig's words."""
+        return tuple(r for r in self.registers if r.access == "rw" and r.image)
 
     def field(self, name: str) -> RegisterField:
         for f in self.fields:
@@ -337,7 +342,10 @@ def _register(r: Any, where: str) -> Register:
         if not 0 <= f.min <= f.reset <= f.max < (1 << f.width):
             raise FormatsTableError(f"{fw}: need 0 <= min <= reset <= max < 2^width")
         fields.append(f)
-    return Register(e["name"], e["offset"], e["meaning"], tuple(fields))
+    image = r.get("image", True)
+    if not isinstance(image, bool):
+        raise FormatsTableError(f"{where} ({e['name']}): image must be true or false, got {image!r}")
+    return Register(e["name"], e["offset"], e["meaning"], tuple(fields), image)
 
 
 def parse_table(data: Any) -> FormatsTable:

@@ -154,6 +154,35 @@ registers:
     fields:
       - {name: frame_count, lsb: 0, width: 32, reset: 0, access: ro, min: 0, max: 4294967295,
          meaning: "frame number the next frame gets"}
+  # Malformed input aborts a frame (no message, state unchanged); nothing here is cleared by a read or a
+  # write, so a DSP polling it sees a new abort as a change of err_aborts and its cause in bits 3..0.
+  - name: ERRORS
+    offset: 0x4C
+    meaning: "malformed video input (read only; cleared by reset only)"
+    fields:
+      - {name: err_long_line, lsb: 0, width: 1, reset: 0, access: ro, min: 0, max: 1,
+         meaning: "last aborted frame: no tlast on pixel frame_width - 1 of a line (line too long, or tlast missing)"}
+      - {name: err_short_line, lsb: 1, width: 1, reset: 0, access: ro, min: 0, max: 1,
+         meaning: "last aborted frame: tlast before pixel frame_width - 1 (line too short)"}
+      - {name: err_sof_mid, lsb: 2, width: 1, reset: 0, access: ro, min: 0, max: 1,
+         meaning: "last aborted frame: tuser inside the frame (also a frame cut short); that beat starts the next frame"}
+      - {name: err_frame_size, lsb: 3, width: 1, reset: 0, access: ro, min: 0, max: 1,
+         meaning: "last aborted frame: FRAME_SIZE invalid at its start (0, or above the synthesised MAX_WIDTH / MAX_HEIGHT)"}
+      - {name: err_orphan, lsb: 4, width: 1, reset: 0, access: ro, min: 0, max: 1,
+         meaning: "pixels arrived outside a frame and were dropped (the rest of an aborted frame, a stream joined mid-frame)"}
+      - {name: err_aborts, lsb: 16, width: 16, reset: 0, access: ro, min: 0, max: 65535,
+         meaning: "frames aborted since reset (wraps)"}
+  # The size golden reads from the frame array; AXI4-Stream video has no end-of-frame marker, so the hardware
+  # must be told H before the end of a frame. Not configuration: outside the register image.
+  - name: FRAME_SIZE
+    offset: 0x50
+    image: false
+    meaning: "size of the incoming frames, sampled at each frame's first pixel"
+    fields:
+      - {name: frame_width, lsb: 0, width: 13, reset: 0, access: rw, min: 0, max: 4096,
+         meaning: "W; 0 (the reset value): every frame is refused until the DSP writes the size"}
+      - {name: frame_height, lsb: 16, width: 13, reset: 0, access: rw, min: 0, max: 4096,
+         meaning: "H; 0: every frame is refused"}
 
 stream:
   version: 1

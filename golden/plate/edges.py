@@ -63,7 +63,8 @@ def box_step(profiles: Levels, scale: int, lo: int, hi: int | NDArray[np.intp], 
     np.cumsum(profiles, axis=1, dtype=np.float64, out=c[:, 1:])
     e = np.arange(lo, top + 1)
     outside = (c[:, e] - c[:, e - scale]) / scale
-    resp = (c[:, e + scale] - c[:, e]) / scale - outside
+    # one division of exact integer sums (int16 profiles): equal responses tie exactly, as in firmware
+    resp = ((c[:, e + scale] - c[:, e]) - (c[:, e] - c[:, e - scale])) / scale
     valid = e[None, :] <= his[:, None]
     resp = np.where(valid, resp, -np.inf)
     peak = np.ones_like(resp, dtype=bool)

@@ -1,118 +1,21 @@
-"""cocotb bench for rtl/pl_top.v: protocol, backpressure and corner cases on small frames, checked byte for
-byte against golden (golden.locate.records_bytes). Run from tests/test_rtl_top.py (Icarus and Verilator).
+"""cocotb bench for the locator top (rtl/pl_top_axil.v: pl_top with AXI4-Lite registers), video in and
+records out through cocotbext-axi, every message checked byte for byte against golden (records_bytes).
+Run from tests/test_rtl_top.py on Icarus and Verilator, MAX_WIDTH = 64, MAX_HEIGHT = 128.
 
-TB owns the clock, reset, the register bus, a video source (idle insertion) and a byte sink (backpressure).
-Every stream test ends with the sink empty (no byte after the message's tlast).
+Each test ends with LocatorEnv.finish: the scoreboard matched and the sink holds nothing more.
 """
 
 from __future__ import annotations
 
-import random
-
 import cocotb
 import numpy as np
-from cocotb.clock import Clock
-from cocotb.triggers import ClockCycles, ReadOnly, RisingEdge
+from cocotb.triggers import ClockCycles, RisingEdge
+from cocotbext.axi import AxiStreamFrame
 
 from golden.locate.config import LocatorConfig
-from golden.locate.pipeline import LocatorState, records_bytes
-
-A_ERRORS, A_FRAME_SIZE = 0x4C, 0x50
-
-
-class TB:
-    def __init__(self, dut, seed: int = 1):
-        self.dut = dut
-        self.rng = random.Random(seed)
-        self.idle = 0.0
-        self.bp = 0.0
-        self.rx: list[int] = []
-        self.messages: list[bytes] = []
-        cocotb.start_soon(Clock(dut.clk, 10, unit="ns").start())
-        dut.s_axis_tvalid.value = 0
-        dut.s_axis_tdata.value = 0
-        dut.s_axis_tlast.value = 0
-        dut.s_axis_tuser.value = 0
-        dut.m_axis_tready.value = 0
-        dut.bus_valid.value = 0
-        dut.bus_write.value = 0
-        dut.bus_addr.value = 0
-        dut.bus_wdata.value = 0
-        dut.st_load.value = 0
-        dut.st_frame_number.value = 0
-        dut.st_has_prev.value = 0
-        dut.st_prev_mean.value = 0
-        cocotb.start_soon(self._sink())
-
-    async def reset(self):
-        self.dut.rst.value = 1
-        await ClockCycles(self.dut.clk, 3)
-        self.dut.rst.value = 0
-        await RisingEdge(self.dut.clk)
-
-    async def write(self, addr: int, data: int):
-        d = self.dut
-        d.bus_valid.value, d.bus_write.value, d.bus_addr.value, d.bus_wdata.value = 1, 1, addr, data
-        await RisingEdge(d.clk)
-        d.bus_valid.value, d.bus_write.value = 0, 0
-
-    async def read(self, addr: int) -> int:
-        d = self.dut
-        d.bus_valid.value, d.bus_write.value, d.bus_addr.value = 1, 0, addr
-        await RisingEdge(d.clk)
-        d.bus_valid.value = 0
-        await ReadOnly()
-        v = int(d.bus_rdata.value)
-        await RisingEdge(d.clk)
-        return v
-
-    async def configure(self, cfg: LocatorConfig, w: int, h: int):
-        for i, word in enumerate(cfg.to_words()):
-            await self.write(4 * i, word)
-        await self.write(A_FRAME_SIZE, w | h << 16)
-
-    async def _sink(self):
-        d = self.dut
-        while True:
-            d.m_axis_tready.value = int(self.rng.random() >= self.bp)
-            await RisingEdge(d.clk)
-            if int(d.m_axis_tvalid.value) and int(d.m_axis_tready.value):
-                self.rx.append(int(d.m_axis_tdata.value))
-                if int(d.m_axis_tlast.value):
-                    self.messages.append(bytes(self.rx))
-                    self.rx = []
-
-    async def send_beats(self, beats):
-        """beats: (rgb24, tuser, tlast) tuples, sent in order with idle insertion."""
-        d = self.dut
-        for data, user, last in beats:
-            while self.idle and self.rng.random() < self.idle:
-                d.s_axis_tvalid.value = 0
-                await RisingEdge(d.clk)
-            d.s_axis_tvalid.value, d.s_axis_tdata.value = 1, data
-            d.s_axis_tuser.value, d.s_axis_tlast.value = user, last
-            while True:
-                await RisingEdge(d.clk)
-                if int(d.s_axis_tready.value):
-                    break
-        d.s_axis_tvalid.value = 0
-
-    async def send_frame(self, rgb: np.ndarray):
-        await self.send_beats(frame_beats(rgb))
-
-    async def wait_messages(self, n: int, limit: int = 200000):
-        for _ in range(limit):
-            if len(self.messages) >= n:
-                return
-            await RisingEdge(self.dut.clk)
-        raise AssertionError(f"timeout: {len(self.messages)} of {n} messages")
-
-
-def frame_beats(rgb: np.ndarray):
-    h, w = rgb.shape[:2]
-    px = rgb.reshape(-1, 3).astype(np.int64)
-    data = px[:, 0] | px[:, 1] << 8 | px[:, 2] << 16
-    return [(int(data[i]), int(i == 0), int(i % w == w - 1)) for i in range(w * h)]
+from golden.locate.pipeline import LocatorState, locate_stages, records_bytes
+from golden.locate.records import FrameFlag
+from sim.rtl.axi_env import REG, LocatorEnv, field_value, frame_size_word, line_packets
 
 
 def small_plate(w: int = 33, h: int = 17, seed: int = 3) -> np.ndarray:
@@ -122,143 +25,185 @@ def small_plate(w: int = 33, h: int = 17, seed: int = 3) -> np.ndarray:
     return img
 
 
-def test_config() -> LocatorConfig:
+def small_config() -> LocatorConfig:
     # small sizes so that small frames give records
     return LocatorConfig(min_w=2, min_h=2, min_area=4, open_h=2, open_w=2, close_gap=4, min_aspect=0)
 
 
-async def run_matrix_case(dut, idle: float, bp: float, seed: int):
-    tb = TB(dut, seed)
-    tb.idle, tb.bp = idle, bp
-    await tb.reset()
-    cfg = test_config()
-    frames = [small_plate(33, 17, seed), small_plate(20, 9, seed + 1), small_plate(33, 17, seed + 2)]
-    state = LocatorState()
-    want = []
+async def run_frames(env: LocatorEnv, cfg: LocatorConfig, frames: list[np.ndarray],
+                     state: LocatorState | None = None) -> LocatorState:
+    """Configure, send and expect each frame in turn (the state carries the adaptive threshold)."""
+    state = state or LocatorState()
     for f in frames:
-        b, state = records_bytes(f, cfg, state)
-        want.append(b)
-    for f in frames:
-        h, w = f.shape[:2]
-        await tb.configure(cfg, w, h)
-        await tb.send_frame(f)
-        await tb.wait_messages(len(tb.messages) + 1)
-    for i, (g, r) in enumerate(zip(want, tb.messages, strict=True)):
-        assert r == g, f"frame {i}: rtl {len(r)} bytes != golden {len(g)} bytes"
-    await ClockCycles(dut.clk, 50)
-    assert tb.rx == [], "bytes after the last message"
-    assert int(dut.frame_count.value) == 3
+        want, state = records_bytes(f, cfg, state)
+        env.expect(want)
+        await env.configure(cfg, f.shape[1], f.shape[0])
+        await env.send_frame(f)
+        await env.check_messages()
+    return state
 
 
+# ------------------------------------------------------------------------------------- flow control
 @cocotb.test()
-async def test_idle_backpressure_matrix(dut):
-    """Three frames (state carried: adaptive threshold) for idle in {0, 0.3} x backpressure in {0, 0.5}."""
-    for k, (idle, bp) in enumerate([(0.0, 0.0), (0.3, 0.0), (0.0, 0.5), (0.3, 0.5)]):
-        await run_matrix_case(dut, idle, bp, 10 + k)
+async def test_idle_x_backpressure_matrix(dut):
+    """Every source idle pattern x every sink pause pattern, one frame each, all chained (each frame's
+    threshold comes from the one before): the bytes never depend on the handshakes."""
+    idles = ["none", "alternate", "random30", "bursts"]
+    pauses = ["none", "random60", "bursts"]
+    env = LocatorEnv(dut, seed=10)
+    await env.reset()
+    cfg = small_config()
+    state = LocatorState()
+    for k, (idle, pause) in enumerate((i, p) for i in idles for p in pauses):
+        dut._log.info("matrix: idle %s x backpressure %s", idle, pause)
+        env.set_patterns(idle, pause, seed=k)
+        w, h = (33, 17) if k % 2 == 0 else (20, 9)
+        state = await run_frames(env, cfg, [small_plate(w, h, k)], state)
+    await env.finish()
+    assert await env.read(REG["FRAME_COUNT"]) == state.frame_number == len(idles) * len(pauses)
 
 
 @cocotb.test()
 async def test_sizes(dut):
-    """Frames 1x1 .. 5x4 and a wide strip: the borders and the one-column line buffer bypass."""
-    tb = TB(dut, 5)
-    await tb.reset()
+    """Frames 1x1 .. 5x4, a wide strip and the widest and tallest frames the instance takes: the borders
+    and the one-column line-buffer bypass."""
+    env = LocatorEnv(dut, 5)
     cfg = LocatorConfig(min_w=1, min_h=1, min_area=1, open_h=1, open_w=1, close_gap=2, min_aspect=0, thr_fixed=8)
     rng = np.random.default_rng(7)
-    n = 0
-    for w, h in [(1, 1), (1, 5), (5, 1), (2, 3), (3, 3), (5, 4), (60, 3)]:
-        f = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
-        want, _ = records_bytes(f, cfg, LocatorState(n, None))
-        await tb.reset()
-        dut.st_frame_number.value, dut.st_load.value = n, 1
-        await RisingEdge(dut.clk)
-        dut.st_load.value = 0
-        await tb.configure(cfg, w, h)
-        await tb.send_frame(f)
-        await tb.wait_messages(n + 1)
-        assert tb.messages[n] == want, f"{w}x{h}: records differ"
-        n += 1
+    for w, h in [(1, 1), (1, 5), (5, 1), (2, 3), (3, 3), (5, 4), (60, 3), (64, 2), (2, 128)]:
+        await env.reset()
+        await run_frames(env, cfg, [rng.integers(0, 256, (h, w, 3), dtype=np.uint8)])
+        await env.finish(quiet_cycles=20)
+
+
+# ------------------------------------------------------------------------------------- malformed input
+def malformed(kind: str, good: list[AxiStreamFrame], w: int) -> list[AxiStreamFrame]:
+    """The line packets of a good frame damaged as a camera or a broken link would."""
+    def pixels(k: int) -> list[int]:
+        return list(good[k].tdata)
+
+    if kind == "short line":       # line 3 ends two pixels early
+        return [*good[:3], AxiStreamFrame(pixels(3)[:w - 2], tuser=0), *good[4:]]
+    if kind == "long line":        # line 2 has three pixels too many
+        return [*good[:2], AxiStreamFrame(pixels(2) + [1, 2, 3], tuser=0), *good[3:]]
+    if kind == "missing tlast":    # lines 4 and 5 come as one packet
+        return [*good[:4], AxiStreamFrame(pixels(4) + pixels(5), tuser=0), *good[6:]]
+    if kind == "sof glitch":       # tuser on pixel 7 of line 6
+        return [*good[:6], AxiStreamFrame(pixels(6), tuser=[int(x == 7) for x in range(w)]), *good[7:]]
+    if kind == "frame cut short":  # only 5 lines, then the next frame's SOF
+        return good[:5]
+    raise ValueError(kind)
+
+
+# (aborts, cause ERRORS shows afterwards). The glitch is a start of frame inside a frame (err_sof_mid); the
+# core takes it as the next frame's first pixel, whose line then ends 7 pixels early: a second abort.
+MALFORMED = {"short line": (1, "err_short_line"), "long line": (1, "err_long_line"),
+             "missing tlast": (1, "err_long_line"), "sof glitch": (2, "err_short_line"),
+             "frame cut short": (1, "err_sof_mid")}
+CAUSES = ("err_long_line", "err_short_line", "err_sof_mid", "err_frame_size")
 
 
 @cocotb.test()
-async def test_malformed(dut):
-    """Short line, long line, SOF mid-frame, cut frame: flagged, counted, no message, next frame correct."""
-    tb = TB(dut, 3)
-    tb.idle = 0.2
-    await tb.reset()
-    cfg = test_config()
+async def test_malformed_frames_are_flagged_counted_and_recovered_from(dut):
+    """Each damaged frame is aborted (no message, frame number and adaptive state unchanged), ERRORS shows
+    its cause and one more abort, and the next good frame (the next SOF) is byte-exact; nothing hangs."""
+    env = LocatorEnv(dut, 3)
+    await env.reset()
+    env.set_patterns("random30", "random30", seed=3)
+    cfg = small_config()
     f = small_plate(33, 17, 4)
     h, w = f.shape[:2]
-    await tb.configure(cfg, w, h)
-    good = frame_beats(f)
-    short = good[:w - 3] + [(good[w - 3][0], 0, 1)]          # tlast 2 pixels early
-    long_ = [(d, u, 0) if i == w - 1 else (d, u, l) for i, (d, u, l) in enumerate(good[:2 * w])]  # no tlast
-    cut = good[:5 * w + 7]                                     # frame cut short, then a new SOF
-    await tb.send_beats(short)
-    await tb.send_beats(long_)
-    await tb.send_beats(cut)
-    await tb.send_beats(good)
-    await tb.wait_messages(1)
-    want, _ = records_bytes(f, cfg, LocatorState())
-    assert tb.messages[0] == want
-    err = await tb.read(A_ERRORS)
-    assert err & 0x7 == 0x7, f"errors {err:#x}: expected long, short and mid-frame SOF flags"
-    assert err >> 16 == 3, f"aborted frames {err >> 16}, expected 3"
-    assert err & 0x10, "pixels of the aborted long line after the abort are orphans"
-    await tb.write(A_ERRORS, 0)
-    await ClockCycles(dut.clk, 2)  # the clear reaches the status two clocks after the write
-    assert await tb.read(A_ERRORS) == 0
-    await ClockCycles(dut.clk, 50)
-    assert len(tb.messages) == 1 and tb.rx == []
+    await env.configure(cfg, w, h)
+    state = LocatorState()
+    aborts = 0
+    for n, (kind, (n_aborts, cause)) in enumerate(MALFORMED.items(), start=1):
+        await env.send(malformed(kind, line_packets(f), w))
+        want, state = records_bytes(f, cfg, state)  # the aborted frame left the state alone
+        env.expect(want)
+        await env.send_frame(f)
+        await env.check_messages()
+        err = await env.read(REG["ERRORS"])
+        aborts += n_aborts
+        assert field_value(err, "err_aborts") == aborts, f"{kind}: {err:#010x}"
+        assert [field_value(err, c) for c in CAUSES] == [int(c == cause) for c in CAUSES], f"{kind}: {err:#010x}"
+        assert await env.read(REG["FRAME_COUNT"]) == n
+    # the pixels after a long line's abort arrived outside any frame
+    assert field_value(await env.read(REG["ERRORS"]), "err_orphan") == 1
+    await env.finish()
 
 
 @cocotb.test()
-async def test_reset_mid_frame(dut):
-    """Reset in the middle of a frame and in the middle of a message, then a clean frame."""
-    tb = TB(dut, 4)
-    await tb.reset()
-    cfg = test_config()
+async def test_invalid_frame_size_drops_frames_until_written(dut):
+    """After reset FRAME_SIZE is 0: a frame is dropped whole (counted, cause err_frame_size), the stream is
+    not stalled, and a frame after the write is byte-exact. A size above the instance's MAX_WIDTH too."""
+    env = LocatorEnv(dut, 8)
+    await env.reset()
+    cfg = small_config()
+    f = small_plate(20, 9, 8)
+    await env.send_frame(f)  # FRAME_SIZE still 0
+    assert await env.write(REG["FRAME_SIZE"], frame_size_word(65, 9)) == 0  # in the table's range, above 64
+    await env.send_frame(f)
+    err = await env.read(REG["ERRORS"])
+    assert field_value(err, "err_aborts") == 2 and field_value(err, "err_frame_size") == 1, f"{err:#010x}"
+    await run_frames(env, cfg, [f])
+    await env.finish()
+
+
+# ------------------------------------------------------------------------------------- reset
+@cocotb.test()
+async def test_reset_mid_frame_and_mid_message(dut):
+    """A reset in the middle of a frame and one in the middle of a message: the half message is dropped,
+    the registers are back at reset values and the next frame is correct (frame 0 again)."""
+    env = LocatorEnv(dut, 4)
+    await env.reset()
+    cfg = small_config()
     f = small_plate(33, 17, 5)
     h, w = f.shape[:2]
-    await tb.configure(cfg, w, h)
-    await tb.send_beats(frame_beats(f)[:200])
-    await tb.reset()
-    tb.rx = []
-    await tb.configure(cfg, w, h)
-    tb.bp = 0.9  # slow sink so the reset lands in the message
-    await tb.send_frame(f)
-    for _ in range(5000):
+    await env.configure(cfg, w, h)
+    for p in line_packets(f)[:8]:
+        await env.source.send(p)
+    await ClockCycles(dut.clk, 150)
+    await env.reset()
+    assert await env.read(REG["FRAME_SIZE"]) == 0, "reset clears FRAME_SIZE"
+    await env.configure(cfg, w, h)
+    env.set_patterns("none", "random60", seed=4)
+    await env.send_frame(f)
+    for _ in range(20000):  # until the message has started
         await RisingEdge(dut.clk)
-        if len(tb.rx) > 10:
+        if int(dut.m_axis_tvalid.value) and int(dut.m_axis_tready.value):
             break
-    await tb.reset()
-    tb.rx, tb.bp = [], 0.0
-    await tb.configure(cfg, w, h)
-    await tb.send_frame(f)
-    await tb.wait_messages(1)
-    want, _ = records_bytes(f, cfg, LocatorState())
-    assert tb.messages[0] == want
+    await ClockCycles(dut.clk, 40)
+    await env.reset()
+    assert env.sink.empty()
+    env.set_patterns()
+    await run_frames(env, cfg, [f])
+    await env.finish()
+
+
+# ------------------------------------------------------------------------------------- limits
+def label_overflow_frame(w: int = 64, h: int = 106) -> np.ndarray:
+    """Every third row holds strong isolated vertical edges at the odd columns (31 top runs per such row,
+    1085 in all): more than the LABELS_MAX = 1024 labels of the table."""
+    grey = np.zeros((h, w), np.uint8)
+    grey[1::3, 0::4] = 255
+    return np.repeat(grey[:, :, None], 3, axis=2)
 
 
 @cocotb.test()
-async def test_registers(dut):
-    """ID, reset values, write masks, status after a frame."""
-    tb = TB(dut, 6)
-    await tb.reset()
-    assert await tb.read(0x40) == 0x504C0001
-    words = LocatorConfig().to_words()
-    for i, wd in enumerate(words):
-        assert await tb.read(4 * i) == wd, f"reset value of word {i} differs from table.yaml: run make generate"
-    await tb.write(0x00, 0xFFFFFFFF)
-    assert await tb.read(0x00) == 0x3F
-    cfg = test_config()
-    f = small_plate(33, 17, 6)
-    await tb.configure(cfg, 33, 17)
-    await tb.send_frame(f)
-    await tb.wait_messages(1)
-    await ClockCycles(dut.clk, 5)
-    want, _ = records_bytes(f, cfg, LocatorState())
-    status = await tb.read(0x44)
-    assert status & 0xFF == int.from_bytes(want[10:12], "little")
-    assert status >> 8 & 0xFF == want[26]
-    assert status >> 16 & 0xFF == int.from_bytes(want[20:22], "little")
-    assert await tb.read(0x48) == 1
+async def test_label_table_overflow_is_flagged_as_golden_says(dut):
+    """LABEL_OVERFLOW and the dropped components as golden has them, RECORD_OVERFLOW for the record budget,
+    STATUS mirroring the header."""
+    env = LocatorEnv(dut, 9)
+    await env.reset()
+    cfg = LocatorConfig(close_gap=0, open_h=1, open_w=1, thr_fixed=200, thr_adaptive=0, min_w=1, min_h=1,
+                        min_area=1, min_aspect=0, record_limit=3)
+    f = label_overflow_frame()
+    out, _ = locate_stages(f, cfg, LocatorState())
+    assert out.header.top_runs > 1024 and out.header.flags & FrameFlag.LABEL_OVERFLOW, "not an overflow frame"
+    assert out.header.flags & FrameFlag.RECORD_OVERFLOW
+    await run_frames(env, cfg, [f])
+    status = await env.read(REG["STATUS"])
+    assert field_value(status, "status_flags") == out.header.flags
+    assert field_value(status, "status_records") == out.header.record_count
+    assert field_value(status, "status_thr") == out.header.threshold
+    await env.finish()

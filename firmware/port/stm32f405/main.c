@@ -1,0 +1,72 @@
+/* The STM32F405 main loop: USART1 bytes (FPGA link) -> pfcw_app -> USART2 (HMI) and USART1 (replies). Polled:
+ * bytes are gathered into a chunk until a delimiter, CHUNK bytes or 1 ms of quiet, so that the app sees frames
+ * in few calls and its cycle count (SysTick) measures the app, not the waiting. */
+#include "pfcw_app.h"
+#include "port.h"
+
+#define CHUNK 256u
+#define BAUD 115200u
+
+static pfcw_app_t app;
+static uint8_t chunk[CHUNK];
+static uint8_t out[PFCW_HMI_OUT_BYTES];
+
+static void drain(void)
+{
+    uint32_t n = pfcw_app_hmi_drain(&app, out, sizeof(out));
+    pfcw_usart_write(PFCW_USART2, out, n);
+    n = pfcw_app_tx_drain(&app, out, sizeof(out));
+    pfcw_usart_write(PFCW_USART1, out, n);
+}
+
+static int flush(uint32_t n)
+{
+    uint32_t pos = 0;
+    while (pos < n) {
+        uint32_t used = 0;
+        pfcw_app_event_t ev = pfcw_app_rx(&app, chunk + pos, n - pos, pfcw_port_ms(), &used);
+        pos += used;
+        drain();
+        if (ev == PFCW_APP_EVENT_STOP) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int main(void)
+{
+    pfcw_port_clock_init();
+    pfcw_systick_init();
+    pfcw_usart_init(PFCW_USART1, 84000000u, BAUD);
+    pfcw_usart_init(PFCW_USART2, 42000000u, BAUD);
+    pfcw_app_init(&app, (uint8_t)PFCW_HMI_PROFILE_PAPER, pfcw_port_cycles);
+    drain(); /* READY: the receiver is on, the host may send */
+
+    uint32_t n = 0;
+    uint32_t last_rx = pfcw_port_ms();
+    for (;;) {
+        if (pfcw_usart_rx_ready(PFCW_USART1)) {
+            uint8_t b = pfcw_usart_read(PFCW_USART1);
+            chunk[n++] = b;
+            last_rx = pfcw_port_ms();
+            if (b == 0x00u || n == CHUNK) {
+                if (flush(n)) {
+                    break;
+                }
+                n = 0;
+            }
+            continue;
+        }
+        if (n && pfcw_port_ms() - last_rx >= 1u) {
+            if (flush(n)) {
+                break;
+            }
+            n = 0;
+        }
+        if (pfcw_app_tick(&app, pfcw_port_ms()) == PFCW_APP_EVENT_FRAME) {
+            drain();
+        }
+    }
+    pfcw_port_exit(app.selftest);
+}

@@ -1,0 +1,1395 @@
+/* Sub-pixel plate corners in fixed point; see pfcw_corners.h. Bit-true twin: golden/fixed/corners_q.py, whose
+ * functions carry the same names (without pfcw_corners_) and state the same formats; the float reference is
+ * golden/plate/corners.py with channels.py, morph.py, coarse.py, edges.py, linefit.py.
+ *
+ * Formats: levels Q8, border points Q12, corners and scan-line crossings Q16, line normals Q30, line offsets,
+ * residuals and RMS Q16, FLAT mix Q24. Ratios of the float reference are compared as cross-multiplied
+ * integers (exact); the roundings are the border centroids, line fits, intersections and the FLAT mix.
+ * Every int64 intermediate is bounded by the ROI limits (coordinates < 2^11 px inside the ROI, corners
+ * clamped to CORNERS_MAX_COORD); the bounds are stated where they are tight. Done: every step of the float
+ * reference with its default CornerParams (FLAT refinement and EU band included), as in the twin. */
+#include "pfcw_corners.h"
+
+#include <string.h>
+
+#include "pfcw_fxmath.h"
+
+_Static_assert((-1 >> 1) == -1, "arithmetic right shift required");
+_Static_assert(sizeof(pfcw_corners_result_t) == PFCW_MSG_CORNERS_RESULT_BYTES, "result layout = corners_result");
+_Static_assert(offsetof(pfcw_corners_result_t, corners) == PFCW_MSG_CORNERS_RESULT_TL_X_OFFSET, "layout");
+_Static_assert(offsetof(pfcw_corners_result_t, lines) == PFCW_MSG_CORNERS_RESULT_TOP_A_OFFSET, "layout");
+_Static_assert(offsetof(pfcw_corners_result_t, scanned) == PFCW_MSG_CORNERS_RESULT_SCANNED_TOP_OFFSET, "layout");
+_Static_assert(offsetof(pfcw_corners_result_t, points) == PFCW_MSG_CORNERS_RESULT_POINTS_TOP_OFFSET, "layout");
+_Static_assert(offsetof(pfcw_corners_result_t, inliers) == PFCW_MSG_CORNERS_RESULT_INLIERS_TOP_OFFSET, "layout");
+_Static_assert(offsetof(pfcw_corners_result_t, rms) == PFCW_MSG_CORNERS_RESULT_RMS_TOP_OFFSET, "layout");
+_Static_assert(offsetof(pfcw_corners_result_t, quality) == PFCW_MSG_CORNERS_RESULT_QUALITY_OFFSET, "layout");
+_Static_assert(offsetof(pfcw_corners_result_t, fx_flags) == PFCW_MSG_CORNERS_RESULT_FX_FLAGS_OFFSET, "layout");
+_Static_assert(PFCW_CORNERS_MAX_LINES >= PFCW_CORNERS_COARSE_MAX_LINES, "point buffers hold MAX_LINES");
+
+/* the table's constants are unsigned; every use below is signed arithmetic */
+#define K(name) ((int64_t)PFCW_CORNERS_##name)
+#define Q_LEVEL ((int)PFCW_Q_corners_level_FRAC_BITS)
+#define Q_PX ((int)PFCW_Q_corners_point_FRAC_BITS)
+#define Q_POS ((int)PFCW_Q_corners_coord_FRAC_BITS)
+#define Q_UNIT ((int)PFCW_Q_corners_unit_FRAC_BITS)
+#define Q_DIST ((int)PFCW_Q_corners_dist_FRAC_BITS)
+#define Q_MIX ((int)PFCW_Q_corners_mix_FRAC_BITS)
+#define Q_QUALITY ((int)PFCW_Q_corners_quality_FRAC_BITS)
+#define SH_DIST (Q_UNIT + Q_PX - Q_DIST) /* Q30 x Q12 (Q42) -> corners_dist */
+#define ONE_PX ((int64_t)1 << Q_PX)
+#define ONE_POS ((int64_t)1 << Q_POS)
+#define MAXL ((int)PFCW_CORNERS_MAX_LINES)
+
+enum { TOP = 0, RIGHT = 1, BOTTOM = 2, LEFT = 3 };
+enum { GREY = 0, BLUE_YELLOW = 1, GREEN = 2, FLAT_BY = 3, FLAT_GREEN = 4 };
+static const int SIDE_CORNERS[4][2] = {{0, 1}, {1, 2}, {3, 2}, {0, 3}}; /* TL, TR, BR, BL indices */
+
+typedef struct {
+    int64_t a, b, c; /* Q30, Q30, Q16 (each fits int32) */
+} line_t;
+
+typedef struct {
+    int64_t x, y; /* Q16 */
+} pt_t;
+
+/* ---------------------------------------------------------------- small integer helpers */
+
+static int64_t shl(int64_t v, int s)
+{
+    /* v * 2^s: defined for negative v (a left shift of a negative value is not), bounded by the callers */
+    return v * ((int64_t)1 << s);
+}
+
+static int64_t iabs64(int64_t v) { return v < 0 ? -v : v; }
+static int64_t imax64(int64_t a, int64_t b) { return a > b ? a : b; }
+static int64_t imin64(int64_t a, int64_t b) { return a < b ? a : b; }
+
+static int bit_length(uint64_t v)
+{
+    int n = 0;
+    while (v != 0) {
+        v >>= 1;
+        n++;
+    }
+    return n;
+}
+
+/* num / den rounded to nearest, ties to even (Python's round, numpy's rint), den > 0 */
+static int64_t round_half_even(int64_t num, int64_t den)
+{
+    int64_t q = num / den;
+    int64_t r = num % den;
+    if (r < 0) { /* floor division, 0 <= r < den */
+        q -= 1;
+        r += den;
+    }
+    if (2 * r > den || (2 * r == den && (q & 1) != 0)) {
+        q += 1;
+    }
+    return q;
+}
+
+static int64_t ceil_pos(int64_t v) { return -((-v) >> Q_POS); }
+static int64_t floor_pos(int64_t v) { return v >> Q_POS; }
+
+/* magnitude shifts towards zero, so that scale(-v) = -scale(v) */
+static int64_t shr_sym(int64_t v, int s) { return v < 0 ? -((-v) >> s) : v >> s; }
+
+/* (vx, vy) / |(vx, vy)| in Q30; false for the zero vector. The pair is scaled by a power of two until the
+ * larger magnitude lies in [2^29, 2^30): the norm is exact to 2^-29 and its square stays below 2^61. */
+static int unit(int64_t vx, int64_t vy, pfcw_fx_flags_t *fl, int64_t *ux, int64_t *uy)
+{
+    int64_t m = imax64(iabs64(vx), iabs64(vy));
+    if (m == 0) {
+        return 0;
+    }
+    int bl = bit_length((uint64_t)m);
+    if (bl > 30) {
+        vx = shr_sym(vx, bl - 30);
+        vy = shr_sym(vy, bl - 30);
+    } else {
+        vx = shl(vx, 30 - bl);
+        vy = shl(vy, 30 - bl);
+    }
+    int64_t norm = (int64_t)pfcw_isqrt64((uint64_t)(vx * vx + vy * vy));
+    *ux = pfcw_div_q(vx, norm, Q_UNIT, fl);
+    *uy = pfcw_div_q(vy, norm, Q_UNIT, fl);
+    return 1;
+}
+
+/* heapsort: in place, O(n log n), no recursion */
+#define DEFINE_HEAPSORT(name, T)                                                                             \
+    static void name(T *v, int n)                                                                            \
+    {                                                                                                        \
+        for (int pass = 0; pass < 2; pass++) {                                                               \
+            for (int it = pass == 0 ? n / 2 - 1 : n - 1; pass == 0 ? it >= 0 : it > 0; it--) {              \
+                const int end = pass == 0 ? n : it;                                                          \
+                int root = pass == 0 ? it : 0;                                                               \
+                if (pass == 1) {                                                                             \
+                    const T t = v[0];                                                                        \
+                    v[0] = v[it];                                                                            \
+                    v[it] = t;                                                                               \
+                }                                                                                            \
+                for (int child = 2 * root + 1; child < end; child = 2 * root + 1) {                          \
+                    if (child + 1 < end && v[child + 1] > v[child]) {                                        \
+                        child++;                                                                             \
+                    }                                                                                        \
+                    if (v[root] >= v[child]) {                                                               \
+                        break;                                                                               \
+                    }                                                                                        \
+                    const T t = v[root];                                                                     \
+                    v[root] = v[child];                                                                      \
+                    v[child] = t;                                                                            \
+                    root = child;                                                                            \
+                }                                                                                            \
+            }                                                                                                \
+        }                                                                                                    \
+    }
+DEFINE_HEAPSORT(sort_i32, int32_t)
+
+/* twice the median of sorted values (the sum of the two middle ones for an even count): exact */
+static int64_t median2_sorted(const int32_t *s, int n)
+{
+    return n % 2 ? 2 * (int64_t)s[n / 2] : (int64_t)s[n / 2 - 1] + s[n / 2];
+}
+
+
+/* twice the median of up to MAX_LINES values (copied, sorted) */
+static int64_t median2(const int32_t *v, int n)
+{
+    int32_t s[PFCW_CORNERS_MAX_LINES];
+    memcpy(s, v, (size_t)n * sizeof s[0]);
+    sort_i32(s, n);
+    return median2_sorted(s, n);
+}
+
+/* a x + b y + c of a Q12 point in Q16: Q42 products (|a x| < 2^30 x 2^23) rounded by a shift */
+static int64_t residual(const line_t *l, int64_t x, int64_t y)
+{
+    return pfcw_rshift_round(l->a * x + l->b * y + shl(l->c, SH_DIST), SH_DIST);
+}
+
+/* ---------------------------------------------------------------- ROI (corners.py step 1) */
+
+pfcw_corners_status_t pfcw_corners_roi(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t frame_w,
+                                       int32_t frame_h, pfcw_corners_rect_t *roi)
+{
+    if (roi == NULL) {
+        return PFCW_CORNERS_STATUS_BAD_INPUT;
+    }
+    *roi = (pfcw_corners_rect_t){0, 0, -1, -1, 0, 0};
+    if (!(x0 <= x1 && y0 <= y1 && frame_w >= 1 && frame_w <= (int64_t)PFCW_MAX_WIDTH && frame_h >= 1
+          && frame_h <= (int64_t)PFCW_MAX_HEIGHT)) {
+        return PFCW_CORNERS_STATUS_BAD_INPUT;
+    }
+    if (x1 < 0 || y1 < 0 || x0 > frame_w - 1 || y0 > frame_h - 1) {
+        return PFCW_CORNERS_STATUS_OUT_OF_IMAGE;
+    }
+    int64_t cx0 = imax64(x0, 0), cy0 = imax64(y0, 0), cx1 = imin64(x1, frame_w - 1), cy1 = imin64(y1, frame_h - 1);
+    int64_t bw = cx1 - cx0 + 1, bh = cy1 - cy0 + 1;
+    if (bw < K(MIN_BOX_W) || bh < K(MIN_BOX_H)) {
+        return PFCW_CORNERS_STATUS_TOO_SMALL;
+    }
+    /* ceil(margin x size) as (pm size + 999) / 1000: equal to the float ceil for every size <= 8192 */
+    int64_t mx = imax64(K(MIN_MARGIN_PX), (K(MARGIN_X_PM) * bw + 999) / 1000);
+    int64_t my = imax64(K(MIN_MARGIN_PX), (K(MARGIN_Y_PM) * bh + 999) / 1000);
+    roi->x0 = (int32_t)imax64(0, cx0 - mx);
+    roi->y0 = (int32_t)imax64(0, cy0 - my);
+    roi->x1 = (int32_t)imin64(frame_w - 1, cx1 + mx);
+    roi->y1 = (int32_t)imin64(frame_h - 1, cy1 + my);
+    roi->mx = (int32_t)mx;
+    roi->my = (int32_t)my;
+    return PFCW_CORNERS_STATUS_OK;
+}
+
+/* ---------------------------------------------------------------- channels (channels.py) */
+
+typedef struct {
+    const uint8_t *rgb;
+    int64_t stride, w, h;
+} roi_t;
+
+/* GREY, BLUE_YELLOW, GREEN times 4 (Q2, exact): R + 2G + B, 4B - 2R - 2G, 4G - 2R - 2B */
+static int32_t base_value(const roi_t *r, int64_t row, int64_t col, int ch)
+{
+    const uint8_t *p = r->rgb + row * r->stride + 3 * col;
+    int32_t R = p[0], G = p[1], B = p[2];
+    if (ch == GREY) {
+        return R + 2 * G + B;
+    }
+    if (ch == BLUE_YELLOW) {
+        return 4 * B - 2 * R - 2 * G;
+    }
+    return 4 * G - 2 * R - 2 * B;
+}
+
+typedef struct {
+    int channel, sign;
+    int64_t plate_level, surround_level; /* Q8, sign applied */
+    int64_t mix;                         /* Q24 */
+    int64_t score;                       /* diff (Q8) x (interior samples within half the contrast) x weight */
+} chan_t;
+
+/* GREY + k x colour in Q8: (grey4 2^24 + k col4) is Q26 (|.| < 2^37), rounded by a shift to Q8 */
+static int32_t flat_value(int64_t grey4, int64_t col4, int64_t k)
+{
+    const int sh = Q_MIX + 2 - Q_LEVEL;
+    return (int32_t)((shl(grey4, Q_MIX) + k * col4 + ((int64_t)1 << (sh - 1))) >> sh);
+}
+
+/* a regular subsampling of some rectangles of the ROI (rows y0..y1-1, columns x0..x1-1, every step-th) */
+typedef struct {
+    int64_t rect[4][4];
+    int nrect;
+    int64_t step;
+} sampleset_t;
+
+static int64_t set_count(const sampleset_t *s)
+{
+    int64_t n = 0;
+    for (int i = 0; i < s->nrect; i++) {
+        const int64_t *q = s->rect[i];
+        if (q[1] > q[0] && q[3] > q[2]) {
+            n += ((q[1] - q[0] - 1) / s->step + 1) * ((q[3] - q[2] - 1) / s->step + 1);
+        }
+    }
+    return n;
+}
+
+/* value of a candidate channel in Q8 at one ROI pixel (|.| <= 256 x 1530 < 2^19 for |k| <= 5) */
+static int32_t cand_value(const roi_t *r, int64_t y, int64_t x, int ch, int64_t k)
+{
+    if (ch == FLAT_BY || ch == FLAT_GREEN) {
+        return flat_value(base_value(r, y, x, GREY), base_value(r, y, x, ch == FLAT_BY ? BLUE_YELLOW : GREEN), k);
+    }
+    return (int32_t)shl(base_value(r, y, x, ch), Q_LEVEL - 2);
+}
+
+#define FOR_SET(s, y, x)                                                                                    \
+    for (int ri_ = 0; ri_ < (s)->nrect; ri_++)                                                              \
+        for (int64_t y = (s)->rect[ri_][0]; y < (s)->rect[ri_][1]; y += (s)->step)                         \
+            for (int64_t x = (s)->rect[ri_][2]; x < (s)->rect[ri_][3]; x += (s)->step)
+
+/* the set's values of a channel into buf (the samples are read from the ROI, not stored), sorted */
+static int fill_sorted(const roi_t *r, const sampleset_t *s, int ch, int64_t k, int32_t *buf)
+{
+    int n = 0;
+    FOR_SET(s, y, x) { buf[n++] = cand_value(r, y, x, ch, k); }
+    sort_i32(buf, n);
+    return n;
+}
+
+/* The candidate channels best first into chans[]; returns their count, or -1 if a sample set would exceed
+ * CORNERS_MAX_SAMPLES. Levels are exact medians of the Q2 samples (in Q8). */
+static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t inner[4], int64_t frame_px,
+                         chan_t chans[5])
+{
+    const int64_t h = r->h, w = r->w;
+    const int64_t r0 = inner[0], r1 = inner[1], c0 = inner[2], c1 = imin64(inner[3], w - 1);
+    const int64_t n_lv = K(LEVEL_SAMPLES);
+    const int64_t f = imax64(1, imin64(frame_px, (imin64(h, w) - 1) / 2));
+    /* step = max(1, floor(sqrt(area / LEVEL_SAMPLES))) = isqrt(area / LEVEL_SAMPLES), integer division */
+    const sampleset_t in = {{{r0, r1 + 1, c0, c1 + 1}}, 1,
+                            imax64(1, (int64_t)pfcw_isqrt64((uint64_t)((r1 - r0 + 1) * (c1 - c0 + 1) / n_lv)))};
+    /* the ROI's frame of thickness f: top, bottom (all columns), left, right (the rows between) */
+    const sampleset_t ring = {{{0, f, 0, w}, {h - f, h, 0, w}, {f, h - f, 0, f}, {f, h - f, w - f, w}}, 4,
+                              imax64(1, (int64_t)pfcw_isqrt64((uint64_t)(2 * f * (h + w) / n_lv)))};
+    const int64_t n = set_count(&in), m = set_count(&ring);
+    if (n > K(MAX_SAMPLES) || m > K(MAX_SAMPLES)) {
+        return -1;
+    }
+    int cand_ch[5], nc = 0;
+    int64_t cand_k[5];
+    for (int ch = 0; ch < 3; ch++) {
+        cand_ch[nc] = ch;
+        cand_k[nc++] = 0;
+    }
+    for (int flat = FLAT_BY; flat <= FLAT_GREEN; flat++) {
+        const int colour = flat == FLAT_BY ? BLUE_YELLOW : GREEN;
+        int64_t sg = 0, sx = 0, sxx = 0, sgx = 0;
+        FOR_SET(&in, y, x)
+        {
+            const int64_t g = base_value(r, y, x, GREY), c = base_value(r, y, x, colour);
+            sg += g;
+            sx += c;
+            sxx += c * c;
+            sgx += g * c;
+        }
+        /* n^2 var and n^2 cov in Q4 (Q2 squared); n <= 2^13, |x| <= 1020: below 2^47 */
+        const int64_t var_n2 = n * sxx - sx * sx;
+        const int64_t cov_n2 = n * sgx - sg * sx;
+        const int64_t spread = K(MIN_COLOUR_SPREAD);
+        if (var_n2 < spread * spread * 16 * n * n) {
+            continue;
+        }
+        const int64_t num = -cov_n2; /* k = -cov / var; |k| in [0.2, 5] by cross-multiplication (exact) */
+        if (!(1000 * iabs64(num) >= K(K_MIN_PM) * var_n2 && 1000 * iabs64(num) <= K(K_MAX_PM) * var_n2)) {
+            continue;
+        }
+        /* k in Q24, rounded; div_q needs |num| < 2^38: both scaled down alike when larger */
+        int sh = bit_length((uint64_t)iabs64(num)) - 37;
+        if (sh < 0) {
+            sh = 0;
+        }
+        pfcw_fx_flags_t kfl = 0;
+        cand_ch[nc] = flat;
+        cand_k[nc++] = pfcw_div_q(num >> sh, var_n2 >> sh, Q_MIX, &kfl);
+    }
+    const int64_t kq = imin64(m - 1, K(SURROUND_PCT) * m / 100); /* = int(0.8 m) for every m */
+    int32_t *buf = wk->sort;
+    for (int c = 0; c < nc; c++) {
+        const int ch = cand_ch[c];
+        const int64_t k = cand_k[c];
+        const int64_t p = pfcw_rshift_round(median2_sorted(buf, fill_sorted(r, &in, ch, k, buf)), 1);
+        const int64_t q = pfcw_rshift_round(median2_sorted(buf, fill_sorted(r, &ring, ch, k, buf)), 1);
+        const int64_t cst = iabs64(p - q);
+        const int sign = p >= q ? 1 : -1;
+        /* the kq-th smallest of sign x ring (buf holds the ring, sorted) */
+        const int64_t worst = sign > 0 ? buf[kq] : -(int64_t)buf[m - 1 - kq];
+        int64_t n_far = n;
+        if (cst > 0) {
+            n_far = 0;
+            FOR_SET(&in, y, x) { n_far += 2 * iabs64(cand_value(r, y, x, ch, k) - p) > cst; }
+        }
+        const int64_t weight = ch == GREY ? 1 : K(COLOUR_WEIGHT);
+        const chan_t cc = {ch, sign, sign * p, sign * q, k, imax64(0, sign * p - worst) * (n - n_far) * weight};
+        /* stable insertion by descending score: grey, tried first, wins ties */
+        int j = c;
+        while (j > 0 && chans[j - 1].score < cc.score) {
+            chans[j] = chans[j - 1];
+            j--;
+        }
+        chans[j] = cc;
+    }
+    return nc;
+}
+
+/* sign x channel over the ROI into plane, rounded half to even to integer levels (as np.rint) */
+static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
+{
+    const int flat = cc->channel == FLAT_BY || cc->channel == FLAT_GREEN;
+    const int col = cc->channel == FLAT_BY ? BLUE_YELLOW : GREEN;
+    const int s = flat ? Q_MIX + 2 : 2;
+    const int64_t half = (int64_t)1 << (s - 1);
+    for (int64_t y = 0; y < r->h; y++) {
+        for (int64_t x = 0; x < r->w; x++) {
+            int64_t v;
+            if (flat) {
+                v = cc->sign * (shl(base_value(r, y, x, GREY), Q_MIX) + cc->mix * base_value(r, y, x, col));
+            } else {
+                v = cc->sign * (int64_t)base_value(r, y, x, cc->channel);
+            }
+            int64_t q = v >> s;
+            int64_t rem = v - shl(q, s);
+            if (rem > half || (rem == half && (q & 1) != 0)) {
+                q++;
+            }
+            plane[y * r->w + x] = (int16_t)q;
+        }
+    }
+}
+
+/* ---------------------------------------------------------------- closing (morph.py) */
+
+/* max (min) over k samples centred on each one along the rows (or the columns) of img, in place through a
+ * line buffer, the border value repeated */
+static void running(int16_t *img, int16_t *line, int64_t h, int64_t w, int64_t k, int along_rows, int take_max)
+{
+    const int64_t rad = k / 2;
+    const int64_t n = along_rows ? w : h, lines = along_rows ? h : w;
+    const int64_t step = along_rows ? 1 : w, lstep = along_rows ? w : 1;
+    for (int64_t l = 0; l < lines; l++) {
+        int16_t *v = img + l * lstep;
+        for (int64_t i = 0; i < n; i++) {
+            line[i] = v[i * step];
+        }
+        for (int64_t i = 0; i < n; i++) {
+            int16_t best = line[imax64(0, i - rad)];
+            for (int64_t j = i - rad; j <= i + (k - 1 - rad); j++) {
+                const int16_t x = line[imin64(n - 1, imax64(0, j))];
+                if (take_max ? x > best : x < best) {
+                    best = x;
+                }
+            }
+            v[i * step] = best;
+        }
+    }
+}
+
+/* grey closing of the plane with a k x k square: row max, column max, row min, column min */
+static void close_plane(pfcw_corners_work_t *wk, int64_t h, int64_t w, int64_t k)
+{
+    running(wk->plane, wk->line, h, w, k, 1, 1);
+    running(wk->plane, wk->line, h, w, k, 0, 1);
+    running(wk->plane, wk->line, h, w, k, 1, 0);
+    running(wk->plane, wk->line, h, w, k, 0, 0);
+}
+
+/* max(3, 2 round(0.5 (frac bh - 1)) + 1), round half to even on the exact rational */
+static int64_t closing_size(int64_t bh)
+{
+    return imax64(3, 2 * round_half_even(K(CLOSING_FRAC_PM) * bh - 1000, 2000) + 1);
+}
+
+/* ---------------------------------------------------------------- line fits (linefit.py) */
+
+typedef struct {
+    line_t line;
+    uint8_t keep[PFCW_CORNERS_MAX_LINES];
+    int n_inliers;
+    int64_t rms; /* Q16 */
+} fit_t;
+
+/* Total least squares through n >= 2 Q12 points; 0 if they all coincide. Moments times n (n <= 64 points
+ * of |coordinate| < 2^23 in Q12: n sum x^2 < 2^58); the eigenvector of the larger eigenvalue, its two
+ * expressions chosen by the sign of sxx - syy. */
+static int fit_line_tls(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_flags_t *fl, line_t *out)
+{
+    if (n < 2) {
+        return 0;
+    }
+    int64_t sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    for (int i = 0; i < n; i++) {
+        sx += xs[i];
+        sy += ys[i];
+        sxx += (int64_t)xs[i] * xs[i];
+        syy += (int64_t)ys[i] * ys[i];
+        sxy += (int64_t)xs[i] * ys[i];
+    }
+    int64_t A = n * sxx - sx * sx, B = n * syy - sy * sy, C = n * sxy - sx * sy;
+    int64_t h2 = A - B, c2 = 2 * C;
+    int64_t ux, uy;
+    int64_t m = imax64(iabs64(h2), iabs64(c2));
+    if (m == 0) {
+        if (A + B <= 0) {
+            return 0;
+        }
+        ux = A >= B ? (int64_t)1 << Q_UNIT : 0;
+        uy = A >= B ? 0 : (int64_t)1 << Q_UNIT;
+    } else {
+        /* hypot of the pair scaled into [2^29, 2^30): squares below 2^61 */
+        int s = bit_length((uint64_t)m) - 30;
+        int64_t hh = s > 0 ? shr_sym(h2, s) : shl(h2, -s);
+        int64_t cc = s > 0 ? shr_sym(c2, s) : shl(c2, -s);
+        int64_t hyp = (int64_t)pfcw_isqrt64((uint64_t)(hh * hh + cc * cc));
+        int64_t vx = hh >= 0 ? hh + hyp : cc, vy = hh >= 0 ? cc : hyp - hh;
+        if (!unit(vx, vy, fl, &ux, &uy)) {
+            return 0;
+        }
+    }
+    out->a = -uy;
+    out->b = ux;
+    /* c = -(a mean x + b mean y): Q30 x Q12 sums (< 2^59) over n, to Q16 */
+    out->c = pfcw_sat32(-pfcw_div_round(out->a * sx + out->b * sy, shl(n, SH_DIST), fl), fl);
+    return 1;
+}
+
+/* the line through the median points of the two halves, split along the longer extent (stable order) */
+static int line_through_half_medians(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_flags_t *fl, line_t *out)
+{
+    if (n < 2) {
+        return 0;
+    }
+    int32_t xmin = xs[0], xmax = xs[0], ymin = ys[0], ymax = ys[0];
+    for (int i = 1; i < n; i++) {
+        xmin = xs[i] < xmin ? xs[i] : xmin;
+        xmax = xs[i] > xmax ? xs[i] : xmax;
+        ymin = ys[i] < ymin ? ys[i] : ymin;
+        ymax = ys[i] > ymax ? ys[i] : ymax;
+    }
+    const int32_t *key = (int64_t)xmax - xmin >= (int64_t)ymax - ymin ? xs : ys;
+    int order[PFCW_CORNERS_MAX_LINES];
+    for (int i = 0; i < n; i++) { /* stable insertion sort of the indices by key */
+        int j = i;
+        while (j > 0 && key[order[j - 1]] > key[i]) {
+            order[j] = order[j - 1];
+            j--;
+        }
+        order[j] = i;
+    }
+    const int half = n / 2;
+    int32_t lx[PFCW_CORNERS_MAX_LINES], ly[PFCW_CORNERS_MAX_LINES], hx[PFCW_CORNERS_MAX_LINES],
+        hy[PFCW_CORNERS_MAX_LINES];
+    for (int i = 0; i < half; i++) {
+        lx[i] = xs[order[i]];
+        ly[i] = ys[order[i]];
+        hx[i] = xs[order[n - half + i]];
+        hy[i] = ys[order[n - half + i]];
+    }
+    int64_t ax = median2(lx, half), ay = median2(ly, half), bx = median2(hx, half), by = median2(hy, half); /* Q13 */
+    int64_t ux, uy;
+    if (!unit(bx - ax, by - ay, fl, &ux, &uy)) {
+        return 0;
+    }
+    out->a = -uy;
+    out->b = ux;
+    out->c = pfcw_sat32(-pfcw_rshift_round(out->a * ax + out->b * ay, SH_DIST + 1), fl); /* Q30 x Q13 -> Q16 */
+    return 1;
+}
+
+/* Robust start, then `iterations` rounds of trim-and-TLS; 0 if fewer than min_points. start: an extra
+ * candidate start line (or NULL), the one with most points within start_tol (Q16) wins, half-medians first. */
+static int fit_line_trimmed(const int32_t *xs, const int32_t *ys, int n, int iterations, int min_points,
+                            const line_t *start, int64_t start_tol, pfcw_fx_flags_t *fl, fit_t *out)
+{
+    if (n < 2 || n < min_points) {
+        return 0;
+    }
+    line_t line, hm;
+    int have = line_through_half_medians(xs, ys, n, fl, &hm);
+    if (start != NULL) {
+        line_t cands[2];
+        int nc = 0;
+        if (have) {
+            cands[nc++] = hm;
+        }
+        cands[nc++] = *start;
+        int best = 0, best_support = -1;
+        for (int c = 0; c < nc; c++) {
+            int support = 0;
+            for (int i = 0; i < n; i++) {
+                support += iabs64(residual(&cands[c], xs[i], ys[i])) <= start_tol;
+            }
+            if (support > best_support) {
+                best_support = support;
+                best = c;
+            }
+        }
+        line = cands[best];
+    } else {
+        if (!have) {
+            return 0;
+        }
+        line = hm;
+    }
+    uint8_t keep[PFCW_CORNERS_MAX_LINES], nk[PFCW_CORNERS_MAX_LINES];
+    memset(keep, 1, sizeof keep);
+    int32_t r[PFCW_CORNERS_MAX_LINES], kx[PFCW_CORNERS_MAX_LINES], ky[PFCW_CORNERS_MAX_LINES];
+    for (int it = 0; it < iterations; it++) {
+        int nkeep = 0;
+        for (int i = 0; i < n; i++) {
+            int64_t v = iabs64(residual(&line, xs[i], ys[i]));
+            r[i] = (int32_t)imin64(v, INT32_MAX);
+            if (keep[i]) {
+                kx[nkeep++] = r[i];
+            }
+        }
+        /* sigma = 1.4826 median |r| (Q17 x Q16 -> Q16); threshold k max(sigma, floor) (Q16 x Q8 -> Q16) */
+        int64_t sigma = pfcw_rshift_round(median2(kx, nkeep) * K(MAD_SIGMA_Q16), Q_DIST + 1);
+        int64_t thr = pfcw_rshift_round(imax64(sigma, K(SIGMA_FLOOR_Q16)) * K(TRIM_K_Q8), 8);
+        int cnt = 0;
+        for (int i = 0; i < n; i++) {
+            nk[i] = (int64_t)r[i] <= thr;
+            if (nk[i]) {
+                kx[cnt] = xs[i];
+                ky[cnt++] = ys[i];
+            }
+        }
+        if (cnt < min_points) {
+            break;
+        }
+        line_t refit;
+        if (!fit_line_tls(kx, ky, cnt, fl, &refit)) {
+            break;
+        }
+        line = refit;
+        memcpy(keep, nk, sizeof keep);
+    }
+    /* RMS: Q16 residuals squared (Q32; |r| < 2^27, 64 of them < 2^60), mean rounded, integer root -> Q16 */
+    int64_t ss = 0;
+    int nin = 0;
+    for (int i = 0; i < n; i++) {
+        if (keep[i]) {
+            int64_t v = residual(&line, xs[i], ys[i]);
+            ss += v * v;
+            nin++;
+        }
+    }
+    out->line = line;
+    memcpy(out->keep, keep, sizeof keep);
+    out->n_inliers = nin;
+    out->rms = (int64_t)pfcw_isqrt64((uint64_t)pfcw_div_round(ss, nin, fl));
+    return 1;
+}
+
+/* Intersection (Q16) of two lines; 0 if closer to parallel than asin(CORNERS_MIN_SIN_Q30 / 2^30). det in
+ * Q60 (<= 2^61) rounded to Q30 for the divisions; numerators Q46 (< 2^59); clamped to +-CORNERS_MAX_COORD. */
+static int intersect(const line_t *l1, const line_t *l2, pfcw_fx_flags_t *fl, pt_t *out)
+{
+    int64_t det = l1->a * l2->b - l1->b * l2->a;
+    if (iabs64(det) < shl(K(MIN_SIN_Q30), Q_UNIT)) {
+        return 0;
+    }
+    int64_t d30 = pfcw_rshift_round(det, Q_UNIT);
+    int64_t x = pfcw_div_round(l1->b * l2->c - l2->b * l1->c, d30, fl);
+    int64_t y = pfcw_div_round(l2->a * l1->c - l1->a * l2->c, d30, fl);
+    out->x = imax64(-K(MAX_COORD), imin64(K(MAX_COORD), x));
+    out->y = imax64(-K(MAX_COORD), imin64(K(MAX_COORD), y));
+    return 1;
+}
+
+/* ---------------------------------------------------------------- coarse outline (coarse.py) */
+
+/* y (Q16) of the line at integer x: -(a x + c) / b, the numerator in Q30 (div_q's range) */
+static int64_t y_at(const line_t *l, int64_t x, pfcw_fx_flags_t *fl)
+{
+    return pfcw_div_q(-(l->a * x + shl(l->c, Q_UNIT - Q_DIST)), l->b, Q_POS, fl);
+}
+
+static int64_t x_at(const line_t *l, int64_t y, pfcw_fx_flags_t *fl)
+{
+    return pfcw_div_q(-(l->b * y + shl(l->c, Q_UNIT - Q_DIST)), l->a, Q_POS, fl);
+}
+
+/* a run of integer scan lines first..first+count-1, evenly subsampled to at most max_lines (pos[round(
+ * linspace(0, n - 1, m))]: i (n - 1) / (m - 1) never has the fraction 1/2 for odd m - 1) */
+static int subsample(int64_t first, int64_t count, int max_lines, int32_t *out)
+{
+    if (count <= 0) {
+        return 0;
+    }
+    if (count <= max_lines) {
+        for (int64_t i = 0; i < count; i++) {
+            out[i] = (int32_t)(first + i);
+        }
+        return (int)count;
+    }
+    const int64_t m1 = max_lines - 1;
+    for (int64_t i = 0; i < max_lines; i++) {
+        out[i] = (int32_t)(first + (2 * i * (count - 1) + m1) / (2 * m1));
+    }
+    return max_lines;
+}
+
+/* Integer lines strictly between Q16 lo <= hi, skipping skip_pm2 / 2000 of the extent at each end; all lines
+ * strictly inside if that leaves fewer than min_points; within [0, size); at most max_lines */
+static int rows_between(int64_t lo, int64_t hi, int64_t skip_pm2, int64_t size, int min_points, int max_lines,
+                        int32_t *out)
+{
+    pfcw_fx_flags_t none = 0;
+    int64_t s = pfcw_div_round((hi - lo) * skip_pm2, 2000, &none);
+    int64_t first = ceil_pos(lo + s), last = floor_pos(hi - s);
+    if (last - first + 1 < min_points) {
+        first = ceil_pos(lo);
+        last = floor_pos(hi);
+        if (shl(first, Q_POS) <= lo) {
+            first++;
+        }
+        if (shl(last, Q_POS) >= hi) {
+            last--;
+        }
+    }
+    first = imax64(first, 0);
+    last = imin64(last, size - 1);
+    return subsample(first, last - first + 1, max_lines, out);
+}
+
+typedef struct {
+    const int16_t *img; /* the closed channel, or NULL: |2B - R - G| read from the ROI pixels (step 4b) */
+    const roi_t *rgb;
+    int64_t h, w;
+} plane_t;
+
+static int32_t at(const plane_t *p, int64_t y, int64_t x)
+{
+    if (p->img == NULL) {
+        const uint8_t *px = p->rgb->rgb + y * p->rgb->stride + 3 * x;
+        const int32_t v = 2 * (int32_t)px[2] - px[0] - px[1];
+        return v < 0 ? -v : v;
+    }
+    return p->img[y * p->w + x];
+}
+
+/* sample k of the profile along column (vertical) or row `fixed` from index start by step, clipped */
+static int32_t sample(const plane_t *p, int vertical, int64_t fixed, int64_t start, int64_t step, int64_t k)
+{
+    int64_t i = start + step * k;
+    if (vertical) {
+        return at(p, imin64(p->h - 1, imax64(0, i)), fixed);
+    }
+    return at(p, fixed, imin64(p->w - 1, imax64(0, i)));
+}
+
+typedef struct {
+    int64_t scale, contrast, surround; /* scale px; levels Q8 */
+} coarse_levels_t;
+
+/* Innermost strong split e in [scale, hi] of one profile (see the twin's box_step): R(e) = S_in - S_out
+ * (scale x the float's difference of means, exact), a local maximum, >= BOX_REL of the largest, outer box
+ * like surround; returns whether it was found and reaches the minimum response, and e. */
+static int box_step(const plane_t *pl, int vertical, int64_t fixed, int64_t start, int64_t step, int64_t hi,
+                    const coarse_levels_t *lv, int64_t *e_out)
+{
+#define P(k) ((int64_t)sample(pl, vertical, fixed, start, step, (k)))
+    const int64_t scale = lv->scale, ne = hi - scale + 1;
+    /* two passes over the sliding box sums (no buffer): the largest response, then the decisions */
+    int64_t rmax = INT64_MIN, best = -1, best_r = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        int64_t s_out = 0, s_in = 0;
+        for (int64_t k = 0; k < scale; k++) {
+            s_out += P(k);
+            s_in += P(scale + k);
+        }
+        int64_t prev = 0, cur = s_in - s_out, out_cur = s_out;
+        for (int64_t i = 0; i < ne; i++) {
+            const int64_t e = scale + i;
+            int64_t next = 0, out_next = 0;
+            if (i + 1 < ne) { /* slide both boxes by one sample */
+                s_out += P(e) - P(e - scale);
+                s_in += P(e + scale) - P(e);
+                next = s_in - s_out;
+                out_next = s_out;
+            }
+            if (pass == 0) {
+                rmax = imax64(rmax, cur);
+            } else if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next)) && 1000 * cur >= K(BOX_REL_PM) * rmax
+                       && (1000 << Q_LEVEL) * out_cur <= scale * (1000 * lv->surround + K(SURROUND_FRAC_PM) * lv->contrast)) {
+                best = i;
+                best_r = cur;
+            }
+            prev = cur;
+            cur = next;
+            out_cur = out_next;
+        }
+    }
+#undef P
+    if (best < 0) {
+        return 0;
+    }
+    *e_out = scale + best;
+    return (1000 << Q_LEVEL) * best_r >= K(MIN_BOX_STEP_PM) * scale * lv->contrast;
+}
+
+/* scan lines from index outer to inner: those with a strong split and its coordinate (Q12, on the half pixel) */
+static int coarse_splits(const plane_t *pl, const int32_t *lines, int nl, int64_t outer, int64_t inner, int vertical,
+                         const coarse_levels_t *lv, int32_t *fixed, int32_t *coord)
+{
+    const int64_t step = inner >= outer ? 1 : -1;
+    const int64_t start = outer - step * lv->scale;
+    const int64_t hi = lv->scale + iabs64(inner - outer);
+    int n = 0;
+    for (int i = 0; i < nl; i++) {
+        int64_t e;
+        if (box_step(pl, vertical, lines[i], start, step, hi, lv, &e)) {
+            fixed[n] = (int32_t)shl(lines[i], Q_PX);
+            coord[n++] = (int32_t)(shl(start, Q_PX) + step * (shl(e, Q_PX) - ONE_PX / 2));
+        }
+    }
+    return n;
+}
+
+/* coarse top, right, bottom, left (ROI coordinates); 0 means NO_EDGES */
+static int coarse_outline(const plane_t *pl, const int64_t box[4], const coarse_levels_t *lv,
+                          pfcw_fx_flags_t *fl, line_t lines[4])
+{
+    const int64_t h = pl->h, w = pl->w;
+    const int64_t x0 = box[0], y0 = box[1], x1 = box[2], y1 = box[3];
+    const int64_t bw = x1 - x0 + 1;
+    const int64_t yc = (y0 + y1) / 2, xc = (x0 + x1) / 2;
+    const int minp = (int)K(MIN_POINTS_LR);
+    const int it = (int)K(COARSE_TRIM_ITERATIONS);
+    const int64_t mid = K(COARSE_MIDDLE_PM);
+    const int64_t skip = round_half_even((1000 - mid) * bw, 2000);
+    int64_t first = imax64(x0 + skip, 0), last = imin64(x1 - skip, w - 1);
+    int32_t cols[PFCW_CORNERS_COARSE_MAX_LINES];
+    int ncols = subsample(first, last - first + 1, (int)PFCW_CORNERS_COARSE_MAX_LINES, cols);
+    if (yc < 2 || h - 1 - yc < 2 || xc < 2 || w - 1 - xc < 2 || ncols < minp) {
+        return 0;
+    }
+    int32_t fa[PFCW_CORNERS_MAX_LINES], fb[PFCW_CORNERS_MAX_LINES];
+    fit_t fit;
+    for (int k = 0; k < 2; k++) { /* top, bottom */
+        int n = coarse_splits(pl, cols, ncols, k == 0 ? 0 : h - 1, yc, 1, lv, fa, fb);
+        if (!fit_line_trimmed(fa, fb, n, it, minp, NULL, 0, fl, &fit)
+            || iabs64(fit.line.b) < K(COARSE_MIN_NORMAL_Q30)) {
+            return 0;
+        }
+        lines[k == 0 ? TOP : BOTTOM] = fit.line;
+    }
+    int32_t rows[2][PFCW_CORNERS_COARSE_MAX_LINES];
+    int nrows[2];
+    for (int k = 0; k < 2; k++) { /* left (x0), right (x1) */
+        const int64_t xb = k == 0 ? x0 : x1;
+        int64_t yt = y_at(&lines[TOP], xb, fl), yb = y_at(&lines[BOTTOM], xb, fl);
+        nrows[k] = rows_between(imin64(yt, yb), imax64(yt, yb), 1000 - mid, h, minp,
+                                (int)PFCW_CORNERS_COARSE_MAX_LINES, rows[k]);
+        if (nrows[k] < minp) {
+            return 0;
+        }
+    }
+    const line_t *t = &lines[TOP], *b = &lines[BOTTOM];
+    const int64_t dot = t->a * b->a + t->b * b->b;
+    int64_t ux, uy;
+    int have_u = dot >= 0 ? unit(t->a + b->a, t->b + b->b, fl, &ux, &uy) : unit(t->a - b->a, t->b - b->b, fl, &ux, &uy);
+    int64_t yt = y_at(t, xc, fl), yb = y_at(b, xc, fl);
+    /* tol = max(1 px, 0.1 |yb - yt|): corners_coord has corners_dist's 16 bits */
+    int64_t tol = imax64((int64_t)1 << Q_DIST, pfcw_div_round(iabs64(yb - yt) * K(COARSE_TOL_PM), 1000, fl));
+    for (int k = 0; k < 2; k++) {
+        int n = coarse_splits(pl, rows[k], nrows[k], k == 0 ? 0 : w - 1, xc, 0, lv, fa, fb);
+        /* fa: the rows (fixed, y), fb: the split columns (x) */
+        line_t st;
+        const line_t *stp = NULL;
+        if (n > 0 && have_u) {
+            st.a = uy;
+            st.b = -ux;
+            int64_t mx2 = median2(fb, n), my2 = median2(fa, n); /* Q13 */
+            st.c = pfcw_sat32(-pfcw_rshift_round(st.a * mx2 + st.b * my2, SH_DIST + 1), fl);
+            stp = &st;
+        }
+        if (!fit_line_trimmed(fb, fa, n, it, minp, stp, tol, fl, &fit)
+            || iabs64(fit.line.a) < K(COARSE_MIN_NORMAL_Q30)) {
+            return 0;
+        }
+        lines[k == 0 ? LEFT : RIGHT] = fit.line;
+    }
+    return 1;
+}
+
+/* ---------------------------------------------------------------- fine pass (edges.py refine_step) */
+
+/* Sub-pixel border (Q12 samples from the profile start) near `expected` (Q16) within `radius` (Q16), on a
+ * profile of n samples (see the twin): the outermost strong local maximum of D[k] = p[k+1] - p[k-1] leading
+ * into plate level, then the centroid of the positive forward differences around it. */
+static int refine_step(const plane_t *pl, int vertical, int64_t fixed, int64_t start, int64_t step, int64_t n,
+                       int64_t expected, int64_t radius, int64_t min_pm_c, int64_t level_x2, pfcw_fx_flags_t *fl,
+                       int64_t *at)
+{
+#define P(k) ((int64_t)sample(pl, vertical, fixed, start, step, (k)))
+    const int64_t lo = imax64(2, ceil_pos(expected - radius)), hi = imin64(n - 3, floor_pos(expected + radius));
+    int64_t top = INT64_MIN;
+    int any = 0;
+    for (int pass = 0; pass < 2; pass++) { /* pass 0: the strongest candidate; pass 1: the first strong one */
+        for (int64_t k = lo; k <= hi; k++) {
+            const int64_t d = P(k + 1) - P(k - 1);
+            if (!(d > P(k) - P(k - 2) && d >= P(k + 2) - P(k))) {
+                continue;
+            }
+            int64_t ahead = P(k + 2);
+            for (int64_t x = 1; x <= K(AHEAD_SLACK) && k + 2 + x <= n - 1; x++) {
+                ahead = imax64(ahead, P(k + 2 + x));
+            }
+            if ((2 << Q_LEVEL) * ahead < level_x2) {
+                continue;
+            }
+            if (pass == 0) {
+                top = imax64(top, d);
+                any = 1;
+                continue;
+            }
+            if ((1000 << Q_LEVEL) * d >= min_pm_c && 256 * d >= K(REFINE_REL_Q8) * top) {
+                /* forward differences g[j] = p[j+1] - p[j]; the run of positive ones around the peak */
+                const int64_t mg = n - 1;
+                const int64_t ii = imin64(imax64(k, 1), mg - 1);
+                int64_t num = 0, total = 0;
+                int grow_l = P(ii) - P(ii - 1) > 0, grow_r = P(ii + 1) - P(ii) > 0;
+                if (grow_l) {
+                    total += P(ii) - P(ii - 1);
+                    num += (P(ii) - P(ii - 1)) * (2 * (ii - 1) + 1);
+                }
+                if (grow_r) {
+                    total += P(ii + 1) - P(ii);
+                    num += (P(ii + 1) - P(ii)) * (2 * ii + 1);
+                }
+                for (int64_t s = 1; s < K(HALF_WINDOW); s++) {
+                    const int64_t lk = ii - 1 - s, rk = ii + s;
+                    grow_l = grow_l && lk >= 0 && P(lk + 1) - P(lk) > 0;
+                    grow_r = grow_r && rk <= mg - 1 && P(rk + 1) - P(rk) > 0;
+                    if (grow_l) {
+                        total += P(lk + 1) - P(lk);
+                        num += (P(lk + 1) - P(lk)) * (2 * lk + 1);
+                    }
+                    if (grow_r) {
+                        total += P(rk + 1) - P(rk);
+                        num += (P(rk + 1) - P(rk)) * (2 * rk + 1);
+                    }
+                }
+                if (total <= 0) {
+                    return 0;
+                }
+                /* sum g (j + 1/2) / sum g in Q12: the numerator sum g (2 j + 1) 2^11 */
+                *at = pfcw_div_round(shl(num, Q_PX - 1), total, fl);
+                return 1;
+            }
+        }
+        if (!any) {
+            return 0;
+        }
+    }
+    return 0;
+#undef P
+}
+
+/* the side's scan lines between its corners (Q16 quad), skipping the rounded corners, and the crossings (Q16) */
+static int scan_lines(int side, const line_t *line, const pt_t quad[4], int64_t h, int64_t w, pfcw_fx_flags_t *fl,
+                      int32_t *pos, int64_t *expected)
+{
+    const int horizontal = side == TOP || side == BOTTOM;
+    const pt_t *qa = &quad[SIDE_CORNERS[side][0]], *qb = &quad[SIDE_CORNERS[side][1]];
+    int64_t va = horizontal ? qa->x : qa->y, vb = horizontal ? qb->x : qb->y;
+    const int64_t size = horizontal ? w : h;
+    int64_t lo = imax64(imin64(va, vb), -ONE_POS), hi = imin64(imax64(va, vb), shl(size, Q_POS));
+    const int64_t skip_pm = horizontal ? K(SKIP_TB_PM) : K(SKIP_LR_PM);
+    const int need = (int)(horizontal ? K(MIN_POINTS_TB) : K(MIN_POINTS_LR));
+    int n = hi >= lo ? rows_between(lo, hi, 2 * skip_pm, size, need, MAXL, pos) : 0;
+    for (int i = 0; i < n; i++) {
+        expected[i] = horizontal ? y_at(line, pos[i], fl) : x_at(line, pos[i], fl);
+    }
+    return n;
+}
+
+/* border points (x, y; Q12) of one side: profiles from outside inwards, start = rint(expected) - inw half */
+static int scan_side(const plane_t *pl, int side, const int32_t *pos, const int64_t *expected, int n, int64_t band,
+                     int64_t min_pm_c, int64_t level_x2, pfcw_fx_flags_t *fl, int32_t *xs, int32_t *ys)
+{
+    const int64_t inw = side == TOP || side == LEFT ? 1 : -1;
+    const int vertical = side == TOP || side == BOTTOM;
+    const int64_t half = ceil_pos(band) + 3;
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        const int64_t start = round_half_even(expected[i], ONE_POS) - inw * half;
+        int64_t at;
+        if (refine_step(pl, vertical, pos[i], start, inw, 2 * half + 1, (expected[i] - shl(start, Q_POS)) * inw, band,
+                        min_pm_c, level_x2, fl, &at)) {
+            const int64_t c = shl(start, Q_PX) + inw * at;
+            const int64_t f = shl(pos[i], Q_PX);
+            xs[m] = (int32_t)(vertical ? f : c);
+            ys[m++] = (int32_t)(vertical ? c : f);
+        }
+    }
+    return m;
+}
+
+/* ---------------------------------------------------------------- quad (corners.py step 5) */
+
+static int tilts_ok(const line_t l[4])
+{
+    return iabs64(l[TOP].b) >= K(COS_TILT_TB_Q30) && iabs64(l[BOTTOM].b) >= K(COS_TILT_TB_Q30)
+           && iabs64(l[LEFT].a) >= K(COS_TILT_LR_Q30) && iabs64(l[RIGHT].a) >= K(COS_TILT_LR_Q30);
+}
+
+static int make_quad(const line_t l[4], pfcw_fx_flags_t *fl, pt_t q[4])
+{
+    return intersect(&l[TOP], &l[LEFT], fl, &q[0]) && intersect(&l[TOP], &l[RIGHT], fl, &q[1])
+           && intersect(&l[BOTTOM], &l[RIGHT], fl, &q[2]) && intersect(&l[BOTTOM], &l[LEFT], fl, &q[3]);
+}
+
+/* |TL->TR|, |TR->BR|, |BR->BL|, |BL->TL| in Q16 (floor): coordinates within +-2^29 keep the squares < 2^62 */
+static void side_lengths(const pt_t c[4], int64_t ln[4])
+{
+    for (int i = 0; i < 4; i++) {
+        int64_t dx = c[(i + 1) % 4].x - c[i].x, dy = c[(i + 1) % 4].y - c[i].y;
+        ln[i] = (int64_t)pfcw_isqrt64((uint64_t)(dx * dx + dy * dy));
+    }
+}
+
+/* angle(u, v) <= limit: the unit vectors' dot product (Q60) >= cos(limit) (Q30 << 30) */
+static int converge_ok(int64_t ux, int64_t uy, int64_t vx, int64_t vy, int64_t cos_q30, pfcw_fx_flags_t *fl)
+{
+    int64_t ax, ay, bx, by;
+    if (!unit(ux, uy, fl, &ax, &ay) || !unit(vx, vy, fl, &bx, &by)) {
+        return 0;
+    }
+    return ax * bx + ay * by >= shl(cos_q30, Q_UNIT);
+}
+
+static pfcw_corners_status_t check_quad(const pt_t c[4], const int32_t rms[4], const int64_t region[4], int64_t W,
+                                        int64_t H, pfcw_fx_flags_t *fl)
+{
+    int64_t ex[4], ey[4];
+    for (int i = 0; i < 4; i++) {
+        ex[i] = c[(i + 1) % 4].x - c[i].x;
+        ey[i] = c[(i + 1) % 4].y - c[i].y;
+    }
+    for (int i = 0; i < 4; i++) { /* clockwise (y down) and convex; |e| < 2^30: products < 2^60 */
+        if (!(ex[i] * ey[(i + 1) % 4] - ey[i] * ex[(i + 1) % 4] > 0)) {
+            return PFCW_CORNERS_STATUS_DEGENERATE_QUAD;
+        }
+    }
+    int64_t ln[4];
+    side_lengths(c, ln);
+    const int64_t w2 = ln[0] + ln[2], h2 = ln[1] + ln[3]; /* twice the mean width and height, Q16 */
+    if (!(K(MIN_ASPECT_Q8) * h2 <= 256 * w2 && 256 * w2 <= K(MAX_ASPECT_Q8) * h2)) {
+        return PFCW_CORNERS_STATUS_DEGENERATE_QUAD;
+    }
+    if (w2 < shl(2 * K(MIN_BOX_W), Q_POS) || h2 < shl(2 * K(MIN_BOX_H), Q_POS)) {
+        return PFCW_CORNERS_STATUS_TOO_SMALL;
+    }
+    int64_t rmax = 0;
+    for (int i = 0; i < 4; i++) {
+        rmax = imax64(rmax, rms[i]);
+    }
+    /* rms > max_rms + frac x height: 2000 rms > 2000 max_rms + frac_pm h2 (all 16 fractional bits) */
+    if (2000 * rmax > 2000 * K(MAX_RMS_Q16) + K(MAX_RMS_FRAC_PM) * h2) {
+        return PFCW_CORNERS_STATUS_BAD_FIT;
+    }
+    if (!converge_ok(ex[0], ey[0], -ex[2], -ey[2], K(COS_CONVERGENCE_TB_Q30), fl)
+        || !converge_ok(ex[1], ey[1], -ex[3], -ey[3], K(COS_CONVERGENCE_LR_Q30), fl)) {
+        return PFCW_CORNERS_STATUS_BAD_FIT;
+    }
+    for (int i = 0; i < 4; i++) {
+        if (c[i].x < shl(region[0], Q_POS) || c[i].x > shl(region[2], Q_POS) || c[i].y < shl(region[1], Q_POS)
+            || c[i].y > shl(region[3], Q_POS)) {
+            return PFCW_CORNERS_STATUS_BAD_FIT;
+        }
+    }
+    const int64_t half = ONE_POS / 2;
+    for (int i = 0; i < 4; i++) {
+        if (c[i].x < -half || c[i].y < -half || c[i].x > shl(W, Q_POS) - half || c[i].y > shl(H, Q_POS) - half) {
+            return PFCW_CORNERS_STATUS_OUT_OF_IMAGE;
+        }
+    }
+    return PFCW_CORNERS_STATUS_OK;
+}
+
+/* share^(1/4) x straightness x contrast term, Q16 (roots by isqrt) */
+static int64_t quality(const pfcw_corners_result_t *res, const pt_t c[4], int64_t contrast, pfcw_fx_flags_t *fl)
+{
+    const int64_t one = (int64_t)1 << Q_QUALITY;
+    int64_t sh[4];
+    for (int i = 0; i < 4; i++) {
+        sh[i] = imin64(one, pfcw_div_q(res->inliers[i], imax64(res->scanned[i], 1), Q_QUALITY, fl));
+    }
+    int64_t r4 = (int64_t)pfcw_isqrt64((uint64_t)((int64_t)pfcw_isqrt64((uint64_t)(sh[0] * sh[1]))
+                                                  * (int64_t)pfcw_isqrt64((uint64_t)(sh[2] * sh[3]))));
+    int64_t ln[4];
+    side_lengths(c, ln);
+    int64_t den = K(STRAIGHT_BASE_Q16) + pfcw_div_round(K(STRAIGHT_FRAC_PM) * (ln[1] + ln[3]), 2000, fl);
+    int64_t rmax = 0;
+    for (int i = 0; i < 4; i++) {
+        rmax = imax64(rmax, res->rms[i]);
+    }
+    int64_t t = pfcw_div_q(rmax, den, Q_QUALITY, fl);
+    int64_t straight = pfcw_div_q((int64_t)1 << 32, ((int64_t)1 << 32) + t * t, Q_QUALITY, fl);
+    int64_t con = imin64(one, pfcw_div_q(contrast, 4 * K(MIN_CONTRAST), Q_QUALITY, fl));
+    return pfcw_rshift_round(pfcw_rshift_round(r4 * straight, Q_QUALITY) * con, Q_QUALITY);
+}
+
+/* ---------------------------------------------------------------- the extraction (corners.py) */
+
+typedef struct {
+    int64_t box[4];    /* candidate box in ROI coordinates */
+    int64_t origin[4]; /* ROI in the frame, inclusive */
+    int64_t mx, my, W, H;
+} geometry_t;
+
+/* Step 4a: one more fine pass in a FLAT channel within CORNERS_FLAT_BAND of the lines; a side takes the new
+ * line if enough scan lines give inliers, it moves the side's ends at most the band and it is not more ragged
+ * than the colour channel's (plus the slack). Overwrites plane[0] (the colour channel is no longer needed). */
+static void flat_pass(const roi_t *r, pfcw_corners_work_t *wk, const chan_t *flat, int64_t closing, line_t lines[4],
+                      fit_t fits[4], pfcw_fx_flags_t *fl)
+{
+    pt_t quad[4];
+    if (!make_quad(lines, fl, quad)) {
+        return;
+    }
+    channel_plane(r, flat, wk->plane);
+    close_plane(wk, r->h, r->w, closing);
+    const plane_t pl = {wk->plane, r, r->h, r->w};
+    const int64_t band = K(FLAT_BAND_Q16);
+    const int64_t contrast = flat->plate_level - flat->surround_level;
+    int32_t(*pos)[PFCW_CORNERS_MAX_LINES] = wk->scan.pos;
+    int64_t(*expected)[PFCW_CORNERS_MAX_LINES] = wk->scan.expected;
+    int32_t *xs = wk->scan.xs, *ys = wk->scan.ys;
+    int n[4];
+    for (int side = 0; side < 4; side++) { /* every side's scan lines from the lines before this pass */
+        n[side] = scan_lines(side, &lines[side], quad, r->h, r->w, fl, pos[side], expected[side]);
+    }
+    for (int side = 0; side < 4; side++) {
+        const int m = scan_side(&pl, side, pos[side], expected[side], n[side], band, 2 * K(STEP_ABS_PM) * contrast,
+                                2 * flat->surround_level + contrast, fl, xs, ys);
+        const int need = (int)(side == TOP || side == BOTTOM ? K(MIN_POINTS_TB) : K(MIN_POINTS_LR));
+        fit_t f;
+        if (!fit_line_trimmed(xs, ys, m, (int)K(TRIM_ITERATIONS), need, NULL, 0, fl, &f)
+            || 1000 * (int64_t)f.n_inliers < K(FLAT_MIN_SHARE_PM) * n[side]) {
+            continue;
+        }
+        /* how far the new line is from the side's two corners: Q30 x Q16 (< 2^59) -> Q16 */
+        int64_t moved = 0;
+        for (int e = 0; e < 2; e++) {
+            const pt_t *q = &quad[SIDE_CORNERS[side][e]];
+            moved = imax64(moved, iabs64(pfcw_rshift_round(f.line.a * q->x + f.line.b * q->y, Q_UNIT) + f.line.c));
+        }
+        if (moved <= band && f.rms <= fits[side].rms + K(FLAT_RMS_SLACK_Q16)) {
+            fits[side] = f;
+            lines[side] = f.line;
+        }
+    }
+}
+
+/* Step 4b (band.py colour_band_side): a new side line at the outer edge of a run of strongly coloured pixels
+ * next to the side; col: |2B - R - G| over the ROI (Q1 of |B - (R + G) / 2|, exact); border_x: the side's
+ * crossings of its scan rows (Q16); h2: twice the plate height (Q16). 90th percentile (linear) times 100:
+ * P100; thr400 = max(400 MIN_COLOUR, P100) is 400 x the float's threshold. */
+static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const int32_t *rows, const int64_t *border_x,
+                            int n, int64_t outward, int64_t h2, pfcw_fx_flags_t *fl, fit_t *out)
+{
+    const int minp = (int)K(MIN_POINTS_LR);
+    if (n < minp) {
+        return 0;
+    }
+    const int64_t den = (int64_t)2000 << Q_POS; /* a per-mille share of plate_h = h2 / 2^17: pm h2 / den */
+    const int64_t length = imax64(4, (K(EUBAND_MAX_RUN_PM) * h2 + den - 1) / den + 3);
+    int64_t *starts = wk->scan.start[0];
+    int32_t *v = wk->sort; /* 3 n <= 3 MAX_LINES samples; free at this step */
+    int nv = 0;
+    for (int i = 0; i < n; i++) {
+        starts[i] = round_half_even(border_x[i], ONE_POS) - outward; /* one sample inside the side */
+        for (int64_t k = 1; k < 4; k++) {
+            v[nv++] = sample(col, 0, rows[i], starts[i], outward, k);
+        }
+    }
+    sort_i32(v, nv);
+    const int64_t pct = K(EUBAND_PERCENTILE);
+    const int64_t lo = (nv - 1) * pct / 100, rem = (nv - 1) * pct % 100;
+    const int64_t p100 = 100 * (int64_t)v[lo] + (rem ? rem * ((int64_t)v[lo + 1] - v[lo]) : 0);
+    const int64_t thr400 = imax64(400 * K(EUBAND_MIN_COLOUR), p100);
+    int32_t *keep_rows = wk->scan.rows;
+    int64_t *outers = wk->scan.start[1];
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+#define STRONG(k) (200 * (int64_t)sample(col, 0, rows[i], starts[i], outward, (k)) >= thr400)
+        int64_t first = -1;
+        for (int64_t k = 0; k < 4 && first < 0; k++) {
+            if (STRONG(k)) {
+                first = k;
+            }
+        }
+        if (first < 0) {
+            continue;
+        }
+        int64_t end = length;
+        for (int64_t k = first + 1; k < length; k++) {
+            if (!STRONG(k)) {
+                end = k;
+                break;
+            }
+        }
+#undef STRONG
+        const int64_t run = end - first;
+        if (run * den >= K(EUBAND_MIN_RUN_PM) * h2 && run * den <= K(EUBAND_MAX_RUN_PM) * h2 && end < length - 1) {
+            keep_rows[m] = rows[i];
+            outers[m++] = starts[i] + outward * end;
+        }
+    }
+    if (m < minp || 1000 * (int64_t)m < K(EUBAND_MIN_SHARE_PM) * n) {
+        return 0;
+    }
+    const int64_t half = K(EUBAND_HALF);
+    int32_t *xs = wk->scan.xs, *ys = wk->scan.ys;
+    int np = 0;
+    for (int i = 0; i < m; i++) {
+        const int64_t st = outers[i] + outward * half;
+        int64_t at;
+        /* min strength 0.25 thr on d = D / 4 (col): 400 D >= thr400, i.e. 1000 2^8 D >= 640 thr400 */
+        if (refine_step(col, 0, keep_rows[i], st, -outward, 2 * half + 1, shl(half, Q_POS), shl(half - 1, Q_POS),
+                        ((int64_t)1000 << Q_LEVEL) / 400 * thr400, INT64_MIN / 4, fl, &at)) {
+            xs[np] = (int32_t)(shl(st, Q_PX) - outward * at);
+            ys[np++] = (int32_t)shl(keep_rows[i], Q_PX);
+        }
+    }
+    return fit_line_trimmed(xs, ys, np, (int)K(EUBAND_TRIM_ITERATIONS), minp, NULL, 0, fl, out);
+}
+
+static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geometry_t *g, const chan_t *cc,
+                           const chan_t *flat, pfcw_fx_flags_t *fl, pfcw_corners_result_t *res)
+{
+    memset(res, 0, sizeof *res);
+    res->channel = cc->channel;
+    const int64_t contrast = cc->plate_level - cc->surround_level;
+    res->contrast = (int32_t)contrast;
+    res->status = PFCW_CORNERS_STATUS_LOW_CONTRAST;
+    if (contrast < K(MIN_CONTRAST)) {
+        return;
+    }
+    const int64_t bh = g->box[3] - g->box[1] + 1;
+    const int64_t closing = closing_size(bh);
+    channel_plane(r, cc, wk->plane);
+    close_plane(wk, r->h, r->w, closing);
+    const plane_t pl = {wk->plane, r, r->h, r->w};
+    const coarse_levels_t lv = {imax64(2, round_half_even(K(BOX_FRAC_PM) * bh, 1000)), contrast, cc->surround_level};
+    line_t lines[4];
+    if (!coarse_outline(&pl, g->box, &lv, fl, lines)) {
+        res->status = PFCW_CORNERS_STATUS_NO_EDGES;
+        return;
+    }
+    if (!tilts_ok(lines)) {
+        res->status = PFCW_CORNERS_STATUS_BAD_FIT;
+        return;
+    }
+    /* 4. one fine pass (the last: CORNERS_TRIM_ITERATIONS rounds) */
+    pt_t quad[4];
+    if (!make_quad(lines, fl, quad)) {
+        res->status = PFCW_CORNERS_STATUS_DEGENERATE_QUAD;
+        return;
+    }
+    int64_t ln[4];
+    side_lengths(quad, ln);
+    /* band = max(2 px, 0.1 x mean of the left and right side lengths), Q16 */
+    const int64_t band = imax64(K(BAND_PX_Q16), pfcw_div_round((ln[3] + ln[1]) * K(BAND_FRAC_PM), 2000, fl));
+    const int64_t min_pm_c = 2 * K(STEP_ABS_PM) * contrast;
+    const int64_t level_x2 = 2 * cc->surround_level + contrast;
+    fit_t fits[4];
+    int all = 1;
+    for (int side = 0; side < 4; side++) {
+        int32_t *pos = wk->scan.pos[side], *xs = wk->scan.xs, *ys = wk->scan.ys;
+        int64_t *expected = wk->scan.expected[side];
+        const int n = scan_lines(side, &lines[side], quad, r->h, r->w, fl, pos, expected);
+        const int m = scan_side(&pl, side, pos, expected, n, band, min_pm_c, level_x2, fl, xs, ys);
+        res->scanned[side] = n;
+        res->points[side] = m;
+        const int need = (int)(side == TOP || side == BOTTOM ? K(MIN_POINTS_TB) : K(MIN_POINTS_LR));
+        all &= fit_line_trimmed(xs, ys, m, (int)K(TRIM_ITERATIONS), need, NULL, 0, fl, &fits[side]);
+    }
+    if (!all) {
+        res->status = PFCW_CORNERS_STATUS_NO_EDGES;
+        return;
+    }
+    for (int side = 0; side < 4; side++) {
+        lines[side] = fits[side].line;
+    }
+    if (!tilts_ok(lines)) {
+        res->status = PFCW_CORNERS_STATUS_BAD_FIT;
+        return;
+    }
+    if (flat != NULL) {
+        flat_pass(r, wk, flat, closing, lines, fits, fl);
+    }
+    /* 4b. a coloured strip along a side of a white plate (the EU band) belongs to the plate */
+    if (cc->channel == GREY && make_quad(lines, fl, quad)) {
+        side_lengths(quad, ln);
+        const plane_t col = {NULL, r, r->h, r->w};
+        for (int k = 0; k < 2; k++) {
+            const int side = k == 0 ? LEFT : RIGHT;
+            int32_t *rows = wk->scan.pos[side];
+            int64_t *xs = wk->scan.expected[side];
+            const int n = scan_lines(side, &lines[side], quad, r->h, r->w, fl, rows, xs);
+            fit_t moved;
+            if (colour_band_side(wk, &col, rows, xs, n, k == 0 ? -1 : 1, ln[1] + ln[3], fl, &moved)) {
+                fits[side] = moved;
+                lines[side] = moved.line;
+            }
+        }
+    }
+    /* 5. the quad */
+    for (int side = 0; side < 4; side++) {
+        res->inliers[side] = fits[side].n_inliers;
+        res->rms[side] = (int32_t)fits[side].rms;
+    }
+    if (!make_quad(lines, fl, quad)) {
+        res->status = PFCW_CORNERS_STATUS_DEGENERATE_QUAD;
+        return;
+    }
+    pt_t corners[4];
+    int64_t sx = 0, sy = 0; /* 4 x centre, Q16 (< 2^32) */
+    for (int i = 0; i < 4; i++) {
+        corners[i].x = quad[i].x + shl(g->origin[0], Q_POS);
+        corners[i].y = quad[i].y + shl(g->origin[1], Q_POS);
+        sx += corners[i].x;
+        sy += corners[i].y;
+        res->corners[2 * i] = (int32_t)corners[i].x;
+        res->corners[2 * i + 1] = (int32_t)corners[i].y;
+    }
+    for (int side = 0; side < 4; side++) {
+        int64_t a = lines[side].a, b = lines[side].b;
+        /* to frame coordinates: c - (a rx0 + b ry0), Q30 x px -> Q16 */
+        int64_t ci = lines[side].c - pfcw_rshift_round(a * g->origin[0] + b * g->origin[1], Q_UNIT - Q_DIST);
+        /* positive inside: 4 x the value at the centre, (Q46 < 2^63) -> Q16 */
+        if (pfcw_rshift_round(a * sx + b * sy, Q_UNIT) + 4 * ci < 0) {
+            a = -a;
+            b = -b;
+            ci = -ci;
+        }
+        res->lines[3 * side] = (int32_t)a;
+        res->lines[3 * side + 1] = (int32_t)b;
+        res->lines[3 * side + 2] = pfcw_sat32(ci, fl);
+    }
+    const int64_t region[4] = {g->origin[0] - g->mx, g->origin[1] - g->my, g->origin[2] + g->mx, g->origin[3] + g->my};
+    res->status = check_quad(corners, res->rms, region, g->W, g->H, fl);
+    if (res->status == PFCW_CORNERS_STATUS_OK || res->status == PFCW_CORNERS_STATUS_OUT_OF_IMAGE) {
+        res->quality = (int32_t)quality(res, corners, contrast, fl);
+    }
+}
+
+static pfcw_corners_status_t fail(pfcw_corners_result_t *out, pfcw_corners_status_t st)
+{
+    memset(out, 0, sizeof *out);
+    out->status = st;
+    return st;
+}
+
+pfcw_corners_status_t pfcw_corners_extract(const uint8_t *rgb, int32_t roi_x0, int32_t roi_y0, int32_t roi_w,
+                                           int32_t roi_h, int32_t stride, int32_t box_x0, int32_t box_y0,
+                                           int32_t box_x1, int32_t box_y1, int32_t frame_w, int32_t frame_h,
+                                           pfcw_corners_work_t *work, pfcw_corners_result_t *out)
+{
+    if (out == NULL) {
+        return PFCW_CORNERS_STATUS_BAD_INPUT;
+    }
+    pfcw_corners_rect_t rect;
+    pfcw_corners_status_t st = pfcw_corners_roi(box_x0, box_y0, box_x1, box_y1, frame_w, frame_h, &rect);
+    if (st != PFCW_CORNERS_STATUS_OK) {
+        return fail(out, st);
+    }
+    if (rgb == NULL || work == NULL || roi_w < 1 || roi_h < 1 || (int64_t)stride < 3 * (int64_t)roi_w
+        || roi_x0 != rect.x0 || roi_y0 != rect.y0 || (int64_t)roi_x0 + roi_w - 1 != rect.x1
+        || (int64_t)roi_y0 + roi_h - 1 != rect.y1) {
+        return fail(out, PFCW_CORNERS_STATUS_BAD_INPUT);
+    }
+    if (roi_w > K(MAX_ROI_W) || roi_h > K(MAX_ROI_H) || (int64_t)roi_w * roi_h > K(MAX_ROI_PIXELS)) {
+        return fail(out, PFCW_CORNERS_STATUS_TOO_LARGE);
+    }
+    const roi_t r = {rgb, stride, roi_w, roi_h};
+    geometry_t g;
+    g.box[0] = imax64(box_x0, 0) - rect.x0;
+    g.box[1] = imax64(box_y0, 0) - rect.y0;
+    g.box[2] = imin64(box_x1, frame_w - 1) - rect.x0;
+    g.box[3] = imin64(box_y1, frame_h - 1) - rect.y0;
+    g.origin[0] = rect.x0;
+    g.origin[1] = rect.y0;
+    g.origin[2] = rect.x1;
+    g.origin[3] = rect.y1;
+    g.mx = rect.mx;
+    g.my = rect.my;
+    g.W = frame_w;
+    g.H = frame_h;
+    const int64_t bw = g.box[2] - g.box[0] + 1, bh = g.box[3] - g.box[1] + 1;
+    const int64_t yc = (g.box[1] + g.box[3]) / 2, xc = (g.box[0] + g.box[2]) / 2;
+    const int64_t inner[4] = {yc - bh / 8, yc + bh / 8, xc - bw / 5, xc + bw / 5};
+    chan_t chans[5];
+    const int nc = rank_channels(&r, work, inner, imax64(1, imin64(rect.mx, rect.my) / 2), chans);
+    if (nc < 0) {
+        return fail(out, PFCW_CORNERS_STATUS_TOO_LARGE);
+    }
+    pfcw_fx_flags_t fl = 0;
+    pfcw_corners_result_t res;
+    int have_first = 0;
+    for (int c = 0; c < nc && c < (int)K(CHANNEL_TRIES); c++) {
+        if (have_first && 2 * chans[c].score < chans[0].score) {
+            break;
+        }
+        /* the first FLAT channel in rank order other than this one, with contrast and a moderate mix */
+        const chan_t *flat = NULL;
+        for (int j = 0; j < nc && flat == NULL; j++) {
+            const chan_t *f = &chans[j];
+            if ((f->channel == FLAT_BY || f->channel == FLAT_GREEN) && j != c
+                && f->plate_level - f->surround_level >= K(FLAT_MIN_CONTRAST) && iabs64(f->mix) <= K(FLAT_MAX_MIX_Q24)) {
+                flat = f;
+            }
+        }
+        fit_in_channel(&r, work, &g, &chans[c], flat, &fl, &res);
+        if (res.status == PFCW_CORNERS_STATUS_OK || res.status == PFCW_CORNERS_STATUS_OUT_OF_IMAGE) {
+            *out = res;
+            out->fx_flags = (int32_t)fl;
+            return (pfcw_corners_status_t)out->status;
+        }
+        if (!have_first) {
+            *out = res;
+            have_first = 1;
+        }
+    }
+    out->fx_flags = (int32_t)fl;
+    return (pfcw_corners_status_t)out->status;
+}
+
+size_t pfcw_corners_work_size(void) { return sizeof(pfcw_corners_work_t); }
+size_t pfcw_corners_result_size(void) { return sizeof(pfcw_corners_result_t); }

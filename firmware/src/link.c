@@ -1,0 +1,496 @@
+/* FPGA/host -> DSP link parser and record stream checks; see pfcw_link.h and the twin golden/fixed/link_q.py. */
+#include "pfcw_link.h"
+
+#include <string.h>
+
+#include "pfcw_hmi.h" /* the warn-inject level range */
+
+#define LINK_DELIM 0x00u
+#define LINK_ESC 0x7Du
+#define LINK_ESC_XOR 0x20u
+
+#define OWN_MOTION_VALID_MASK 0x0007u
+#define WARN_VALID_MASK 0x03u
+#define FRAME_FLAGS_KNOWN \
+    (PFCW_FLAG_RECORD_OVERFLOW | PFCW_FLAG_LABEL_OVERFLOW | PFCW_FLAG_THR_ADAPTIVE | PFCW_FLAG_COLOUR_GATE)
+
+_Static_assert(PFCW_LINK_MAX_PAYLOAD == PFCW_MSG_LINK_ROI_BYTES + 3u * PFCW_LINK_ROI_MAX_PIXELS,
+               "LINK_MAX_PAYLOAD must be the largest ROI");
+_Static_assert(PFCW_LINK_MAX_PAYLOAD >= PFCW_HDR_BYTES + PFCW_MAX_RECORDS * PFCW_REC_BYTES + PFCW_TRL_BYTES,
+               "a full RECORDS stream must fit one link frame");
+_Static_assert(PFCW_LINK_MAX_PAYLOAD <= 0xFFFFu, "the length field is a u16");
+
+static uint32_t get_u16(const uint8_t *p)
+{
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 8);
+}
+
+static uint32_t get_u32(const uint8_t *p)
+{
+    return get_u16(p) | (get_u16(p + 2) << 16);
+}
+
+static uint64_t get_u64(const uint8_t *p)
+{
+    return (uint64_t)get_u32(p) | ((uint64_t)get_u32(p + 4) << 32);
+}
+
+static int16_t get_s16(const uint8_t *p)
+{
+    uint32_t v = get_u16(p);
+    /* two's complement by arithmetic, not by a conversion that C11 leaves implementation-defined */
+    return (int16_t)(v >= 0x8000u ? (int32_t)v - 0x10000 : (int32_t)v);
+}
+
+static void put_u16(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)((v >> 8) & 0xFFu);
+}
+
+static void put_u32(uint8_t *p, uint32_t v)
+{
+    put_u16(p, v & 0xFFFFu);
+    put_u16(p + 2, v >> 16);
+}
+
+/* reflected 0x04C11DB7 (0xEDB88320), four bits at a time: a 64-byte table instead of 1 KB */
+static const uint32_t crc_nibble[16] = {
+    0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u, 0x4DB26158u, 0x5005713Cu,
+    0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu, 0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu,
+};
+
+uint32_t pfcw_link_crc32(const uint8_t *data, uint32_t n, uint32_t crc)
+{
+    uint32_t c = ~crc;
+    for (uint32_t i = 0; i < n; i++) {
+        c ^= data[i];
+        c = (c >> 4) ^ crc_nibble[c & 0xFu];
+        c = (c >> 4) ^ crc_nibble[c & 0xFu];
+    }
+    return ~c;
+}
+
+void pfcw_link_rx_init(pfcw_link_rx_t *rx)
+{
+    memset(rx, 0, sizeof(*rx));
+    rx->msg.stream_status = PFCW_STREAM_OK;
+}
+
+pfcw_stream_status_t pfcw_link_records_check(const uint8_t *p, uint32_t n)
+{
+    if (n >= 4 && get_u32(p + PFCW_HDR_MAGIC_OFFSET) != PFCW_STREAM_MAGIC) {
+        return PFCW_STREAM_BAD_MAGIC;
+    }
+    if (n < PFCW_HDR_BYTES) {
+        return PFCW_STREAM_TRUNCATED;
+    }
+    if (get_u16(p + PFCW_HDR_VERSION_OFFSET) != PFCW_STREAM_VERSION) {
+        return PFCW_STREAM_BAD_VERSION;
+    }
+    if (get_u16(p + PFCW_HDR_HEADER_BYTES_OFFSET) != PFCW_HDR_BYTES ||
+        get_u16(p + PFCW_HDR_RECORD_BYTES_OFFSET) != PFCW_REC_BYTES) {
+        return PFCW_STREAM_BAD_LENGTH;
+    }
+    uint32_t rc = get_u16(p + PFCW_HDR_RECORD_COUNT_OFFSET);
+    uint32_t total = PFCW_HDR_BYTES + rc * PFCW_REC_BYTES + PFCW_TRL_BYTES; /* < 2^23: no overflow */
+    if (n < total) {
+        return PFCW_STREAM_TRUNCATED;
+    }
+    if (n > total) {
+        return PFCW_STREAM_BAD_LENGTH;
+    }
+    const uint8_t *t = p + total - PFCW_TRL_BYTES;
+    if (get_u32(t + PFCW_TRL_TRAILER_MAGIC_OFFSET) != PFCW_STREAM_TRAILER_MAGIC) {
+        return PFCW_STREAM_BAD_MAGIC;
+    }
+    if (get_u32(t + PFCW_TRL_TOTAL_BYTES_OFFSET) != total) {
+        return PFCW_STREAM_BAD_LENGTH;
+    }
+    if (pfcw_link_crc32(p, total - 4u, 0) != get_u32(t + PFCW_TRL_CRC32_OFFSET)) {
+        return PFCW_STREAM_BAD_CRC;
+    }
+    pfcw_frame_header_t h;
+    pfcw_link_records_header(p, &h);
+    for (uint32_t i = 0; i < rc; i++) {
+        if (get_u32(p + PFCW_HDR_BYTES + i * PFCW_REC_BYTES + PFCW_REC_RESERVED_OFFSET) != 0) {
+            return PFCW_STREAM_BAD_RECORD;
+        }
+    }
+    if (h.width < 1 || h.width > PFCW_MAX_WIDTH || h.height < 1 || h.height > PFCW_MAX_HEIGHT) {
+        return PFCW_STREAM_BAD_RECORD;
+    }
+    if (h.flags & ~FRAME_FLAGS_KNOWN) {
+        return PFCW_STREAM_BAD_RECORD;
+    }
+    if (!(h.record_count <= h.passed_count && h.passed_count <= h.component_count &&
+          h.component_count <= PFCW_LABELS_MAX) ||
+        h.record_count > PFCW_MAX_RECORDS) {
+        return PFCW_STREAM_BAD_RECORD;
+    }
+    for (uint32_t i = 0; i < rc; i++) {
+        pfcw_record_t r;
+        pfcw_link_records_record(p, i, &r);
+        if (!(r.x0 <= r.first_x && r.first_x <= r.x1 && r.x1 < h.width && r.y0 <= r.y1 && r.y1 < h.height)) {
+            return PFCW_STREAM_BAD_RECORD;
+        }
+        uint64_t box = (uint64_t)(r.x1 - r.x0 + 1u) * (uint64_t)(r.y1 - r.y0 + 1u);
+        if (r.area < 1 || r.area > box) {
+            return PFCW_STREAM_BAD_RECORD;
+        }
+        const uint32_t counts[9] = {r.run_count,    r.edge_count,  r.transitions,  r.blue_count,   r.yellow_count,
+                                    r.green_count,  r.white_count, r.colour_count, r.top_run_count};
+        for (int k = 0; k < 9; k++) {
+            if (counts[k] > r.area) {
+                return PFCW_STREAM_BAD_RECORD;
+            }
+        }
+        uint64_t a = r.area;
+        if ((uint64_t)r.edge_sum > 255u * a) {
+            return PFCW_STREAM_BAD_RECORD;
+        }
+        if (!(r.x0 * a <= r.sum_x && r.sum_x <= r.x1 * a && r.y0 * a <= r.sum_y && r.sum_y <= r.y1 * a)) {
+            return PFCW_STREAM_BAD_RECORD;
+        }
+    }
+    return PFCW_STREAM_OK;
+}
+
+void pfcw_link_records_header(const uint8_t *p, pfcw_frame_header_t *h)
+{
+    h->version = (uint16_t)get_u16(p + PFCW_HDR_VERSION_OFFSET);
+    h->header_bytes = (uint16_t)get_u16(p + PFCW_HDR_HEADER_BYTES_OFFSET);
+    h->record_bytes = (uint16_t)get_u16(p + PFCW_HDR_RECORD_BYTES_OFFSET);
+    h->flags = (uint16_t)get_u16(p + PFCW_HDR_FLAGS_OFFSET);
+    h->frame_number = get_u32(p + PFCW_HDR_FRAME_NUMBER_OFFSET);
+    h->width = (uint16_t)get_u16(p + PFCW_HDR_WIDTH_OFFSET);
+    h->height = (uint16_t)get_u16(p + PFCW_HDR_HEIGHT_OFFSET);
+    h->record_count = (uint16_t)get_u16(p + PFCW_HDR_RECORD_COUNT_OFFSET);
+    h->passed_count = (uint16_t)get_u16(p + PFCW_HDR_PASSED_COUNT_OFFSET);
+    h->component_count = (uint16_t)get_u16(p + PFCW_HDR_COMPONENT_COUNT_OFFSET);
+    h->threshold = p[PFCW_HDR_THRESHOLD_OFFSET];
+    h->mean_edge = p[PFCW_HDR_MEAN_EDGE_OFFSET];
+    h->top_runs = get_u32(p + PFCW_HDR_TOP_RUNS_OFFSET);
+}
+
+void pfcw_link_records_record(const uint8_t *p, uint32_t i, pfcw_record_t *r)
+{
+    const uint8_t *q = p + PFCW_HDR_BYTES + i * PFCW_REC_BYTES;
+    r->x0 = (uint16_t)get_u16(q + PFCW_REC_X0_OFFSET);
+    r->y0 = (uint16_t)get_u16(q + PFCW_REC_Y0_OFFSET);
+    r->x1 = (uint16_t)get_u16(q + PFCW_REC_X1_OFFSET);
+    r->y1 = (uint16_t)get_u16(q + PFCW_REC_Y1_OFFSET);
+    r->first_x = (uint16_t)get_u16(q + PFCW_REC_FIRST_X_OFFSET);
+    r->top_run_count = (uint16_t)get_u16(q + PFCW_REC_TOP_RUN_COUNT_OFFSET);
+    r->area = get_u32(q + PFCW_REC_AREA_OFFSET);
+    r->run_count = get_u32(q + PFCW_REC_RUN_COUNT_OFFSET);
+    r->edge_count = get_u32(q + PFCW_REC_EDGE_COUNT_OFFSET);
+    r->edge_sum = get_u32(q + PFCW_REC_EDGE_SUM_OFFSET);
+    r->transitions = get_u32(q + PFCW_REC_TRANSITIONS_OFFSET);
+    r->blue_count = get_u32(q + PFCW_REC_BLUE_COUNT_OFFSET);
+    r->yellow_count = get_u32(q + PFCW_REC_YELLOW_COUNT_OFFSET);
+    r->green_count = get_u32(q + PFCW_REC_GREEN_COUNT_OFFSET);
+    r->white_count = get_u32(q + PFCW_REC_WHITE_COUNT_OFFSET);
+    r->colour_count = get_u32(q + PFCW_REC_COLOUR_COUNT_OFFSET);
+    r->reserved = get_u32(q + PFCW_REC_RESERVED_OFFSET);
+    r->sum_x = get_u64(q + PFCW_REC_SUM_X_OFFSET);
+    r->sum_y = get_u64(q + PFCW_REC_SUM_Y_OFFSET);
+}
+
+void pfcw_link_read_roi(const uint8_t *p, pfcw_link_roi_t *roi)
+{
+    roi->frame_number = get_u32(p + PFCW_MSG_LINK_ROI_FRAME_NUMBER_OFFSET);
+    roi->candidate = (uint16_t)get_u16(p + PFCW_MSG_LINK_ROI_CANDIDATE_OFFSET);
+    roi->x0 = (uint16_t)get_u16(p + PFCW_MSG_LINK_ROI_X0_OFFSET);
+    roi->y0 = (uint16_t)get_u16(p + PFCW_MSG_LINK_ROI_Y0_OFFSET);
+    roi->w = (uint16_t)get_u16(p + PFCW_MSG_LINK_ROI_W_OFFSET);
+    roi->h = (uint16_t)get_u16(p + PFCW_MSG_LINK_ROI_H_OFFSET);
+    roi->rgb = p + PFCW_MSG_LINK_ROI_BYTES;
+}
+
+void pfcw_link_read_own_motion(const uint8_t *p, pfcw_link_own_motion_t *m)
+{
+    m->speed = (uint16_t)get_u16(p + PFCW_MSG_LINK_OWN_MOTION_SPEED_OFFSET);
+    m->yaw_rate = get_s16(p + PFCW_MSG_LINK_OWN_MOTION_YAW_RATE_OFFSET);
+    m->accel = get_s16(p + PFCW_MSG_LINK_OWN_MOTION_ACCEL_OFFSET);
+    m->valid = (uint16_t)get_u16(p + PFCW_MSG_LINK_OWN_MOTION_VALID_OFFSET);
+}
+
+void pfcw_link_read_warn_inject(const uint8_t *p, pfcw_link_warn_inject_t *w)
+{
+    w->level = p[PFCW_MSG_LINK_WARN_INJECT_LEVEL_OFFSET];
+    w->reason = p[PFCW_MSG_LINK_WARN_INJECT_REASON_OFFSET];
+    w->valid = p[PFCW_MSG_LINK_WARN_INJECT_VALID_OFFSET];
+    w->ttc_ms = (uint16_t)get_u16(p + PFCW_MSG_LINK_WARN_INJECT_TTC_MS_OFFSET);
+    w->range_cm = (uint16_t)get_u16(p + PFCW_MSG_LINK_WARN_INJECT_RANGE_CM_OFFSET);
+    w->closing_cms = get_s16(p + PFCW_MSG_LINK_WARN_INJECT_CLOSING_CMS_OFFSET);
+    w->track_id = (uint16_t)get_u16(p + PFCW_MSG_LINK_WARN_INJECT_TRACK_ID_OFFSET);
+}
+
+void pfcw_link_read_frame_end(const uint8_t *p, uint32_t *frame_number, uint32_t *time_ms)
+{
+    *frame_number = get_u32(p + PFCW_MSG_LINK_FRAME_END_FRAME_NUMBER_OFFSET);
+    *time_ms = get_u32(p + PFCW_MSG_LINK_FRAME_END_TIME_MS_OFFSET);
+}
+
+static uint32_t fixed_size(uint8_t type)
+{
+    switch (type) {
+    case PFCW_LINK_TYPE_OWN_MOTION:
+        return PFCW_MSG_LINK_OWN_MOTION_BYTES;
+    case PFCW_LINK_TYPE_FRAME_END:
+        return PFCW_MSG_LINK_FRAME_END_BYTES;
+    case PFCW_LINK_TYPE_WARN_INJECT:
+        return PFCW_MSG_LINK_WARN_INJECT_BYTES;
+    case PFCW_LINK_TYPE_STOP:
+        return PFCW_MSG_LINK_STOP_BYTES;
+    default:
+        return 0;
+    }
+}
+
+static pfcw_link_status_t check_roi(const uint8_t *p, uint32_t n)
+{
+    if (n < PFCW_MSG_LINK_ROI_BYTES) {
+        return PFCW_LINK_STATUS_BAD_LENGTH;
+    }
+    pfcw_link_roi_t r;
+    pfcw_link_read_roi(p, &r);
+    uint64_t pixels = (uint64_t)r.w * r.h;
+    if ((uint64_t)n != PFCW_MSG_LINK_ROI_BYTES + 3u * pixels) {
+        return PFCW_LINK_STATUS_BAD_LENGTH;
+    }
+    if (r.w < 1 || r.h < 1 || pixels > PFCW_LINK_ROI_MAX_PIXELS || (uint32_t)r.x0 + r.w > PFCW_MAX_WIDTH ||
+        (uint32_t)r.y0 + r.h > PFCW_MAX_HEIGHT || get_u16(p + PFCW_MSG_LINK_ROI_RESERVED_OFFSET) != 0) {
+        return PFCW_LINK_STATUS_BAD_VALUE;
+    }
+    return PFCW_LINK_STATUS_OK;
+}
+
+static pfcw_link_status_t check_own_motion(const uint8_t *p)
+{
+    pfcw_link_own_motion_t m;
+    pfcw_link_read_own_motion(p, &m);
+    /* one encoding per message, as in the HMI protocol: a value without its validity flag is 0 */
+    if ((m.valid & ~OWN_MOTION_VALID_MASK) || (!(m.valid & 1u) && m.speed) || (!(m.valid & 2u) && m.yaw_rate) ||
+        (!(m.valid & 4u) && m.accel)) {
+        return PFCW_LINK_STATUS_BAD_VALUE;
+    }
+    return PFCW_LINK_STATUS_OK;
+}
+
+static pfcw_link_status_t check_warn_inject(const uint8_t *p)
+{
+    pfcw_link_warn_inject_t w;
+    pfcw_link_read_warn_inject(p, &w);
+    if (w.level > PFCW_HMI_LEVEL_FAULT || (w.valid & ~WARN_VALID_MASK) ||
+        p[PFCW_MSG_LINK_WARN_INJECT_RESERVED_OFFSET] != 0 || (!(w.valid & 1u) && w.ttc_ms) ||
+        (!(w.valid & 2u) && w.range_cm) || (w.track_id == 0 && w.closing_cms != 0)) {
+        return PFCW_LINK_STATUS_BAD_VALUE;
+    }
+    return PFCW_LINK_STATUS_OK;
+}
+
+pfcw_link_status_t pfcw_link_decode_body(const uint8_t *body, uint32_t n, pfcw_link_msg_t *msg)
+{
+    msg->stream_status = PFCW_STREAM_OK;
+    if (n < PFCW_LINK_MIN_BODY) {
+        return PFCW_LINK_STATUS_TOO_SHORT;
+    }
+    uint32_t plen = n - PFCW_LINK_MIN_BODY;
+    msg->type = body[PFCW_MSG_LINK_HEADER_TYPE_OFFSET];
+    msg->seq = body[PFCW_MSG_LINK_HEADER_SEQ_OFFSET];
+    msg->length = (uint16_t)get_u16(body + PFCW_MSG_LINK_HEADER_LENGTH_OFFSET);
+    msg->payload = body + PFCW_MSG_LINK_HEADER_BYTES;
+    if (pfcw_link_crc32(body, n - PFCW_LINK_CRC_BYTES, 0) != get_u32(body + n - PFCW_LINK_CRC_BYTES)) {
+        return PFCW_LINK_STATUS_BAD_CRC;
+    }
+    if (body[PFCW_MSG_LINK_HEADER_VERSION_OFFSET] != PFCW_LINK_VERSION) {
+        return PFCW_LINK_STATUS_BAD_VERSION;
+    }
+    if (msg->length != plen) {
+        return PFCW_LINK_STATUS_BAD_LENGTH;
+    }
+    uint8_t t = msg->type;
+    if (t != PFCW_LINK_TYPE_RECORDS && t != PFCW_LINK_TYPE_ROI && fixed_size(t) == 0) {
+        return PFCW_LINK_STATUS_UNKNOWN_TYPE;
+    }
+    uint32_t want = fixed_size(t);
+    if (want && plen != want) {
+        return PFCW_LINK_STATUS_BAD_LENGTH;
+    }
+    if (t == PFCW_LINK_TYPE_ROI) {
+        pfcw_link_status_t st = check_roi(msg->payload, plen);
+        if (st != PFCW_LINK_STATUS_OK) {
+            return st;
+        }
+    }
+    if (body[PFCW_MSG_LINK_HEADER_FLAGS_OFFSET] != 0) {
+        return PFCW_LINK_STATUS_BAD_VALUE;
+    }
+    switch (t) {
+    case PFCW_LINK_TYPE_RECORDS:
+        msg->stream_status = pfcw_link_records_check(msg->payload, plen);
+        return msg->stream_status == PFCW_STREAM_OK ? PFCW_LINK_STATUS_OK : PFCW_LINK_STATUS_BAD_STREAM;
+    case PFCW_LINK_TYPE_OWN_MOTION:
+        return check_own_motion(msg->payload);
+    case PFCW_LINK_TYPE_WARN_INJECT:
+        return check_warn_inject(msg->payload);
+    case PFCW_LINK_TYPE_STOP:
+        return get_u32(msg->payload) == PFCW_LINK_STOP_MAGIC ? PFCW_LINK_STATUS_OK : PFCW_LINK_STATUS_BAD_VALUE;
+    default:
+        return PFCW_LINK_STATUS_OK;
+    }
+}
+
+static pfcw_link_status_t end_candidate(pfcw_link_rx_t *rx)
+{
+    pfcw_link_status_t st;
+    if (rx->overflow) {
+        st = PFCW_LINK_STATUS_TOO_LONG;
+    } else if (rx->framing || rx->esc) {
+        st = PFCW_LINK_STATUS_FRAMING; /* an escape right before the delimiter is illegal too */
+    } else if (rx->len == 0) {
+        rx->count.idle++;
+        return PFCW_LINK_STATUS_PENDING;
+    } else {
+        st = pfcw_link_decode_body(rx->buf, rx->len, &rx->msg);
+    }
+    if (rx->msg.type == PFCW_LINK_TYPE_RECORDS && (st == PFCW_LINK_STATUS_OK || st == PFCW_LINK_STATUS_BAD_STREAM)) {
+        rx->count.by_stream[rx->msg.stream_status]++;
+    }
+    if (st == PFCW_LINK_STATUS_OK || st >= PFCW_LINK_STATUS_BAD_LENGTH) {
+        /* CRC and version passed: the seq can be trusted */
+        if (rx->have_seq && rx->msg.seq != rx->next_seq) {
+            rx->count.seq_gaps += (uint32_t)((rx->msg.seq - rx->next_seq) & 0xFF);
+        }
+        rx->have_seq = 1;
+        rx->next_seq = (uint8_t)(rx->msg.seq + 1u);
+    }
+    if (st == PFCW_LINK_STATUS_OK) {
+        rx->count.frames_ok++;
+    } else {
+        rx->count.errors++;
+        rx->count.by_status[st]++;
+    }
+    return st;
+}
+
+pfcw_link_status_t pfcw_link_feed(pfcw_link_rx_t *rx, uint8_t byte)
+{
+    rx->count.bytes_in++;
+    if (byte == LINK_DELIM) {
+        pfcw_link_status_t st = rx->synced ? end_candidate(rx) : PFCW_LINK_STATUS_PENDING;
+        rx->synced = 1;
+        rx->len = 0;
+        rx->esc = rx->framing = rx->overflow = 0;
+        return st;
+    }
+    if (!rx->synced) {
+        rx->count.unsynced_bytes++;
+        return PFCW_LINK_STATUS_PENDING;
+    }
+    if (rx->overflow || rx->framing) {
+        return PFCW_LINK_STATUS_PENDING; /* the candidate is lost already: wait for its delimiter */
+    }
+    uint8_t b = byte;
+    if (rx->esc) {
+        rx->esc = 0;
+        if (byte != (LINK_DELIM ^ LINK_ESC_XOR) && byte != (LINK_ESC ^ LINK_ESC_XOR)) {
+            rx->framing = 1;
+            return PFCW_LINK_STATUS_PENDING;
+        }
+        b = (uint8_t)(byte ^ LINK_ESC_XOR);
+    } else if (byte == LINK_ESC) {
+        rx->esc = 1;
+        return PFCW_LINK_STATUS_PENDING;
+    }
+    if (rx->len >= PFCW_LINK_MAX_BODY) {
+        rx->overflow = 1;
+        return PFCW_LINK_STATUS_PENDING;
+    }
+    rx->buf[rx->len++] = b;
+    return PFCW_LINK_STATUS_PENDING;
+}
+
+pfcw_link_status_t pfcw_link_feed_n(pfcw_link_rx_t *rx, const uint8_t *data, uint32_t n, uint32_t *consumed)
+{
+    for (uint32_t i = 0; i < n; i++) {
+        pfcw_link_status_t st = pfcw_link_feed(rx, data[i]);
+        if (st != PFCW_LINK_STATUS_PENDING) {
+            *consumed = i + 1u;
+            return st;
+        }
+    }
+    *consumed = n;
+    return PFCW_LINK_STATUS_PENDING;
+}
+
+pfcw_link_status_t pfcw_link_put_frame(uint8_t *out, uint32_t cap, uint8_t type, uint8_t seq,
+                                       const uint8_t *payload, uint32_t n, uint32_t *written)
+{
+    *written = 0;
+    if (n > PFCW_LINK_MAX_PAYLOAD) {
+        return PFCW_LINK_STATUS_BAD_LENGTH;
+    }
+    uint8_t head[PFCW_MSG_LINK_HEADER_BYTES];
+    head[PFCW_MSG_LINK_HEADER_VERSION_OFFSET] = (uint8_t)PFCW_LINK_VERSION;
+    head[PFCW_MSG_LINK_HEADER_TYPE_OFFSET] = type;
+    head[PFCW_MSG_LINK_HEADER_SEQ_OFFSET] = seq;
+    head[PFCW_MSG_LINK_HEADER_FLAGS_OFFSET] = 0;
+    put_u16(head + PFCW_MSG_LINK_HEADER_LENGTH_OFFSET, n);
+    uint8_t crc[PFCW_LINK_CRC_BYTES];
+    put_u32(crc, pfcw_link_crc32(payload, n, pfcw_link_crc32(head, sizeof(head), 0)));
+    const uint8_t *parts[3] = {head, payload, crc};
+    const uint32_t sizes[3] = {sizeof(head), n, sizeof(crc)};
+    uint32_t k = 0;
+    if (cap < 1) {
+        return PFCW_LINK_STATUS_BAD_LENGTH;
+    }
+    out[k++] = LINK_DELIM;
+    for (int part = 0; part < 3; part++) {
+        for (uint32_t i = 0; i < sizes[part]; i++) {
+            uint8_t b = parts[part][i];
+            int special = b == LINK_DELIM || b == LINK_ESC;
+            if (k + (special ? 2u : 1u) + 1u > cap) { /* + 1: the closing delimiter */
+                return PFCW_LINK_STATUS_BAD_LENGTH;
+            }
+            if (special) {
+                out[k++] = LINK_ESC;
+                out[k++] = (uint8_t)(b ^ LINK_ESC_XOR);
+            } else {
+                out[k++] = b;
+            }
+        }
+    }
+    out[k++] = LINK_DELIM;
+    *written = k;
+    return PFCW_LINK_STATUS_OK;
+}
+
+static uint32_t ceil_pct(uint32_t size, uint32_t pct)
+{
+    return (size * pct + 99u) / 100u; /* size <= 65536: no overflow */
+}
+
+int pfcw_link_roi_rect(uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1, uint32_t width, uint32_t height,
+                       uint32_t *rx0, uint32_t *ry0, uint32_t *w, uint32_t *h)
+{
+    *rx0 = *ry0 = *w = *h = 0;
+    if (x0 > x1 || y0 > y1 || x1 >= width || y1 >= height) {
+        return 1;
+    }
+    uint32_t mx = ceil_pct(x1 - x0 + 1u, PFCW_LINK_ROI_MARGIN_X_PCT);
+    uint32_t my = ceil_pct(y1 - y0 + 1u, PFCW_LINK_ROI_MARGIN_Y_PCT);
+    mx = mx < PFCW_LINK_ROI_MIN_MARGIN ? PFCW_LINK_ROI_MIN_MARGIN : mx;
+    my = my < PFCW_LINK_ROI_MIN_MARGIN ? PFCW_LINK_ROI_MIN_MARGIN : my;
+    uint32_t a = x0 > mx ? x0 - mx : 0;
+    uint32_t b = y0 > my ? y0 - my : 0;
+    uint32_t c = x1 + mx < width ? x1 + mx : width - 1u;
+    uint32_t d = y1 + my < height ? y1 + my : height - 1u;
+    *rx0 = a;
+    *ry0 = b;
+    *w = c - a + 1u;
+    *h = d - b + 1u;
+    return 0;
+}

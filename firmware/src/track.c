@@ -1,0 +1,833 @@
+/* The plate tracker in fixed point; see pfcw_track.h. The twin golden/fixed/track_q.py states every step's
+ * formats, bounds and the deviations from golden.track; the comments here say why where the C differs in
+ * form (int64 intermediates, multiplies instead of left shifts of signed values, loops instead of lists). */
+#include "pfcw_track.h"
+
+#include "pfcw_fxmath.h"
+#include "pfcw_fxtrig.h"
+
+#define PQ ((int)PFCW_Q_track_pos_FRAC_BITS)
+#define AQ ((int)PFCW_Q_track_angle_FRAC_BITS)
+#define CQ ((int)PFCW_Q_track_cov_FRAC_BITS)
+#define YQ ((int)PFCW_Q_track_yaw_cov_FRAC_BITS)
+#define RQ ((int)PFCW_Q_track_ratio_FRAC_BITS)
+#define GQ ((int)PFCW_Q_track_gain_FRAC_BITS)
+#define DQ ((int)PFCW_Q_track_dt_FRAC_BITS)
+#define NQ ((int)PFCW_Q_track_noise_FRAC_BITS)
+#define PXQ ((int)PFCW_Q_track_px_FRAC_BITS)
+#define SQ ((int)PFCW_Q_track_score_FRAC_BITS)
+#define VQ ((int)PFCW_Q_track_var_FRAC_BITS)
+#define AVQ ((int)PFCW_Q_track_angle_var_FRAC_BITS)
+#define TRQ ((int)PFCW_Q_track_rate_FRAC_BITS)
+#define TRVQ ((int)PFCW_Q_track_rate_var_FRAC_BITS)
+#define MAX_TRACKS ((int)PFCW_TRACK_MAX_TRACKS)
+#define MAX_MEAS ((int)PFCW_TRACK_MAX_MEASUREMENTS)
+#define PI ((int64_t)PFCW_TRACK_PI_Q24)
+#define INNOV_LIMIT ((int64_t)1 << 30)
+#define R_LIMIT ((int64_t)1 << 25) /* distances camera -> plate clamped to 512 m */
+#define G_LIMIT ((int64_t)1 << 26) /* bias slope clamped to 1/16 per m (Q30) */
+#define US INT64_C(1000000)
+#define ONE(q) ((int64_t)1 << (q))
+
+static int64_t min64(int64_t a, int64_t b) { return a < b ? a : b; }
+static int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }
+static int64_t abs64(int64_t a) { return a < 0 ? -a : a; }
+static int64_t rr(int64_t x, int s) { return pfcw_rshift_round(x, s); }
+
+static int64_t clampf(int64_t x, int64_t lim, pfcw_fx_flags_t *fl)
+{
+    if (x > lim) {
+        *fl |= PFCW_FX_STATUS_SATURATED;
+        return lim;
+    }
+    if (x < -lim) {
+        *fl |= PFCW_FX_STATUS_SATURATED;
+        return -lim;
+    }
+    return x;
+}
+
+static int32_t fold_yaw(int64_t a)
+{
+    const int64_t half = PI / 2;
+    int64_t m = (a + half) % PI;
+    if (m < 0) {
+        m += PI; /* floor modulo, as Python's % */
+    }
+    return (int32_t)(m - half);
+}
+
+static int in_range(int64_t v, int64_t lo, int64_t hi) { return v >= lo && v <= hi; }
+
+int pfcw_track_config_ok(const pfcw_track_config_t *c)
+{
+    if (c == NULL) {
+        return 0;
+    }
+    const int32_t pos[] = {c->ref_range_m, c->range_sigma_min_m, c->bearing_sigma_rad, c->yaw_sigma_rad,
+                           c->yaw_ref_range_m, c->reproj_sigma_px, c->jerk_psd, c->lateral_accel_psd,
+                           c->height_rate_psd, c->yaw_accel_psd, c->init_speed_sigma_mps, c->init_accel_sigma_mps2,
+                           c->init_lateral_speed_sigma_mps, c->init_yaw_rate_sigma_rps, c->gate_chi2,
+                           c->width_sigma_px, c->scale_cv_accel_psd, c->scale_jerk_psd, c->hyp_step_max,
+                           c->hyp_score_max, c->hyp_switch};
+    for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++) {
+        if (!in_range(pos[i], 1, ONE(24))) {
+            return 0;
+        }
+    }
+    if (!in_range(c->cam_fx, 1, ONE(30)) || !in_range(c->cam_fy, 1, ONE(30)) || abs64(c->cam_cx) > ONE(30)
+        || abs64(c->cam_cy) > ONE(30)) {
+        return 0;
+    }
+    if (!in_range(c->range_sigma_rel_at_ref, 1, ONE(RQ - 2)) || !in_range(c->range_bias_sigmas, 0, 16 * ONE(GQ))
+        || c->ref_range_m < ONE(PQ)) {
+        return 0;
+    }
+    if (abs64(c->view_margin_px) > ONE(24)) {
+        return 0;
+    }
+    for (int i = 0; i < 3; i++) {
+        if (abs64(c->cam_t[i]) > ONE(24)) {
+            return 0;
+        }
+        for (int j = 0; j < 3; j++) {
+            if (abs64(c->cam_r[i][j]) > ONE(RQ)) {
+                return 0;
+            }
+        }
+    }
+    const uint32_t counts[] = {c->confirm_hits, c->confirm_window, c->max_misses, c->width_noise_prior_frames,
+                               c->width_noise_memory_frames};
+    for (size_t i = 0; i < sizeof counts / sizeof counts[0]; i++) {
+        if (!in_range(counts[i], 1, ONE(12))) {
+            return 0;
+        }
+    }
+    if (c->confirm_hits > c->confirm_window) {
+        return 0;
+    }
+    if (!(c->hyp_step_max <= c->hyp_score_max && c->hyp_switch < c->hyp_score_max)) {
+        return 0;
+    }
+    return in_range(c->cam_width, 1, ONE(14)) && in_range(c->cam_height, 1, ONE(14));
+}
+
+_Static_assert(PFCW_Q_pose_rot_FRAC_BITS == PFCW_Q_track_ratio_FRAC_BITS, "pose rotations are track_ratio");
+_Static_assert(PFCW_Q_pose_t_FRAC_BITS >= PFCW_Q_track_pos_FRAC_BITS, "pose_t rounds down to track_pos");
+_Static_assert(PFCW_Q_pose_err_FRAC_BITS <= PFCW_Q_track_px_FRAC_BITS, "pose_err shifts up to track_px");
+
+void pfcw_track_cand_from_pose(const int32_t R[3][3], const int32_t T[3], int32_t err, const pfcw_track_config_t *c,
+                               pfcw_plate_cand_t *out, uint32_t *fl)
+{
+    if (R == NULL || T == NULL || c == NULL || out == NULL || fl == NULL) {
+        return;
+    }
+    int64_t n[2];
+    for (int i = 0; i < 2; i++) {
+        n[i] = rr((int64_t)c->cam_r[i][0] * R[0][2] + (int64_t)c->cam_r[i][1] * R[1][2]
+                  + (int64_t)c->cam_r[i][2] * R[2][2], RQ);
+    }
+    int64_t a = pfcw_atan2_q30(n[1], n[0], fl);
+    out->yaw = fold_yaw(rr(a, (int)PFCW_Q_fxtrig_angle_FRAC_BITS - AQ));
+    for (int i = 0; i < 3; i++) {
+        out->t[i] = (int32_t)rr(T[i], (int)PFCW_Q_pose_t_FRAC_BITS - PQ);
+    }
+    /* a multiply, not a shift: err may be negative in a malformed input */
+    out->reproj = pfcw_sat32((int64_t)err * ((int64_t)1 << (PXQ - (int)PFCW_Q_pose_err_FRAC_BITS)), fl);
+}
+
+static int meas_ok(const pfcw_plate_meas_t *m)
+{
+    if (m->n_cand < 1u || m->n_cand > 2u || m->width_px <= 0) {
+        return 0;
+    }
+    for (uint32_t i = 0; i < m->n_cand; i++) {
+        if (m->cand[i].t[2] <= 0 || m->cand[i].reproj < 0) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* ---- observation ---- */
+
+typedef struct obs {
+    uint32_t key;
+    int n;
+    int32_t p[2][3];
+    int32_t yaw[2];
+    int32_t err[2];
+    int32_t C[3][3];
+    int32_t yaw_var;
+    int32_t width_px;
+    int32_t depth;
+} obs_t;
+
+static int64_t range_sigma(const pfcw_track_config_t *c, int64_t r)
+{
+    pfcw_fx_flags_t unused = 0u;
+    int64_t rsq = rr(r * r, PQ);
+    int64_t s = rr(pfcw_div_round(rsq * c->range_sigma_rel_at_ref, c->ref_range_m, &unused), RQ - PQ);
+    return max64(c->range_sigma_min_m, s);
+}
+
+static void observe(const pfcw_plate_meas_t *m, const pfcw_track_config_t *c, obs_t *ob, pfcw_fx_flags_t *fl)
+{
+    int order[2] = {0, 1};
+    ob->n = (int)m->n_cand;
+    if (ob->n == 2 && m->cand[1].reproj < m->cand[0].reproj) {
+        order[0] = 1; /* stable: equal errors keep their order */
+        order[1] = 0;
+    }
+    for (int k = 0; k < ob->n; k++) {
+        const pfcw_plate_cand_t *cd = &m->cand[order[k]];
+        for (int i = 0; i < 3; i++) {
+            int64_t v = (int64_t)c->cam_r[i][0] * cd->t[0] + (int64_t)c->cam_r[i][1] * cd->t[1]
+                        + (int64_t)c->cam_r[i][2] * cd->t[2];
+            ob->p[k][i] = pfcw_sat32(rr(v, RQ) + c->cam_t[i], fl);
+        }
+        ob->yaw[k] = cd->yaw;
+        ob->err[k] = cd->reproj;
+    }
+    const int32_t *T = m->cand[order[0]].t;
+    uint64_t ss = (uint64_t)((int64_t)T[0] * T[0]) + (uint64_t)((int64_t)T[1] * T[1])
+                  + (uint64_t)((int64_t)T[2] * T[2]);
+    int64_t r = min64(pfcw_isqrt64(ss), R_LIMIT);
+    int64_t u[3] = {0, 0, 0};
+    if (r > 0) {
+        for (int i = 0; i < 3; i++) {
+            u[i] = pfcw_div_q(T[i], r, RQ, fl);
+        }
+    }
+    int64_t w[3];
+    for (int i = 0; i < 3; i++) {
+        w[i] = clampf(rr(c->cam_r[i][0] * u[0] + c->cam_r[i][1] * u[1] + c->cam_r[i][2] * u[2], RQ), ONE(RQ), fl);
+    }
+    int64_t s_r = range_sigma(c, r);
+    int64_t s_t = rr(c->bearing_sigma_rad * r, AQ);
+    int64_t vr = pfcw_sat32(rr(s_r * s_r, 2 * PQ - CQ), fl);
+    int64_t vt = pfcw_sat32(rr(s_t * s_t, 2 * PQ - CQ), fl);
+    int64_t dv = vr - vt;
+    for (int i = 0; i < 3; i++) {
+        for (int j = i; j < 3; j++) {
+            int64_t ww = rr(w[i] * w[j], RQ);
+            int64_t v = rr(ww * dv, RQ) + (i == j ? vt : 0);
+            ob->C[i][j] = ob->C[j][i] = pfcw_sat32(v, fl);
+        }
+    }
+    int64_t ratio = max64(ONE(GQ), pfcw_div_q(r, c->yaw_ref_range_m, GQ, fl));
+    int64_t ys = pfcw_sat32(rr(c->yaw_sigma_rad * ratio, GQ), fl);
+    ob->yaw_var = pfcw_sat32(rr(ys * ys, 2 * AQ - YQ), fl);
+    ob->key = m->key;
+    ob->width_px = m->width_px;
+    ob->depth = T[2];
+}
+
+/* ---- Kalman pieces ---- */
+
+static void dt_pow(int64_t dt, int64_t d[6])
+{
+    d[0] = ONE(DQ);
+    d[1] = dt;
+    for (int i = 2; i < 6; i++) {
+        d[i] = rr(d[i - 1] * dt, DQ);
+    }
+}
+
+static int64_t qterm(int64_t q, int64_t dn, int64_t cdiv)
+{
+    pfcw_fx_flags_t unused = 0u; /* cdiv > 0: never flags */
+    return pfcw_div_round(q * dn, cdiv, &unused);
+}
+
+/* P is row-major n x n */
+static void predict_ca(int32_t x[3], int32_t P[9], int64_t dt, int64_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+{
+    int64_t d[6];
+    dt_pow(dt, d);
+    int64_t h = rr(d[2], 1);
+    x[0] = pfcw_sat32((int64_t)x[0] + rr(x[1] * dt, DQ) + rr(x[2] * h, DQ), fl);
+    x[1] = pfcw_sat32((int64_t)x[1] + rr(x[2] * dt, DQ), fl);
+    int64_t A[3][3];
+    for (int j = 0; j < 3; j++) {
+        A[0][j] = pfcw_sat32(P[0 * 3 + j] + rr(P[1 * 3 + j] * dt, DQ) + rr(P[2 * 3 + j] * h, DQ), fl);
+        A[1][j] = pfcw_sat32(P[1 * 3 + j] + rr(P[2 * 3 + j] * dt, DQ), fl);
+        A[2][j] = P[2 * 3 + j];
+    }
+    static const int coef[6][2] = {{5, 20}, {4, 8}, {3, 6}, {3, 3}, {2, 2}, {1, 1}};
+    int k = 0;
+    int sh = qq + DQ - pq;
+    for (int i = 0; i < 3; i++) {
+        for (int j = i; j < 3; j++) {
+            const int64_t *a = A[i];
+            int64_t v;
+            if (j == 2) {
+                v = a[2];
+            } else if (j == 1) {
+                v = a[1] + rr(a[2] * dt, DQ);
+            } else {
+                v = a[0] + rr(a[1] * dt, DQ) + rr(a[2] * h, DQ);
+            }
+            v += rr(qterm(q, d[coef[k][0]], coef[k][1]), sh);
+            k++;
+            P[i * 3 + j] = P[j * 3 + i] = pfcw_sat32(v, fl);
+        }
+    }
+    for (int i = 0; i < 3; i++) {
+        P[i * 3 + i] = (int32_t)max64(P[i * 3 + i], 0);
+    }
+}
+
+static void predict_cv(int32_t x[2], int32_t P[4], int64_t dt, int64_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+{
+    int64_t d[6];
+    dt_pow(dt, d);
+    x[0] = pfcw_sat32((int64_t)x[0] + rr(x[1] * dt, DQ), fl);
+    int64_t a0[2];
+    for (int j = 0; j < 2; j++) {
+        a0[j] = pfcw_sat32(P[0 * 2 + j] + rr(P[1 * 2 + j] * dt, DQ), fl);
+    }
+    int sh = qq + DQ - pq;
+    int64_t p00 = a0[0] + rr(a0[1] * dt, DQ) + rr(qterm(q, d[3], 3), sh);
+    int64_t p01 = a0[1] + rr(qterm(q, d[2], 2), sh);
+    int64_t p11 = P[3] + rr(qterm(q, d[1], 1), sh);
+    P[0] = (int32_t)max64(pfcw_sat32(p00, fl), 0);
+    P[3] = (int32_t)max64(pfcw_sat32(p11, fl), 0);
+    P[1] = P[2] = pfcw_sat32(p01, fl);
+}
+
+static int64_t update_first(int32_t *x, int32_t *P, int n, int64_t innov, int64_t r, pfcw_fx_flags_t *fl)
+{
+    int64_t nu = clampf(innov, INNOV_LIMIT, fl);
+    int64_t s = (int64_t)P[0] + r;
+    int64_t col[3];
+    for (int i = 0; i < n; i++) {
+        col[i] = P[i * n];
+    }
+    for (int i = 0; i < n; i++) {
+        x[i] = pfcw_sat32(x[i] + pfcw_div_round(col[i] * nu, s, fl), fl);
+    }
+    for (int i = 0; i < n; i++) {
+        for (int j = i; j < n; j++) {
+            int32_t v = pfcw_sat32(P[i * n + j] - pfcw_div_round(col[i] * col[j], s, fl), fl);
+            P[i * n + j] = P[j * n + i] = v;
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        P[i * n + i] = (int32_t)max64(P[i * n + i], 0);
+    }
+    return s;
+}
+
+/* ---- scale filters ---- */
+
+static int32_t var_z(int64_t noise_w, int64_t noise_sum, int64_t w, int64_t k0, pfcw_fx_flags_t *fl)
+{
+    int64_t n2 = pfcw_div_q(noise_sum, noise_w, NQ, fl);
+    int64_t zm = pfcw_div_q(k0, w, PQ, fl);
+    int64_t a = pfcw_div_q(zm, w, 20, fl);
+    int64_t a2 = pfcw_sat32(rr(a * a, 20), fl);
+    return pfcw_sat32(rr(n2 * a2, NQ + 20 - CQ), fl);
+}
+
+static int32_t sq(int64_t sig, int src_q, int dst_q, pfcw_fx_flags_t *fl)
+{
+    return pfcw_sat32(rr(sig * sig, 2 * src_q - dst_q), fl);
+}
+
+static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
+{
+    int64_t w = ob->width_px;
+    int64_t k0 = pfcw_sat32(rr(w * ob->depth, PXQ), fl);
+    int64_t nw = (int64_t)c->width_noise_prior_frames << NQ;
+    int64_t ns = pfcw_sat32((int64_t)c->width_noise_prior_frames * rr((int64_t)c->width_sigma_px * c->width_sigma_px,
+                                                                       2 * PXQ - NQ), fl);
+    int32_t vz = var_z(nw, ns, w, k0, fl);
+    int32_t vv = sq(c->init_speed_sigma_mps, PQ, CQ, fl);
+    int32_t va = sq(c->init_accel_sigma_mps2, PQ, CQ, fl);
+    int32_t z0 = pfcw_div_q(k0, w, PQ, fl);
+    s->k0 = s->k = (int32_t)k0;
+    s->noise_w = (int32_t)nw;
+    s->noise_sum = (int32_t)ns;
+    s->cv[0] = z0;
+    s->cv[1] = 0;
+    s->P_cv[0] = vz;
+    s->P_cv[1] = s->P_cv[2] = 0;
+    s->P_cv[3] = vv;
+    s->ca[0] = z0;
+    s->ca[1] = s->ca[2] = 0;
+    for (int i = 0; i < 9; i++) {
+        s->P_ca[i] = 0;
+    }
+    s->P_ca[0] = vz;
+    s->P_ca[4] = vv;
+    s->P_ca[8] = va;
+}
+
+static void scale_predict(pfcw_track_scale_t *s, const pfcw_track_config_t *c, int64_t dt, pfcw_fx_flags_t *fl)
+{
+    int64_t rho = s->k > 0 ? pfcw_div_q(s->k0, s->k, 24, fl) : ONE(24);
+    int64_t rho2 = pfcw_sat32(rr(rho * rho, 24), fl);
+    int64_t q_cv = pfcw_sat32(rr(c->scale_cv_accel_psd * rho2, 24), fl);
+    int64_t q_ca = pfcw_sat32(rr(c->scale_jerk_psd * rho2, 24), fl);
+    predict_cv(s->cv, s->P_cv, dt, q_cv, GQ, CQ, fl);
+    predict_ca(s->ca, s->P_ca, dt, q_ca, GQ, CQ, fl);
+}
+
+static void scale_update(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
+{
+    int64_t w = ob->width_px;
+    int64_t r = var_z(s->noise_w, s->noise_sum, w, s->k0, fl);
+    int64_t zm = pfcw_div_q(s->k0, w, PQ, fl);
+    int64_t nu = zm - s->cv[0];
+    int64_t b = zm > 0 ? pfcw_div_q(w, zm, 24, fl) : 0;
+    int64_t nu_px = clampf(rr(clampf(nu, INNOV_LIMIT, fl) * b, 24), ONE(24), fl);
+    int64_t frac = pfcw_div_q(r, (int64_t)s->P_cv[0] + r, RQ, fl);
+    int64_t sample = pfcw_sat32(rr(rr(nu_px * nu_px, 2 * PXQ - NQ) * frac, RQ), fl);
+    int64_t mem = c->width_noise_memory_frames;
+    int64_t lam = pfcw_div_q(mem - 1, mem, RQ, fl);
+    s->noise_w = pfcw_sat32(rr(lam * s->noise_w, RQ) + ONE(NQ), fl);
+    s->noise_sum = pfcw_sat32(rr(lam * s->noise_sum, RQ) + sample, fl);
+    (void)update_first(s->cv, s->P_cv, 2, nu, r, fl);
+    (void)update_first(s->ca, s->P_ca, 3, zm - s->ca[0], r, fl);
+    s->k = pfcw_sat32(rr(w * ob->depth, PXQ), fl);
+}
+
+static int32_t rate_var(int64_t p00, int64_t p01, int64_t p11, int64_t rho, int64_t z, pfcw_fx_flags_t *fl)
+{
+    rho = clampf(rho, ONE(27), fl);
+    int64_t rsq = rr(rho * rho, 24);
+    int64_t num = p11 - 2 * rr(rho * p01, 24) + rr(rsq * p00, 24);
+    int64_t v1 = pfcw_div_q(pfcw_sat32(num, fl), z, PQ, fl);
+    return pfcw_div_q(v1, z, TRVQ - CQ + PQ, fl);
+}
+
+typedef struct scale_est {
+    int32_t rate, v_rate, rate_a, v_rate_a, acc, v_acc, cov, noise;
+} scale_est_t;
+
+static int scale_estimate(const pfcw_track_scale_t *s, scale_est_t *e, pfcw_fx_flags_t *fl)
+{
+    int64_t z = s->cv[0], dz = s->cv[1];
+    int64_t za = s->ca[0], dza = s->ca[1], ddza = s->ca[2];
+    if (!(z > 0 && za > 0)) {
+        return 0;
+    }
+    e->rate = pfcw_div_q(-dz, z, TRQ, fl);
+    e->v_rate = rate_var(s->P_cv[0], s->P_cv[1], s->P_cv[3], -(int64_t)e->rate, z, fl);
+    e->rate_a = pfcw_div_q(-dza, za, TRQ, fl);
+    e->acc = pfcw_div_q(-ddza, za, TRQ, fl);
+    e->v_rate_a = rate_var(s->P_ca[0], s->P_ca[1], s->P_ca[4], -(int64_t)e->rate_a, za, fl);
+    e->v_acc = rate_var(s->P_ca[0], s->P_ca[2], s->P_ca[8], -(int64_t)e->acc, za, fl);
+    int64_t ra = clampf(-(int64_t)e->rate_a, ONE(27), fl);
+    int64_t al = clampf(-(int64_t)e->acc, ONE(27), fl);
+    int64_t num = rr(rr(ra * al, 24) * s->P_ca[0], 24) - rr(ra * s->P_ca[2], 24) - rr(al * s->P_ca[1], 24)
+                  + s->P_ca[5];
+    int64_t v1 = pfcw_div_q(pfcw_sat32(num, fl), za, PQ, fl);
+    e->cov = pfcw_div_q(v1, za, TRVQ - CQ + PQ, fl);
+    int64_t n2 = pfcw_div_q(s->noise_sum, s->noise_w, NQ, fl);
+    uint64_t arg = n2 > 0 ? (uint64_t)n2 << NQ : 0u;
+    e->noise = (int32_t)rr((int64_t)pfcw_isqrt64(arg), NQ - PXQ);
+    return 1;
+}
+
+/* ---- the Kalman estimator ---- */
+
+static void kalman_init(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
+{
+    const int32_t *p = ob->p[0];
+    for (int i = 0; i < 9; i++) {
+        e->P_lon[i] = 0;
+    }
+    e->lon[0] = p[0];
+    e->lon[1] = e->lon[2] = 0;
+    e->P_lon[0] = ob->C[0][0];
+    e->P_lon[4] = sq(c->init_speed_sigma_mps, PQ, CQ, fl);
+    e->P_lon[8] = sq(c->init_accel_sigma_mps2, PQ, CQ, fl);
+    e->lat[0] = p[1];
+    e->lat[1] = 0;
+    e->P_lat[0] = ob->C[1][1];
+    e->P_lat[1] = e->P_lat[2] = 0;
+    e->P_lat[3] = sq(c->init_lateral_speed_sigma_mps, PQ, CQ, fl);
+    e->z = p[2];
+    e->P_z = ob->C[2][2];
+    int32_t yr = sq(c->init_yaw_rate_sigma_rps, AQ, YQ, fl);
+    e->yaw[0][0] = ob->yaw[0];
+    e->yaw[1][0] = ob->n > 1 ? ob->yaw[1] : ob->yaw[0];
+    for (int h = 0; h < 2; h++) {
+        e->yaw[h][1] = 0;
+        e->P_yaw[h][0] = ob->yaw_var;
+        e->P_yaw[h][1] = e->P_yaw[h][2] = 0;
+        e->P_yaw[h][3] = yr;
+    }
+    e->score = 0;
+    e->active = 0u;
+    scale_init(&e->scale, c, ob, fl);
+}
+
+static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, int64_t dt, pfcw_fx_flags_t *fl)
+{
+    predict_ca(e->lon, e->P_lon, dt, c->jerk_psd, GQ, CQ, fl);
+    scale_predict(&e->scale, c, dt, fl);
+    predict_cv(e->lat, e->P_lat, dt, c->lateral_accel_psd, GQ, CQ, fl);
+    e->P_z = pfcw_sat32((int64_t)e->P_z + rr(c->height_rate_psd * dt, GQ + DQ - CQ), fl);
+    for (int h = 0; h < 2; h++) {
+        predict_cv(e->yaw[h], e->P_yaw[h], dt, c->yaw_accel_psd, AQ, YQ, fl);
+    }
+}
+
+static int64_t yaw_cost(const pfcw_track_kalman_t *e, int h, int64_t y, int64_t r, pfcw_fx_flags_t *fl)
+{
+    int64_t d = fold_yaw(y - e->yaw[h][0]);
+    return pfcw_div_q(rr(d * d, 2 * AQ - YQ), (int64_t)e->P_yaw[h][0] + r, GQ, fl);
+}
+
+static int64_t yaw_update(pfcw_track_kalman_t *e, int h, int64_t y, int64_t r, pfcw_fx_flags_t *fl)
+{
+    int64_t innov = fold_yaw(y - e->yaw[h][0]);
+    int64_t s = update_first(e->yaw[h], e->P_yaw[h], 2, innov, r, fl);
+    e->yaw[h][0] = fold_yaw(e->yaw[h][0]);
+    return pfcw_div_q(rr(innov * innov, 2 * AQ - YQ), s, GQ, fl);
+}
+
+static void kalman_update(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
+{
+    int64_t r = ob->yaw_var;
+    int64_t lim = c->hyp_step_max;
+    int64_t step;
+    int pick[2] = {0, 1};
+    int h1 = 0;
+    if (ob->n == 2) {
+        int64_t straight = yaw_cost(e, 0, ob->yaw[0], r, fl) + yaw_cost(e, 1, ob->yaw[1], r, fl);
+        int64_t crossed = yaw_cost(e, 0, ob->yaw[1], r, fl) + yaw_cost(e, 1, ob->yaw[0], r, fl);
+        if (!(straight <= crossed)) {
+            pick[0] = 1;
+            pick[1] = 0;
+        }
+        int64_t nis[2];
+        for (int h = 0; h < 2; h++) {
+            nis[h] = yaw_update(e, h, ob->yaw[pick[h]], r, fl);
+        }
+        int64_t ea = clampf(ob->err[pick[0]], ONE(20), fl), eb = clampf(ob->err[pick[1]], ONE(20), fl);
+        int64_t s2 = (int64_t)c->reproj_sigma_px * c->reproj_sigma_px;
+        step = pfcw_div_q(4 * (ea * ea - eb * eb), s2, SQ, fl) + rr(nis[0] - nis[1], 1);
+        step = max64(-lim, min64(lim, step));
+    } else {
+        h1 = yaw_cost(e, 0, ob->yaw[0], r, fl) <= yaw_cost(e, 1, ob->yaw[0], r, fl) ? 0 : 1;
+        (void)yaw_update(e, h1, ob->yaw[0], r, fl);
+        step = h1 == 0 ? -lim : lim;
+    }
+    e->score = (int32_t)max64(-(int64_t)c->hyp_score_max, min64(c->hyp_score_max, (int64_t)e->score + step));
+    if (e->active == 0u && e->score > c->hyp_switch) {
+        e->active = 1u;
+    } else if (e->active == 1u && e->score < -c->hyp_switch) {
+        e->active = 0u;
+    }
+    int chosen;
+    if (ob->n == 2) {
+        chosen = pick[e->active];
+    } else {
+        chosen = 0; /* the only candidate, whichever hypothesis it went to */
+    }
+    const int32_t *p = ob->p[chosen];
+    (void)update_first(e->lon, e->P_lon, 3, (int64_t)p[0] - e->lon[0], ob->C[0][0], fl);
+    (void)update_first(e->lat, e->P_lat, 2, (int64_t)p[1] - e->lat[0], ob->C[1][1], fl);
+    (void)update_first(&e->z, &e->P_z, 1, (int64_t)p[2] - e->z, ob->C[2][2], fl);
+    scale_update(&e->scale, c, ob, fl);
+}
+
+/* ---- tracker ---- */
+
+void pfcw_track_init(pfcw_tracker_t *trk)
+{
+    if (trk == NULL) {
+        return;
+    }
+    trk->time_us = 0;
+    trk->has_time = 0u;
+    trk->next_id = 1u;
+    trk->n_tracks = 0u;
+}
+
+uint32_t pfcw_track_tracker_bytes(void) { return (uint32_t)sizeof(pfcw_tracker_t); }
+
+/* 1 and *d2 (Q16) when the pair has a gate, else 0 */
+static int gate_d2(const pfcw_track_slot_t *tr, const obs_t *ob, int64_t *d2, pfcw_fx_flags_t *fl)
+{
+    int64_t s00 = (int64_t)tr->est.P_lon[0] + ob->C[0][0];
+    int64_t s01 = ob->C[0][1];
+    int64_t s11 = (int64_t)tr->est.P_lat[0] + ob->C[1][1];
+    if (s00 <= 0) {
+        return 0;
+    }
+    int64_t d0 = clampf((int64_t)ob->p[0][0] - tr->est.lon[0], INNOV_LIMIT, fl);
+    int64_t d1 = clampf((int64_t)ob->p[0][1] - tr->est.lat[0], INNOV_LIMIT, fl);
+    int64_t s11p = s11 - pfcw_div_round(s01 * s01, s00, fl);
+    if (s11p <= 0) {
+        return 0;
+    }
+    int64_t ratio = pfcw_div_q(s01, s00, 24, fl);
+    int64_t e1 = d1 - rr(ratio * d0, 24);
+    const int64_t lim = ONE(31);
+    int64_t t[2];
+    const int64_t e[2] = {d0, e1}, s[2] = {s00, s11p};
+    for (int i = 0; i < 2; i++) {
+        int64_t root = (int64_t)pfcw_isqrt64((uint64_t)s[i] << CQ);
+        int64_t v = root > 0 ? pfcw_div_round(e[i] * ONE(20), root, fl) : lim;
+        t[i] = min64(abs64(v), lim);
+    }
+    *d2 = rr(t[0] * t[0], GQ) + rr(t[1] * t[1], GQ);
+    return 1;
+}
+
+static int outside_view(const pfcw_track_slot_t *tr, const pfcw_track_config_t *c, pfcw_fx_flags_t *fl)
+{
+    const pfcw_track_kalman_t *e = &tr->est;
+    int64_t pb[3] = {(int64_t)e->lon[0] - c->cam_t[0], (int64_t)e->lat[0] - c->cam_t[1], (int64_t)e->z - c->cam_t[2]};
+    int64_t P[3];
+    for (int i = 0; i < 3; i++) {
+        P[i] = rr(c->cam_r[0][i] * pb[0] + c->cam_r[1][i] * pb[1] + c->cam_r[2][i] * pb[2], RQ);
+    }
+    if (P[2] <= ((int64_t)PFCW_TRACK_MIN_DEPTH_UM << PQ) / US) {
+        return 1;
+    }
+    int64_t xz = clampf(pfcw_div_round(P[0] * ONE(24), P[2], fl), ONE(31), fl);
+    int64_t yz = clampf(pfcw_div_round(P[1] * ONE(24), P[2], fl), ONE(31), fl);
+    int64_t u = rr(xz * c->cam_fx, 24) + c->cam_cx;
+    int64_t v = rr(yz * c->cam_fy, 24) + c->cam_cy;
+    int64_t half = rr(tr->last_width, 1);
+    int64_t m = (int64_t)c->view_margin_px - half;
+    int64_t h = ONE(PXQ - 1);
+    return u < -h - m || u > ((int64_t)c->cam_width << PXQ) - h + m || v < -h - m
+           || v > ((int64_t)c->cam_height << PXQ) - h + m;
+}
+
+static void state_of(const pfcw_track_slot_t *tr, const pfcw_track_config_t *c, int64_t t_us, pfcw_track_state_t *o,
+                     pfcw_fx_flags_t *fl)
+{
+    const pfcw_track_kalman_t *e = &tr->est;
+    int64_t x = e->lon[0], vx = e->lon[1], ax = e->lon[2];
+    int64_t dx = x - c->cam_t[0], dy = (int64_t)e->lat[0] - c->cam_t[1], dz = (int64_t)e->z - c->cam_t[2];
+    int64_t r = min64(pfcw_isqrt64((uint64_t)(dx * dx) + (uint64_t)(dy * dy) + (uint64_t)(dz * dz)), R_LIMIT);
+    int64_t rsq = rr(r * r, PQ);
+    int64_t kb = c->range_bias_sigmas;
+    pfcw_fx_flags_t unused = 0u;
+    int64_t s = rr(pfcw_div_round(rsq * c->range_sigma_rel_at_ref, c->ref_range_m, &unused), RQ - PQ);
+    int64_t b, b1, b2;
+    if (s <= c->range_sigma_min_m) {
+        b = rr(kb * c->range_sigma_min_m, GQ);
+        b1 = b2 = 0;
+    } else {
+        int64_t g = clampf(pfcw_div_round(kb * c->range_sigma_rel_at_ref, c->ref_range_m, fl), G_LIMIT, fl);
+        b = rr(g * rsq, RQ);
+        int64_t gr = rr(g * r, RQ);
+        int64_t vxc = clampf(vx, ONE(24), fl);
+        b1 = rr(2 * gr * vxc, PQ);
+        int64_t inner = rr(clampf(vx, ONE(24), fl) * clampf(vx, ONE(24), fl), PQ) + rr(r * clampf(ax, ONE(24), fl), PQ);
+        b2 = rr(2 * g * clampf(inner, ONE(35), fl), RQ);
+    }
+    int sh = CQ - VQ;
+    int64_t bc_ = clampf(b, ONE(30), fl), b1c = clampf(b1, ONE(30), fl), b2c = clampf(b2, ONE(30), fl);
+    int64_t bb = rr(bc_ * bc_, PQ);
+    int64_t b11 = rr(b1c * b1c, PQ);
+    int64_t b22 = rr(b2c * b2c, PQ);
+    int64_t bcv = rr(bc_ * b1c, PQ);
+    scale_est_t se;
+    int has = scale_estimate(&e->scale, &se, fl);
+    uint32_t a = e->active;
+    o->time_us = t_us;
+    o->age_us = t_us - tr->born_us;
+    o->track_id = tr->id;
+    o->confirmed = tr->confirmed;
+    o->measured = tr->measured;
+    o->key = tr->key;
+    o->age_frames = tr->age;
+    o->hits = tr->hits;
+    o->misses = tr->misses;
+    o->has_scale = has ? 1u : 0u;
+    o->x_m = (int32_t)x;
+    o->y_m = e->lat[0];
+    o->z_m = e->z;
+    o->vx_mps = (int32_t)vx;
+    o->ax_mps2 = (int32_t)ax;
+    o->vy_mps = e->lat[1];
+    o->yaw_rad = e->yaw[a][0];
+    o->yaw_rate_rps = e->yaw[a][1];
+    o->var_x = pfcw_sat32(rr(e->P_lon[0], sh) + bb, fl);
+    o->var_vx = pfcw_sat32(rr(e->P_lon[4], sh) + b11, fl);
+    o->cov_x_vx = pfcw_sat32(rr(e->P_lon[1], sh) + bcv, fl);
+    o->var_ax = pfcw_sat32(rr(e->P_lon[8], sh) + b22, fl);
+    o->var_y = pfcw_sat32(rr(e->P_lat[0], sh), fl);
+    o->var_yaw = (int32_t)rr(e->P_yaw[a][0], YQ - AVQ);
+    o->yaw_score = a == 1u ? e->score : -e->score;
+    o->camera_x_m = c->cam_t[0];
+    o->width_noise_px = has ? se.noise : 0;
+    o->scale_rate_hz = has ? se.rate : 0;
+    o->var_scale_rate = has ? se.v_rate : 0;
+    o->scale_ca_rate_hz = has ? se.rate_a : 0;
+    o->var_scale_ca_rate = has ? se.v_rate_a : 0;
+    o->scale_accel_hz2 = has ? se.acc : 0;
+    o->var_scale_accel = has ? se.v_acc : 0;
+    o->cov_scale_ca_rate_accel = has ? se.cov : 0;
+}
+
+typedef struct pair {
+    int64_t d2;
+    int conf, ti, mi;
+} pair_t;
+
+static int pair_less(const pair_t *a, const pair_t *b)
+{
+    if (a->conf != b->conf) {
+        return a->conf < b->conf;
+    }
+    if (a->d2 != b->d2) {
+        return a->d2 < b->d2;
+    }
+    if (a->ti != b->ti) {
+        return a->ti < b->ti;
+    }
+    return a->mi < b->mi;
+}
+
+pfcw_track_status_t pfcw_track_update(pfcw_tracker_t *trk, int64_t t_us, const pfcw_plate_meas_t *meas, uint32_t n,
+                                      const pfcw_track_config_t *c, pfcw_track_state_t out[PFCW_TRACK_MAX_TRACKS],
+                                      uint32_t *n_out, uint32_t *flags)
+{
+    if (trk == NULL || c == NULL || out == NULL || n_out == NULL || flags == NULL || (meas == NULL && n > 0u)) {
+        return PFCW_TRACK_STATUS_NULL_ARG;
+    }
+    if (!pfcw_track_config_ok(c)) {
+        return PFCW_TRACK_STATUS_BAD_CONFIG;
+    }
+    if (n > (uint32_t)MAX_MEAS) {
+        return PFCW_TRACK_STATUS_TOO_MANY_MEASUREMENTS;
+    }
+    for (uint32_t i = 0; i < n; i++) {
+        if (!meas_ok(&meas[i])) {
+            return PFCW_TRACK_STATUS_BAD_MEASUREMENT;
+        }
+    }
+    if (trk->has_time && !(t_us > trk->time_us)) {
+        return PFCW_TRACK_STATUS_TIME_NOT_INCREASING;
+    }
+    if (trk->n_tracks > (uint32_t)MAX_TRACKS) {
+        return PFCW_TRACK_STATUS_BAD_CONFIG; /* a corrupted tracker: refuse rather than overrun */
+    }
+    pfcw_fx_flags_t fl = 0u;
+    int64_t dt_us = trk->has_time ? t_us - trk->time_us : 0;
+    if (dt_us > (int64_t)PFCW_TRACK_DT_MAX_US) {
+        fl |= PFCW_FX_STATUS_SATURATED;
+        dt_us = (int64_t)PFCW_TRACK_DT_MAX_US;
+    }
+    int64_t dt = pfcw_div_q(dt_us, US, DQ, &fl);
+    trk->has_time = 1u;
+    trk->time_us = t_us;
+    static obs_t obs[PFCW_TRACK_MAX_MEASUREMENTS];
+    for (uint32_t i = 0; i < n; i++) {
+        observe(&meas[i], c, &obs[i], &fl);
+    }
+    int nt = (int)trk->n_tracks;
+    for (int i = 0; i < nt; i++) {
+        kalman_predict(&trk->tracks[i].est, c, dt, &fl);
+    }
+    static pair_t pairs[PFCW_TRACK_MAX_TRACKS * PFCW_TRACK_MAX_MEASUREMENTS];
+    int np = 0;
+    for (int ti = 0; ti < nt; ti++) {
+        const pfcw_track_slot_t *tr = &trk->tracks[ti];
+        for (int mi = 0; mi < (int)n; mi++) {
+            if (tr->key != 0u && obs[mi].key != 0u && tr->key != obs[mi].key) {
+                continue;
+            }
+            int64_t d2;
+            if (gate_d2(tr, &obs[mi], &d2, &fl) && d2 <= c->gate_chi2) {
+                pair_t p = {d2, tr->confirmed ? 0 : 1, ti, mi};
+                int k = np++;
+                while (k > 0 && pair_less(&p, &pairs[k - 1])) { /* insertion sort, stable */
+                    pairs[k] = pairs[k - 1];
+                    k--;
+                }
+                pairs[k] = p;
+            }
+        }
+    }
+    int track_of[PFCW_TRACK_MAX_TRACKS];
+    int used[PFCW_TRACK_MAX_MEASUREMENTS];
+    for (int i = 0; i < MAX_TRACKS; i++) {
+        track_of[i] = -1;
+    }
+    for (int i = 0; i < MAX_MEAS; i++) {
+        used[i] = 0;
+    }
+    for (int k = 0; k < np; k++) {
+        if (track_of[pairs[k].ti] >= 0 || used[pairs[k].mi]) {
+            continue;
+        }
+        track_of[pairs[k].ti] = pairs[k].mi;
+        used[pairs[k].mi] = 1;
+    }
+    int kept = 0;
+    for (int ti = 0; ti < nt; ti++) {
+        pfcw_track_slot_t *tr = &trk->tracks[ti];
+        tr->age++;
+        if (track_of[ti] >= 0) {
+            const obs_t *ob = &obs[track_of[ti]];
+            kalman_update(&tr->est, c, ob, &fl);
+            tr->hits++;
+            tr->misses = 0u;
+            tr->measured = 1u;
+            if (tr->key == 0u) {
+                tr->key = ob->key;
+            }
+            tr->last_width = ob->width_px;
+        } else {
+            tr->misses++;
+            tr->measured = 0u;
+        }
+        if (!tr->confirmed && tr->hits >= c->confirm_hits && tr->age <= c->confirm_window) {
+            tr->confirmed = 1u;
+        }
+        int dead;
+        if (tr->confirmed) {
+            dead = tr->misses >= c->max_misses;
+        } else {
+            dead = (int64_t)tr->age - tr->hits > (int64_t)c->confirm_window - c->confirm_hits;
+        }
+        if (!tr->measured && outside_view(tr, c, &fl)) {
+            dead = 1;
+        }
+        if (!dead) {
+            if (kept != ti) {
+                trk->tracks[kept] = *tr;
+            }
+            kept++;
+        }
+    }
+    pfcw_track_status_t status = PFCW_TRACK_STATUS_OK;
+    for (int mi = 0; mi < (int)n; mi++) {
+        if (used[mi]) {
+            continue;
+        }
+        if (kept >= MAX_TRACKS) {
+            status = PFCW_TRACK_STATUS_TABLE_FULL;
+            continue;
+        }
+        pfcw_track_slot_t *tr = &trk->tracks[kept++];
+        tr->born_us = t_us;
+        tr->id = trk->next_id++;
+        tr->key = obs[mi].key;
+        tr->age = tr->hits = 1u;
+        tr->misses = 0u;
+        tr->confirmed = c->confirm_hits == 1u ? 1u : 0u;
+        tr->measured = 1u;
+        tr->last_width = obs[mi].width_px;
+        kalman_init(&tr->est, c, &obs[mi], &fl);
+    }
+    trk->n_tracks = (uint32_t)kept;
+    for (int i = 0; i < kept; i++) {
+        state_of(&trk->tracks[i], c, t_us, &out[i], &fl);
+    }
+    *n_out = (uint32_t)kept;
+    *flags = fl;
+    return status;
+}

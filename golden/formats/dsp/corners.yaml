@@ -1,0 +1,145 @@
+# corners: sub-pixel plate corners from a candidate's ROI (golden/fixed/corners_q.py, firmware/src/corners.c), the
+# fixed-point twin of golden/plate/corners.py. Ratios of golden.plate.corners.CornerParams are written here as
+# integers (per mille, Q8, Q16, cosines in Q30); tests/test_fw_corners.py checks each against the float default.
+q_formats:
+  - {name: corners_level, type: s32, frac_bits: 8, unit: "grey level", meaning: "channel levels: plate and surround medians, contrast, the level samples (exact for GREY, BLUE_YELLOW, GREEN; FLAT rounded)"}
+  - {name: corners_point, type: s32, frac_bits: 12, unit: "px", meaning: "border points (ROI coordinates, |x| < 2^11 px): 12 bits keep the line-fit moments of 64 points (n sum x^2 < 2^58) inside int64"}
+  - {name: corners_coord, type: s32, frac_bits: 16, unit: "px", meaning: "corners (ROI coordinates inside, frame coordinates in the result; within +-CORNERS_MAX_COORD), line crossings of the scan lines, side lengths, search band"}
+  - {name: corners_unit, type: s32, frac_bits: 30, unit: "1", meaning: "line normals (a, b), a^2 + b^2 = 1; cosines of the angle limits"}
+  - {name: corners_dist, type: s32, frac_bits: 16, unit: "px", meaning: "line offsets c (a x + b y + c), residuals, RMS, trimming thresholds"}
+  - {name: corners_mix, type: s32, frac_bits: 24, unit: "1", meaning: "mix k of a FLAT channel (GREY + k x colour)"}
+  - {name: corners_quality, type: s32, frac_bits: 16, unit: "1", meaning: "fit quality 0..1 (inlier share x straightness x contrast)"}
+enums:
+  - name: corners_status
+    meaning: "outcome of pfcw_corners_extract: golden.plate.corners.CornerStatus, plus the firmware's own input limits"
+    values:
+      - {name: ok, value: 0, meaning: "four corners fitted and every check passed"}
+      - {name: bad_input, value: 1, meaning: "null pointer, box not x0 <= x1, y0 <= y1, frame size outside 1..MAX, or the ROI given is not pfcw_corners_roi of the box"}
+      - {name: out_of_image, value: 2, meaning: "box does not overlap the frame, or a fitted corner lies outside it (corners kept)"}
+      - {name: too_small, value: 3, meaning: "box or fitted plate below the minimum size"}
+      - {name: low_contrast, value: 4, meaning: "no channel separates the plate from its surround"}
+      - {name: no_edges, value: 5, meaning: "too few border points on some side to fit a line"}
+      - {name: bad_fit, value: 6, meaning: "a side too tilted or ragged, opposite sides far from parallel, or corners far outside the ROI"}
+      - {name: degenerate_quad, value: 7, meaning: "parallel sides, non-convex or not clockwise, or an implausible aspect ratio"}
+      - {name: too_large, value: 8, meaning: "the ROI exceeds CORNERS_MAX_ROI_W / _H / _PIXELS (the work area); golden has no such limit"}
+  - name: corners_channel
+    meaning: "plate-contrast channel (golden.plate.channels.Channel)"
+    values:
+      - {name: grey, value: 0, meaning: "(R + 2G + B) / 4"}
+      - {name: blue_yellow, value: 1, meaning: "B - (R + G) / 2"}
+      - {name: green, value: 2, meaning: "G - (R + B) / 2"}
+      - {name: flat_by, value: 3, meaning: "GREY + k BLUE_YELLOW"}
+      - {name: flat_green, value: 4, meaning: "GREY + k GREEN"}
+dsp_constants:
+  - {name: CORNERS_MAX_ROI_W, value: 1024, meaning: "widest ROI the work area takes (pixels)"}
+  - {name: CORNERS_MAX_ROI_H, value: 1024, meaning: "tallest ROI (rows)"}
+  - {name: CORNERS_MAX_ROI_PIXELS, value: 16384, meaning: "largest ROI w x h: one int16 plane of this many pixels in the work area (the work area is 63 KB in all: it fits the STM32F405 beside the app)"}
+  - {name: CORNERS_MAX_SAMPLES, value: 6144, meaning: "level samples per set (plate interior, ROI frame; int32 in the work area): a regular subsampling to about CORNERS_LEVEL_SAMPLES gives fewer than 6000 (4500 once the step exceeds 1) for ROIs up to 1024 px a side"}
+  - {name: CORNERS_LEVEL_SAMPLES, value: 1500, meaning: "target sample count of the level medians (subsampling step floor(sqrt(area / this)))"}
+  - {name: CORNERS_MAX_LINES, value: 64, meaning: "fine-pass scan lines per side at most (CornerParams.max_lines)"}
+  - {name: CORNERS_COARSE_MAX_LINES, value: 24, meaning: "coarse-outline scan lines per side at most"}
+  - {name: CORNERS_MAX_COORD, value: 536870911, meaning: "corners are clamped to +-this (corners_coord, 8192 px): keeps the quad checks' products inside int64; only lines of a wild fit get there, which the region check rejects"}
+  - {name: CORNERS_MARGIN_X_PM, value: 150, meaning: "ROI: box grown by ceil(this / 1000 of its width) left and right ..."}
+  - {name: CORNERS_MARGIN_Y_PM, value: 500, meaning: "... and ceil(this / 1000 of its height) above and below ..."}
+  - {name: CORNERS_MIN_MARGIN_PX, value: 4, meaning: "... at least this many pixels, clipped to the frame"}
+  - {name: CORNERS_MIN_BOX_W, value: 8, meaning: "narrower boxes (and fitted plates) are TOO_SMALL"}
+  - {name: CORNERS_MIN_BOX_H, value: 3, meaning: "lower boxes (and fitted plates) are TOO_SMALL"}
+  - {name: CORNERS_MIN_CONTRAST, value: 3072, meaning: "least plate - surround contrast (corners_level): 12 grey levels"}
+  - {name: CORNERS_CLOSING_FRAC_PM, value: 150, meaning: "closing square: odd size near this / 1000 of the box height, at least 3"}
+  - {name: CORNERS_BOX_FRAC_PM, value: 200, meaning: "coarse two-box length: this / 1000 of the box height, at least 2"}
+  - {name: CORNERS_MIN_BOX_STEP_PM, value: 300, meaning: "coarse split: response at least this / 1000 of the contrast ..."}
+  - {name: CORNERS_SURROUND_FRAC_PM, value: 450, meaning: "... and its outer box no brighter than surround + this / 1000 of the contrast"}
+  - {name: CORNERS_BOX_REL_PM, value: 600, meaning: "coarse split: a local maximum of at least this / 1000 of the profile's largest response"}
+  - {name: CORNERS_COARSE_MIDDLE_PM, value: 600, meaning: "coarse outline: share of the box width (top, bottom) and plate height (sides) scanned"}
+  - {name: CORNERS_COARSE_TOL_PM, value: 100, meaning: "coarse side start lines: support within max(1 px, this / 1000 of the plate height)"}
+  - {name: CORNERS_COARSE_MIN_NORMAL_Q30, value: 536870912, meaning: "a coarse top/bottom needs |b| >= 0.5, a side |a| >= 0.5 (within 60 degrees)"}
+  - {name: CORNERS_STEP_ABS_PM, value: 50, meaning: "fine border step: central difference at least this / 1000 of the contrast"}
+  - {name: CORNERS_REFINE_REL_Q8, value: 64, meaning: "... and at least this / 256 of the strongest one in the band"}
+  - {name: CORNERS_AHEAD_SLACK, value: 1, meaning: "plate level reached two samples on, or up to this many more"}
+  - {name: CORNERS_HALF_WINDOW, value: 2, meaning: "centroid over the run of positive differences, at most this many each side of the peak"}
+  - {name: CORNERS_SKIP_TB_PM, value: 60, meaning: "top/bottom: this / 1000 of the side not scanned near each corner"}
+  - {name: CORNERS_SKIP_LR_PM, value: 150, meaning: "left/right: this / 1000 of the side not scanned near each corner"}
+  - {name: CORNERS_BAND_PX_Q16, value: 131072, meaning: "fine search band: at least this (corners_coord, 2 px) ..."}
+  - {name: CORNERS_BAND_FRAC_PM, value: 100, meaning: "... and at least this / 1000 of the plate height"}
+  - {name: CORNERS_TRIM_K_Q8, value: 640, meaning: "trimming keeps residuals <= k x max(sigma, floor), k in Q8 (2.5)"}
+  - {name: CORNERS_TRIM_ITERATIONS, value: 2, meaning: "trim-and-refit rounds of the fine fits"}
+  - {name: CORNERS_COARSE_TRIM_ITERATIONS, value: 1, meaning: "trim-and-refit rounds of the coarse fits"}
+  - {name: CORNERS_SIGMA_FLOOR_Q16, value: 3277, meaning: "trimming sigma floor (corners_dist, 0.05 px)"}
+  - {name: CORNERS_MAD_SIGMA_Q16, value: 97164, meaning: "robust sigma = this / 2^16 x median |residual| (1.4826)"}
+  - {name: CORNERS_MIN_POINTS_TB, value: 5, meaning: "fewest border points of a top or bottom fit"}
+  - {name: CORNERS_MIN_POINTS_LR, value: 3, meaning: "fewest border points of a side fit (and of the coarse fits)"}
+  - {name: CORNERS_CHANNEL_TRIES, value: 2, meaning: "channels tried: the best, then the runner-up if its score is at least half the best's"}
+  - {name: CORNERS_COS_CONVERGENCE_TB_Q30, value: 1063292242, meaning: "cos 8 deg: top and bottom may differ in direction by at most 8 degrees ..."}
+  - {name: CORNERS_COS_CONVERGENCE_LR_Q30, value: 1037154959, meaning: "cos 15 deg: ... left and right by 15"}
+  - {name: CORNERS_COS_TILT_TB_Q30, value: 879557810, meaning: "cos 35 deg: top/bottom within 35 degrees of horizontal (|b| >= this)"}
+  - {name: CORNERS_COS_TILT_LR_Q30, value: 822533958, meaning: "cos 40 deg: sides within 40 degrees of vertical (|a| >= this)"}
+  - {name: CORNERS_MAX_RMS_Q16, value: 65536, meaning: "a side's RMS residual at most this (1 px) ..."}
+  - {name: CORNERS_MAX_RMS_FRAC_PM, value: 40, meaning: "... plus this / 1000 of the plate height"}
+  - {name: CORNERS_MIN_ASPECT_Q8, value: 256, meaning: "mean width / mean height of the quad at least this / 256 ..."}
+  - {name: CORNERS_MAX_ASPECT_Q8, value: 2048, meaning: "... and at most this / 256"}
+  - {name: CORNERS_MIN_SIN_Q30, value: 1073742, meaning: "lines closer to parallel than asin(this / 2^30) = 1e-3 have no intersection"}
+  - {name: CORNERS_COLOUR_WEIGHT, value: 2, meaning: "channel score weight of the colour channels (grey: 1)"}
+  - {name: CORNERS_SURROUND_PCT, value: 80, meaning: "channel score: plate level against this percentile of the ROI frame"}
+  - {name: CORNERS_K_MIN_PM, value: 200, meaning: "FLAT channel: |k| at least this / 1000 ..."}
+  - {name: CORNERS_K_MAX_PM, value: 5000, meaning: "... and at most this / 1000"}
+  - {name: CORNERS_MIN_COLOUR_SPREAD, value: 8, meaning: "FLAT channel: std of the colour channel over the interior at least this (grey levels)"}
+  - {name: CORNERS_FLAT_MIN_CONTRAST, value: 6144, meaning: "FLAT refinement (step 4a): in a FLAT channel of at least this contrast (corners_level, 24 levels) ..."}
+  - {name: CORNERS_FLAT_MAX_MIX_Q24, value: 50331648, meaning: "... and a mix |k| at most this (corners_mix, 3.0) ..."}
+  - {name: CORNERS_FLAT_BAND_Q16, value: 98304, meaning: "... searched within this of the lines (corners_coord, 1.5 px), kept per side if it moves the side at most this far ..."}
+  - {name: CORNERS_FLAT_MIN_SHARE_PM, value: 600, meaning: "... and at least this / 1000 of the side's scan lines give inliers ..."}
+  - {name: CORNERS_FLAT_RMS_SLACK_Q16, value: 6554, meaning: "... and its RMS is at most the colour channel's plus this (corners_dist, 0.1 px)"}
+  - {name: CORNERS_EUBAND_MIN_COLOUR, value: 25, meaning: "EU band (step 4b, white plates in GREY): a band pixel has |B - (R + G) / 2| at least this ..."}
+  - {name: CORNERS_EUBAND_PERCENTILE, value: 90, meaning: "... and at least half this percentile of the first three samples outside the side"}
+  - {name: CORNERS_EUBAND_MIN_RUN_PM, value: 120, meaning: "the run of band pixels is at least this / 1000 of the plate height ..."}
+  - {name: CORNERS_EUBAND_MAX_RUN_PM, value: 600, meaning: "... and at most this / 1000"}
+  - {name: CORNERS_EUBAND_MIN_SHARE_PM, value: 700, meaning: "on at least this / 1000 of the side's scan lines"}
+  - {name: CORNERS_EUBAND_HALF, value: 3, meaning: "the band's outer edge is refined within this many samples"}
+  - {name: CORNERS_EUBAND_TRIM_ITERATIONS, value: 3, meaning: "trim-and-refit rounds of the band's line"}
+  - {name: CORNERS_STRAIGHT_BASE_Q16, value: 19661, meaning: "quality: straightness 1 / (1 + (rms / (0.3 px + 0.02 h))^2); 0.3 px in corners_dist"}
+  - {name: CORNERS_STRAIGHT_FRAC_PM, value: 20, meaning: "... and 0.02 of the plate height h"}
+messages:
+  - name: corners_result
+    meaning: "pfcw_corners_result_t: every field int32, in this order (the tests compare it byte for byte with the twin)"
+    bytes: 164
+    fields:
+      - {name: status, offset: 0, type: s32, meaning: "corners_status"}
+      - {name: channel, offset: 4, type: s32, meaning: "corners_channel of the result (the channel that produced it)"}
+      - {name: contrast, offset: 8, type: s32, meaning: "plate minus surround level in that channel (corners_level)"}
+      - {name: tl_x, offset: 12, type: s32, meaning: "corner TL x, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: tl_y, offset: 16, type: s32, meaning: "corner TL y, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: tr_x, offset: 20, type: s32, meaning: "corner TR x, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: tr_y, offset: 24, type: s32, meaning: "corner TR y, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: br_x, offset: 28, type: s32, meaning: "corner BR x, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: br_y, offset: 32, type: s32, meaning: "corner BR y, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: bl_x, offset: 36, type: s32, meaning: "corner BL x, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: bl_y, offset: 40, type: s32, meaning: "corner BL y, frame pixels (corners_coord); 0 unless fitted"}
+      - {name: top_a, offset: 44, type: s32, meaning: "top line a (corners_unit), frame coordinates, positive inside"}
+      - {name: top_b, offset: 48, type: s32, meaning: "top line b (corners_unit)"}
+      - {name: top_c, offset: 52, type: s32, meaning: "top line c (corners_dist)"}
+      - {name: right_a, offset: 56, type: s32, meaning: "right line a (corners_unit), frame coordinates, positive inside"}
+      - {name: right_b, offset: 60, type: s32, meaning: "right line b (corners_unit)"}
+      - {name: right_c, offset: 64, type: s32, meaning: "right line c (corners_dist)"}
+      - {name: bottom_a, offset: 68, type: s32, meaning: "bottom line a (corners_unit), frame coordinates, positive inside"}
+      - {name: bottom_b, offset: 72, type: s32, meaning: "bottom line b (corners_unit)"}
+      - {name: bottom_c, offset: 76, type: s32, meaning: "bottom line c (corners_dist)"}
+      - {name: left_a, offset: 80, type: s32, meaning: "left line a (corners_unit), frame coordinates, positive inside"}
+      - {name: left_b, offset: 84, type: s32, meaning: "left line b (corners_unit)"}
+      - {name: left_c, offset: 88, type: s32, meaning: "left line c (corners_dist)"}
+      - {name: scanned_top, offset: 92, type: s32, meaning: "top: scan lines of the last fine pass"}
+      - {name: scanned_right, offset: 96, type: s32, meaning: "right: scan lines of the last fine pass"}
+      - {name: scanned_bottom, offset: 100, type: s32, meaning: "bottom: scan lines of the last fine pass"}
+      - {name: scanned_left, offset: 104, type: s32, meaning: "left: scan lines of the last fine pass"}
+      - {name: points_top, offset: 108, type: s32, meaning: "top: border points found on them"}
+      - {name: points_right, offset: 112, type: s32, meaning: "right: border points found on them"}
+      - {name: points_bottom, offset: 116, type: s32, meaning: "bottom: border points found on them"}
+      - {name: points_left, offset: 120, type: s32, meaning: "left: border points found on them"}
+      - {name: inliers_top, offset: 124, type: s32, meaning: "top: points kept by the trimmed fit"}
+      - {name: inliers_right, offset: 128, type: s32, meaning: "right: points kept by the trimmed fit"}
+      - {name: inliers_bottom, offset: 132, type: s32, meaning: "bottom: points kept by the trimmed fit"}
+      - {name: inliers_left, offset: 136, type: s32, meaning: "left: points kept by the trimmed fit"}
+      - {name: rms_top, offset: 140, type: s32, meaning: "top: RMS residual of the inliers (corners_dist)"}
+      - {name: rms_right, offset: 144, type: s32, meaning: "right: RMS residual of the inliers (corners_dist)"}
+      - {name: rms_bottom, offset: 148, type: s32, meaning: "bottom: RMS residual of the inliers (corners_dist)"}
+      - {name: rms_left, offset: 152, type: s32, meaning: "left: RMS residual of the inliers (corners_dist)"}
+      - {name: quality, offset: 156, type: s32, meaning: "corners_quality; 0 unless the quad was formed and is OK or OUT_OF_IMAGE"}
+      - {name: fx_flags, offset: 160, type: s32, meaning: "fx_status flags OR-ed over the run (0 on every input the tests know)"}

@@ -1,0 +1,323 @@
+"""The firmware's per-frame loop (firmware/src/app.c) against its twin golden/fixed/app_q.py: for the same link
+bytes at the same local times, the same HMI bytes, the same replies, the same counters; and the HMI bytes are
+golden's HmiStream for the warning outputs the host injected. The watchdog raises and clears its fault."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+import pytest
+
+from golden.fixed import app_q as A
+from golden.fixed import link_q as L
+from golden.hmi import alarms, protocol
+from golden.hmi.stream import FrameDecoder
+from golden.warn import Reason, WarnLevel, WarnOutput
+from sim.fw import api, linkgen
+from sim.fw.host import library
+from sim.scenarios.hmi_stream import HmiStream as GoldenHmiStream
+
+
+class Driven(Protocol):
+    def rx(self, data: bytes, now_ms: int, start: int = 0) -> tuple[int, int]: ...
+    def tick(self, now_ms: int) -> int: ...
+    def hmi_drain(self) -> bytes: ...
+    def tx_drain(self) -> bytes: ...
+
+
+class Twin:
+    def __init__(self, profile: int = 0) -> None:
+        self.a = A.App()
+        A.init(self.a, profile)
+
+    def rx(self, data: bytes, now_ms: int, start: int = 0) -> tuple[int, int]:
+        return A.rx(self.a, data, now_ms, start)
+
+    def tick(self, now_ms: int) -> int:
+        return A.tick(self.a, now_ms)
+
+    def hmi_drain(self) -> bytes:
+        return A.hmi_drain(self.a)
+
+    def tx_drain(self) -> bytes:
+        return A.tx_drain(self.a)
+
+
+Schedule = list[tuple[int, bytes | None]]  # (local ms, link bytes) or (local ms, None) for a tick
+
+
+def drive(app: Driven, schedule: Schedule) -> tuple[bytes, bytes]:
+    hmi, tx = bytearray(), bytearray(app.tx_drain())
+    for now, data in schedule:
+        if data is None:
+            app.tick(now)
+        else:
+            pos = 0
+            while pos < len(data):
+                _, n = app.rx(data, now, pos)
+                pos += n
+                hmi += app.hmi_drain()
+                tx += app.tx_drain()
+        hmi += app.hmi_drain()
+    return bytes(hmi), bytes(tx)
+
+
+def first_diff(a: bytes, b: bytes) -> str:
+    for i, (x, y) in enumerate(zip(a, b, strict=False)):
+        if x != y:
+            return f"first difference at byte {i}: C {x:#04x}, twin {y:#04x} (lengths {len(a)}, {len(b)})"
+    return f"equal up to {min(len(a), len(b))} bytes; lengths {len(a)} and {len(b)}"
+
+
+def both(schedule: Schedule, profile: int = 0) -> tuple[bytes, bytes, dict[str, int], dict[str, object]]:
+    c = api.CApp(library(), profile)
+    t = Twin(profile)
+    ch, ct = drive(c, schedule)
+    th, tt = drive(t, schedule)
+    assert ch == th, "HMI bytes: " + first_diff(ch, th)
+    assert ct == tt, "replies: " + first_diff(ct, tt)
+    cc, cl = c.counters()
+    assert cc == t.a.count, f"app counters: C {cc}, twin {t.a.count}"
+    assert cl == vars(t.a.rx.count), f"link counters: C {cl}, twin {vars(t.a.rx.count)}"
+    return th, tt, cc, cl
+
+
+def per_frame(frames: list[linkgen.LinkFrame], local0: int = 0) -> Iterator[tuple[int, bytes | None]]:
+    """Each frame's messages as one chunk at local time = its frame time (+ local0)."""
+    seq = 0
+    for f in frames:
+        chunk = bytearray()
+        for mtype, payload in f.messages:
+            chunk += L.put_frame(mtype, seq & 0xFF, payload)
+            seq += 1
+        yield f.time_ms - frames[0].time_ms + local0, bytes(chunk)
+
+
+def golden_hmi(frames: list[linkgen.LinkFrame], profile: int = 0) -> bytes:
+    g = GoldenHmiStream(alarms.Profile(profile))
+    t0 = frames[0].time_ms
+    for f in frames:
+        w = next((L.read_warn_inject(p) for m, p in f.messages if m == L.T_WARN_INJECT), None)
+        t = (f.time_ms - t0) / 1000
+        if w is None:
+            out = WarnOutput(t, WarnLevel.NONE, Reason.NONE, False, 0, False, math.inf, False, math.inf, 0.0)
+        else:
+            out = WarnOutput(t, WarnLevel(w["level"]), Reason(w["reason"]), False, w["track_id"], True,
+                             w["ttc_ms"] / 1000 if w["valid"] & 1 else math.inf, bool(w["valid"] & 1),
+                             w["range_cm"] / 100 if w["valid"] & 2 else math.inf,
+                             w["closing_cms"] / 100 if w["track_id"] else 0.0)
+        g.update(t, out)
+    return g.wire()
+
+
+@pytest.mark.parametrize("profile", [0, 1])
+def test_a_drive_gives_golden_hmistream_bytes(profile: int) -> None:
+    frames = linkgen.random_frames(11 + profile, 450, t0_ms=123_456, max_box=(60, 20))  # 15 s at 30 frames/s
+    hmi, tx, count, link = both(list(per_frame(frames)), profile)
+    gold = golden_hmi(frames, profile)
+    assert hmi == gold, first_diff(hmi, gold)
+    assert count["frames"] == 450 and count["records_ok"] == 450 and link["errors"] == 0
+    replies = L.split_replies(tx)
+    assert replies[0] is not None and replies[0][0] == L.T_READY
+    ready = replies[0][2]
+    assert ready["selftest"] == 0 and ready["stages"] == 0x81 and ready["max_payload"] == L.MAX_PAYLOAD
+    acks = [r[2] for r in replies[1:] if r is not None and r[0] == L.T_FRAME_ACK]
+    assert [a["frame_number"] for a in acks] == list(range(450))
+    assert all(a["cycles"] == 0 and a["rx_errors"] == 0 for a in acks)
+    assert sum(a["hmi_frames"] for a in acks) == len(FrameDecoder().feed(hmi))
+
+
+def test_selftest_passes(c_app: api.CApp) -> None:
+    assert c_app.lib.pfcw_app_selftest(c_app.p) == 0
+
+
+@pytest.fixture()
+def c_app() -> api.CApp:
+    return api.CApp(library())
+
+
+def _msg(mtype: int, payload: bytes, seq: int = 0) -> bytes:
+    return L.put_frame(mtype, seq, payload)
+
+
+def test_frame_level_checks_are_counted() -> None:
+    rng = np.random.default_rng(12)
+    res = linkgen.random_records(rng, 5, 320, 240, 3)
+    from golden.locate import records as rec
+    recs = rec.pack(res)
+    r0 = res.records[0]
+    x0, y0, w, h = L.roi_rect(r0.x0, r0.y0, r0.x1, r0.y1, 320, 240)  # type: ignore[misc]
+    roi = L.pack_roi(5, 0, x0, y0, w, h, bytes(3 * w * h))
+    fe = L.pack(L.FRAME_END, frame_number=5, time_ms=1000)
+    warn = linkgen.warn_payload(1, 1, 2000, 1500, 300, 2)
+    small = L.pack_roi(5, 1, res.records[1].x0 + 1, res.records[1].y0, 1, 1, bytes(3))  # misses the box
+    schedule: Schedule = [
+        (0, _msg(L.T_ROI, roi)),                                   # before any RECORDS: rejected
+        (1, _msg(L.T_RECORDS, recs) + _msg(L.T_ROI, roi) + _msg(L.T_ROI, roi)  # the second is a repeat
+         + _msg(L.T_ROI, small) + _msg(L.T_ROI, L.pack_roi(6, 2, 0, 0, 1, 1, bytes(3)))  # box missed, other frame
+         + _msg(L.T_WARN_INJECT, warn) + _msg(L.T_FRAME_END, fe)),
+        (40, _msg(L.T_RECORDS, recs)),                             # its FRAME_END gets lost ...
+        (70, _msg(L.T_RECORDS, recs) + _msg(L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=9, time_ms=1070))),
+        (100, _msg(L.T_RECORDS, b"PFCL" + bytes(40)) + _msg(L.T_FRAME_END, L.pack(L.FRAME_END, time_ms=900))),
+        (130, _msg(L.T_FRAME_END, L.pack(L.FRAME_END, time_ms=1130))),
+    ]
+    hmi, tx, count, link = both(schedule)
+    assert count["rois_rejected"] == 4 and count["rois_ok"] == 1 and count["frames"] == 4
+    assert count["frames_unterminated"] == 1 and count["number_mismatch"] == 1 and count["records_bad"] == 1
+    assert count["time_jumps"] == 1 and count["no_warn"] == 3 and count["rois_missing"] == 2 + 3
+    assert link["by_status"][L.BAD_STREAM] == 1  # type: ignore[index]
+    acks = [r[2] for r in L.split_replies(tx) if r is not None and r[0] == L.T_FRAME_ACK]
+    st = [a["status"] for a in acks]
+    assert st[0] == A.F_ROI_REJECTED and st[1] == A.F_NUMBER_MISMATCH | A.F_NO_WARN
+    assert st[2] == A.F_NO_RECORDS | A.F_NO_WARN | A.F_TIME_JUMP and st[3] == A.F_NO_RECORDS | A.F_NO_WARN
+    kinds = [f.msg.TYPE for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
+    assert kinds[:2] == [protocol.MsgType.CONFIG, protocol.MsgType.HEARTBEAT]
+
+
+def test_roi_flood_beyond_the_maximum_is_dropped_and_counted() -> None:
+    rng = np.random.default_rng(13)
+    res = linkgen.random_records(rng, 0, 320, 240, 12)
+    from golden.locate import records as rec
+    chunk = bytearray(_msg(L.T_RECORDS, rec.pack(res)))
+    for i, r in enumerate(res.records):
+        x0, y0, w, h = L.roi_rect(r.x0, r.y0, r.x1, r.y1, 320, 240)  # type: ignore[misc]
+        if w * h <= L.ROI_MAX_PIXELS:
+            chunk += _msg(L.T_ROI, L.pack_roi(0, i, x0, y0, w, h, bytes(3 * w * h)), (i + 1) & 0xFF)
+    chunk += _msg(L.T_FRAME_END, L.pack(L.FRAME_END), 13)
+    _, tx, count, _ = both([(0, bytes(chunk))])
+    assert count["rois_ok"] == A.MAX_ROIS and count["rois_dropped"] + count["rois_ok"] + count["rois_rejected"] \
+        == sum(1 for r in res.records if (lambda q: q[2] * q[3])(L.roi_rect(r.x0, r.y0, r.x1, r.y1, 320, 240))
+               <= L.ROI_MAX_PIXELS)
+    assert count["rois_dropped"] > 0
+
+
+def test_watchdog_fault_while_frames_stop_and_recovery() -> None:
+    frames = linkgen.random_frames(14, 120, max_rois=0)
+    sched = list(per_frame(frames))
+    head, tail = sched[:60], sched[60:]
+    stall = 2500
+    last = head[-1][0]
+    ticks: Schedule = [(last + k * 10, None) for k in range(1, stall // 10)]
+    tail = [(t + stall, d) for t, d in tail]
+    hmi, tx, count, _ = both(head + ticks + tail)
+    assert count["watchdog_trips"] == 1
+    dec = [(f.seq, f.msg) for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
+    faults = [m for _, m in dec if isinstance(m, protocol.Fault) and m.code == protocol.FaultCode.NO_CAMERA_FRAMES]
+    assert [f.active for f in faults] == [True, False]
+    hb = [m.uptime_ms for _, m in dec if isinstance(m, protocol.Heartbeat)]
+    assert all(b - a == 100 for a, b in zip(hb, hb[1:], strict=False))  # heartbeats went on through the stall
+    assert hb[-1] >= frames[-1].time_ms - frames[0].time_ms + stall - 200
+    i_on = next(i for i, (_, m) in enumerate(dec) if isinstance(m, protocol.Fault) and m.active)
+    on_hb = next(m for _, m in dec[i_on:] if isinstance(m, protocol.Heartbeat))
+    assert on_hb.status & protocol.DspStatus.FAULT_ACTIVE
+    acks = [r[2] for r in L.split_replies(tx) if r is not None and r[0] == L.T_FRAME_ACK]
+    assert acks[60]["status"] & A.F_WATCHDOG_RECOVERED and not acks[61]["status"] & A.F_WATCHDOG_RECOVERED
+
+
+def test_corrupted_link_c_equals_twin() -> None:
+    rng = np.random.default_rng(15)
+    sched = list(per_frame(linkgen.random_frames(16, 150, max_rois=1)))
+    bad: Schedule = []
+    for t, d in sched:
+        b = bytearray(d or b"")
+        for _ in range(int(rng.integers(0, 3))):
+            b[int(rng.integers(0, len(b)))] ^= 1 << int(rng.integers(0, 8))
+        bad.append((t, bytes(b)))
+        if rng.random() < 0.1:
+            bad.append((t + 1, None))
+    _, _, count, link = both(bad)
+    assert link["errors"] > 0 and count["frames"] < 150  # type: ignore[operator]
+
+
+def test_stop_ends_the_run(c_app: api.CApp) -> None:
+    data = _msg(L.T_FRAME_END, L.pack(L.FRAME_END)) + _msg(L.T_STOP, L.pack(L.STOP, magic=L.STOP_MAGIC), 1)
+    ev, n = c_app.rx(data, 0)
+    assert ev == A.EVENT_FRAME
+    ev2, n2 = c_app.rx(data, 0, n)
+    assert ev2 == A.EVENT_STOP and n + n2 == len(data)
+    assert c_app.rx(data, 0)[0] == A.EVENT_STOP
+
+
+# ------------------------------------------------------------------- robustness under ASan + UBSan
+
+def _host_run(variant: str) -> Path:
+    import subprocess
+    from pathlib import Path
+    repo = Path(__file__).resolve().parents[1]
+    r = subprocess.run(["make", "-C", str(repo / "firmware"), f"BUILD={repo / 'build' / 'fw'}",
+                        str(repo / "build" / "fw" / variant / "pfcw_host")], capture_output=True, text=True,
+                       check=False)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    return repo / "build" / "fw" / variant / "pfcw_host"
+
+
+def twin_host_run(data: bytes, chunk: int, step: int) -> tuple[bytes, bytes, dict[str, int]]:
+    """What firmware/port/host/main.c does, with the twin."""
+    a = A.App()
+    A.init(a, 0)
+    hmi, tx = bytearray(), bytearray(A.tx_drain(a))
+    now, stopped = 0, False
+    for off in range(0, len(data), chunk):
+        c = data[off:off + chunk]
+        pos = 0
+        while pos < len(c) and not stopped:
+            ev, n = A.rx(a, c, now, pos)
+            stopped = ev == A.EVENT_STOP
+            pos += n
+            hmi += A.hmi_drain(a)
+            tx += A.tx_drain(a)
+        if stopped:
+            break
+        now += step
+        A.tick(a, now)
+        hmi += A.hmi_drain(a)
+        tx += A.tx_drain(a)
+    return bytes(hmi), bytes(tx), {**a.count, "frames_ok": a.rx.count.frames_ok, "errors": a.rx.count.errors}
+
+
+@pytest.mark.parametrize("seed,chunk,step", [(31, 512, 20), (32, 97, 3), (33, 4096, 200)])
+def test_fuzz_host_san_equals_twin(seed: int, chunk: int, step: int, tmp_path: Path) -> None:
+    """A hostile stream through the ASan + UBSan build: no crash, no sanitizer report (they abort), every
+    frame accounted for, and the same HMI bytes, replies and counters as the twin."""
+    import json
+    import subprocess
+
+    from sim.fw import fuzz
+    exe = _host_run("host-san")
+    data = fuzz.stream(seed, 250)
+    src, rep = tmp_path / "in.bin", tmp_path / "replies.bin"
+    src.write_bytes(data)
+    r = subprocess.run([str(exe), str(src), "--replies", str(rep), "--chunk", str(chunk), "--ms-per-chunk",
+                        str(step)], capture_output=True, check=False, timeout=120,
+                       env={"ASAN_OPTIONS": "detect_leaks=0:abort_on_error=1", "UBSAN_OPTIONS": "print_stacktrace=1"})
+    assert r.returncode == 0, r.stderr.decode(errors="replace")[-3000:]
+    got = json.loads(r.stderr.decode().strip().splitlines()[-1])
+    hmi, tx, count = twin_host_run(data, chunk, step)
+    assert r.stdout == hmi, "HMI bytes: " + first_diff(r.stdout, hmi)
+    assert rep.read_bytes() == tx, "replies: " + first_diff(rep.read_bytes(), tx)
+    for k in ("frames", "records_ok", "records_bad", "rois_ok", "rois_rejected", "rois_dropped", "watchdog_trips",
+              "frames_ok", "errors"):
+        assert got[k] == count[k], (k, got[k], count[k])
+    assert got["errors"] > 50 and got["records_bad"] > 0 and got["frames"] > 100
+    assert got["bytes_in"] == len(data)
+
+
+def test_fuzz_long_run_host_san() -> None:
+    """Twenty times longer, the C alone: still no sanitizer report, counters consistent."""
+    import json
+    import subprocess
+
+    from sim.fw import fuzz
+    exe = _host_run("host-san")
+    data = b"".join(fuzz.stream(s, 250) for s in range(40, 60))
+    r = subprocess.run([str(exe), "--chunk", "300", "--ms-per-chunk", "10"], input=data, capture_output=True,
+                       check=False, timeout=300, env={"ASAN_OPTIONS": "detect_leaks=0:abort_on_error=1"})
+    assert r.returncode == 0, r.stderr.decode(errors="replace")[-3000:]
+    got = json.loads(r.stderr.decode().strip().splitlines()[-1])
+    assert got["bytes_in"] == len(data) and got["selftest"] == 0
+    assert got["frames_ok"] + got["errors"] + got["idle"] <= data.count(b"\x00")
+    assert len(FrameDecoder().feed(r.stdout)) > 1000

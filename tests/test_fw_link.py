@@ -1,0 +1,259 @@
+"""The FPGA/host -> DSP link parser (firmware/src/link.c) against its twin golden/fixed/link_q.py, and the record
+stream checks against golden/locate/records.py: the same status for every input, the same messages, the same
+counters; malformed, truncated, corrupted and flooding input gives status codes and counts, never a crash."""
+
+from __future__ import annotations
+
+import ctypes
+import struct
+import zlib
+
+import numpy as np
+import pytest
+
+from golden.fixed import link_q as L
+from golden.locate import records as rec
+from sim.fw import api, linkgen
+from sim.fw.host import library
+
+S = rec.StreamStatus
+
+
+@pytest.fixture(scope="module")
+def c() -> ctypes.CDLL:
+    return api.link(library())
+
+
+def _norm(events: list[tuple[int, int, int, bytes, int]]) -> list[tuple[int, int, int, bytes, int]]:
+    # the payload is only defined where the length field was checked (OK, BAD_STREAM)
+    return [(st, t, q, p if st in (L.OK, L.BAD_STREAM) else b"", ss) for st, t, q, p, ss in events]
+
+
+def run_both(c: ctypes.CDLL, data: bytes) -> tuple[list[tuple[int, int, int, bytes, int]], dict[str, object]]:
+    """C and twin over the same bytes; asserts they agree (events and counters) and returns the twin's."""
+    rx = api.LinkRx()
+    c.pfcw_link_rx_init(ctypes.byref(rx))
+    got = _norm(api.c_feed_all(c, rx, data))
+    trx = L.LinkRx()
+    want = _norm([(st, m.type, m.seq, m.payload, m.stream_status) for st, m in L.feed_bytes(trx, data)])
+    for i, (g, w) in enumerate(zip(got, want, strict=False)):
+        assert g == w, f"event {i}: C {L.STATUS_NAMES[g[0]]} {g[1:3]} {g[4]}, twin {L.STATUS_NAMES[w[0]]} " \
+                       f"{w[1:3]} {w[4]}"
+    assert len(got) == len(want)
+    tc = vars(trx.count)
+    assert rx.count.as_dict() == tc, f"counters: C {rx.count.as_dict()}, twin {tc}"
+    return want, tc
+
+
+def test_crc32_is_zlib(c: ctypes.CDLL) -> None:
+    assert c.pfcw_link_crc32(b"123456789", 9, 0) == 0xCBF43926
+    rng = np.random.default_rng(0)
+    for n in (0, 1, 7, 100, 3000):
+        d = rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+        assert c.pfcw_link_crc32(d, n, 0) == zlib.crc32(d)
+        assert c.pfcw_link_crc32(d[n // 2:], n - n // 2, c.pfcw_link_crc32(d, n // 2, 0)) == zlib.crc32(d)
+
+
+# ------------------------------------------------------------------------------ record stream checks
+
+def _stream(seed: int, n: int = 2) -> bytes:
+    return rec.pack(linkgen.random_records(np.random.default_rng(seed), 7, 640, 480, n))
+
+
+def _recrc(b: bytearray) -> bytes:
+    b[-4:] = struct.pack("<I", zlib.crc32(bytes(b[:-4])))
+    return bytes(b)
+
+
+def _c_status(c: ctypes.CDLL, data: bytes) -> int:
+    return int(c.pfcw_link_records_check(data, len(data)))
+
+
+def test_records_check_every_single_bit_flip(c: ctypes.CDLL) -> None:
+    data = _stream(1, 1)
+    assert _c_status(c, data) == S.OK
+    for i in range(len(data) * 8):
+        b = bytearray(data)
+        b[i // 8] ^= 1 << (i % 8)
+        want = rec.stream_status(bytes(b))
+        assert want != S.OK and _c_status(c, bytes(b)) == want, f"bit {i}: C {_c_status(c, bytes(b))}, golden {want}"
+
+
+def test_records_check_truncation_extension_and_ranges(c: ctypes.CDLL) -> None:
+    data = _stream(2, 3)
+    for n in range(len(data) + 3):
+        d = (data + b"\x01\x02\x03")[:n]
+        assert _c_status(c, d) == rec.stream_status(d), f"length {n}"
+    hdr = {f.name: f for f in rec.S.header}
+    recf = {f.name: f for f in rec.S.record}
+
+    def patched(block: str, name: str, value: int, index: int = 0) -> bytes:
+        b = bytearray(data)
+        f = (hdr if block == "h" else recf)[name]
+        off = f.offset + (0 if block == "h" else rec.S.header_bytes + index * rec.S.record_bytes)
+        b[off:off + f.size] = value.to_bytes(f.size, "little")
+        return _recrc(b)
+
+    cases = [("h", "width", 0), ("h", "width", 4097), ("h", "height", 0), ("h", "flags", 0x10),
+             ("h", "passed_count", 0), ("h", "component_count", 1025), ("h", "version", 2),
+             ("h", "header_bytes", 33), ("h", "record_bytes", 71), ("r", "x1", 700), ("r", "first_x", 0xFFFF),
+             ("r", "area", 0), ("r", "area", 10 ** 9), ("r", "edge_count", 10 ** 9), ("r", "edge_sum", 2 ** 32 - 1),
+             ("r", "sum_x", 0), ("r", "sum_y", 2 ** 64 - 1), ("r", "reserved", 1), ("r", "top_run_count", 0xFFFF)]
+    for block, name, value in cases:
+        d = patched(block, name, value, 1)
+        want = rec.stream_status(d)
+        assert want != S.OK and _c_status(c, d) == want, (name, value, want)
+
+
+def test_records_flood_beyond_max_records(c: ctypes.CDLL) -> None:
+    """record_count 200 > MAX_RECORDS 128, CRC right: BAD_RECORD, not a buffer overrun."""
+    res = linkgen.random_records(np.random.default_rng(3), 1, 640, 480, 200)
+    h = res.header
+    flood = rec.FrameResult(rec.FrameHeader(h.flags, h.frame_number, h.width, h.height, 200, 200, 200, h.threshold,
+                                            h.mean_edge, h.top_runs), res.records)
+    d = rec.pack(flood)
+    assert rec.stream_status(d) == S.BAD_RECORD == _c_status(c, d)
+    events, count = run_both(c, L.put_frame(L.T_RECORDS, 0, d))
+    assert events[0][0] == L.BAD_STREAM and events[0][4] == S.BAD_RECORD
+    assert count["by_stream"][S.BAD_RECORD] == 1 and count["errors"] == 1
+
+
+# ------------------------------------------------------------------------------------ the parser
+
+def test_clean_stream_decodes_every_message(c: ctypes.CDLL) -> None:
+    frames = linkgen.random_frames(4, 40)
+    msgs = [m for f in frames for m in f.messages]
+    data = linkgen.wire(frames, stop=True)
+    events, count = run_both(c, data)
+    assert [e[0] for e in events] == [L.OK] * (len(msgs) + 1)
+    assert [(e[1], e[3]) for e in events[:-1]] == msgs
+    assert count["frames_ok"] == len(msgs) + 1 and count["errors"] == 0 and count["seq_gaps"] == 0
+    assert count["bytes_in"] == len(data) and count["idle"] == len(msgs)  # 00 00 between frames
+    assert count["by_stream"][S.OK] == 40
+
+
+def _one(c: ctypes.CDLL, wire: bytes) -> int:
+    events, _ = run_both(c, b"\x00" + wire)
+    assert len(events) == 1, events
+    return events[0][0]
+
+
+def _raw(body: bytes) -> bytes:
+    return b"\x00" + L.stuff(body) + b"\x00"
+
+
+def _body(mtype: int, payload: bytes, *, version: int = 1, flags: int = 0, length: int | None = None,
+          crc: bool = True) -> bytes:
+    head = L.pack(L.HEADER, version=version, type=mtype, seq=0, flags=flags,
+                  length=len(payload) if length is None else length)
+    body = head + payload
+    return body + (zlib.crc32(body) if crc else zlib.crc32(body) ^ 1).to_bytes(4, "little")
+
+
+def test_each_malformed_kind_has_its_status(c: ctypes.CDLL) -> None:
+    fe = L.pack(L.FRAME_END, frame_number=1, time_ms=2)
+    good_roi = L.pack_roi(0, 0, 10, 10, 2, 2, bytes(12))
+    cases = {
+        "framing: escape then 0x41": (b"\x00\x01\x24\x7d\x41\x00", L.FRAMING),
+        "framing: escape then delimiter": (b"\x00\x01\x7d\x00", L.FRAMING),
+        "too short": (_raw(b"\x01\x24\x00\x00\x00"), L.TOO_SHORT),
+        "bad crc": (_raw(_body(L.T_FRAME_END, fe, crc=False)), L.BAD_CRC),
+        "bad version": (_raw(_body(L.T_FRAME_END, fe, version=2)), L.BAD_VERSION),
+        "length field wrong": (_raw(_body(L.T_FRAME_END, fe, length=9)), L.BAD_LENGTH),
+        "size wrong for the type": (_raw(_body(L.T_FRAME_END, fe + b"\x00")), L.BAD_LENGTH),
+        "DSP -> host type sent to the DSP": (_raw(_body(L.T_READY, bytes(12))), L.UNKNOWN_TYPE),
+        "unknown type": (_raw(_body(0x7E, fe)), L.UNKNOWN_TYPE),
+        "reserved header flags": (_raw(_body(L.T_FRAME_END, fe, flags=1)), L.BAD_VALUE),
+        "own motion reserved bit": (_raw(_body(L.T_OWN_MOTION, L.pack(L.OWN_MOTION, valid=8))), L.BAD_VALUE),
+        "own motion value without flag": (_raw(_body(L.T_OWN_MOTION, L.pack(L.OWN_MOTION, speed=5, valid=6))),
+                                          L.BAD_VALUE),
+        "warn level 4": (_raw(_body(L.T_WARN_INJECT, L.pack(L.WARN_INJECT, level=4))), L.BAD_VALUE),
+        "warn closing without track": (_raw(_body(L.T_WARN_INJECT, L.pack(L.WARN_INJECT, closing_cms=-5))),
+                                       L.BAD_VALUE),
+        "stop without magic": (_raw(_body(L.T_STOP, L.pack(L.STOP, magic=1))), L.BAD_VALUE),
+        "roi head cut": (_raw(_body(L.T_ROI, good_roi[:10])), L.BAD_LENGTH),
+        "roi pixels missing": (_raw(_body(L.T_ROI, good_roi[:-1])), L.BAD_LENGTH),
+        "roi of zero width": (_raw(_body(L.T_ROI, L.pack(L.ROI, w=0, h=5))), L.BAD_VALUE),
+        "roi beyond the frame limit": (_raw(_body(L.T_ROI, L.pack_roi(0, 0, 4095, 0, 2, 1, bytes(6)))), L.BAD_VALUE),
+        "roi above its pixel budget": (_raw(_body(L.T_ROI, L.pack_roi(0, 0, 0, 0, 8193, 1, bytes(3 * 8193)))),
+                                       L.TOO_LONG),
+        "records that fail the stream checks": (_raw(_body(L.T_RECORDS, b"PFCL")), L.BAD_STREAM),
+        "good frame end": (_raw(_body(L.T_FRAME_END, fe)), L.OK),
+        "good roi": (_raw(_body(L.T_ROI, good_roi)), L.OK),
+    }
+    for name, (wire, want) in cases.items():
+        got = _one(c, wire)
+        assert got == want, f"{name}: {L.STATUS_NAMES[got]}, expected {L.STATUS_NAMES[want]}"
+
+
+def test_too_long_is_dropped_whole_and_the_next_frame_is_found(c: ctypes.CDLL) -> None:
+    flood = b"\x00" + b"\x55" * (L.MAX_BODY + 5000) + L.put_frame(L.T_FRAME_END, 9, bytes(8))
+    events, count = run_both(c, flood)
+    assert [e[0] for e in events] == [L.TOO_LONG, L.OK] and events[1][2] == 9
+    assert count["by_status"][L.TOO_LONG] == 1 and count["frames_ok"] == 1
+
+
+def test_unsynced_start_seq_gaps_and_noise(c: ctypes.CDLL) -> None:
+    fe = L.pack(L.FRAME_END)
+    data = b"\x12\x34\x56" + L.put_frame(L.T_FRAME_END, 0, fe) + L.put_frame(L.T_FRAME_END, 1, fe) \
+        + L.put_frame(L.T_FRAME_END, 5, fe) + b"\x99\x98" + L.put_frame(L.T_FRAME_END, 6, fe) \
+        + L.put_frame(L.T_FRAME_END, 2, fe)
+    events, count = run_both(c, data)
+    assert count["unsynced_bytes"] == 3
+    assert count["seq_gaps"] == 3 + 251  # 2..4 missing; then 2 after 6: the counter wrapped past 251 frames
+    assert [e[0] for e in events].count(L.OK) == 5
+    assert count["errors"] == 1  # the noise "99 98" between two frames: too short
+
+
+def test_random_corruption_c_equals_twin(c: ctypes.CDLL) -> None:
+    """Bit flips, dropped and inserted bytes, cut frames: both ends see the same statuses and counters, and
+    everything is accounted for: frames_ok + errors + idle = candidates."""
+    rng = np.random.default_rng(6)
+    clean = bytearray(linkgen.wire(linkgen.random_frames(7, 30, max_rois=1)))
+    for _ in range(6):
+        d = bytearray(clean)
+        for _ in range(int(rng.integers(5, 60))):
+            i = int(rng.integers(0, len(d)))
+            op = rng.integers(0, 4)
+            if op == 0:
+                d[i] ^= 1 << int(rng.integers(0, 8))
+            elif op == 1:
+                del d[i]
+            elif op == 2:
+                d.insert(i, int(rng.integers(0, 256)))
+            else:
+                del d[i:i + int(rng.integers(1, 400))]
+        events, count = run_both(c, bytes(d))
+        candidates = bytes(d).lstrip(b"\x00" if not d or d[0] == 0 else b"").count(b"\x00")
+        assert count["frames_ok"] + count["errors"] + count["idle"] <= candidates + 1
+        assert count["errors"] == sum(count["by_status"])  # type: ignore[arg-type]
+        assert count["errors"] > 0
+
+
+def test_put_frame_equals_twin_and_checks_capacity(c: ctypes.CDLL) -> None:
+    rng = np.random.default_rng(8)
+    for n in (0, 1, 12, 300, 5000):
+        p = rng.integers(0, 256, n, dtype=np.uint8).tobytes().replace(b"\x01", b"\x00")
+        buf = (ctypes.c_uint8 * (2 * n + 24))()
+        w = ctypes.c_uint32(0)
+        assert c.pfcw_link_put_frame(buf, len(buf), L.T_READY, n & 0xFF, p, n, ctypes.byref(w)) == L.OK
+        assert bytes(buf[:w.value]) == L.put_frame(L.T_READY, n & 0xFF, p)
+        assert c.pfcw_link_put_frame(buf, w.value - 1, L.T_READY, 0, p, n, ctypes.byref(w)) == L.BAD_LENGTH
+        assert w.value == 0
+
+
+def test_roi_rule_c_equals_twin(c: ctypes.CDLL) -> None:
+    rng = np.random.default_rng(9)
+    out = [ctypes.c_uint32() for _ in range(4)]
+    refs = [ctypes.byref(o) for o in out]
+    for _ in range(3000):
+        W, H = int(rng.integers(1, 2000)), int(rng.integers(1, 2000))
+        x0, y0 = int(rng.integers(0, W + 2)), int(rng.integers(0, H + 2))
+        x1, y1 = x0 + int(rng.integers(-2, 300)), y0 + int(rng.integers(-2, 100))
+        r = c.pfcw_link_roi_rect(max(x0, 0), max(y0, 0), max(x1, 0), max(y1, 0), W, H, *refs)
+        want = L.roi_rect(max(x0, 0), max(y0, 0), max(x1, 0), max(y1, 0), W, H)
+        assert (r == 0) == (want is not None)
+        if want is not None:
+            assert tuple(o.value for o in out) == want
+            rx0, ry0, w, h = want
+            assert rx0 <= x0 and ry0 <= y0 and rx0 + w - 1 >= x1 and ry0 + h - 1 >= y1 and rx0 + w <= W

@@ -1,0 +1,126 @@
+"""The target build on QEMU's netduinoplus2 (STM32F405, Cortex-M4F): it boots, passes its self-test, announces
+itself, takes a link stream on USART1 and sends on USART2 the HMI bytes its golden twin (golden/fixed/app_q.py)
+sends for the same stream, byte for byte; its replies match the twin's but for the cycle counts; the watchdog
+raises and clears its fault in real time. Skipped where arm-none-eabi-gcc or qemu-system-arm is missing.
+
+The emulated UART takes about 3 kB/s, so the streams here are small: few records, small ROIs."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+
+from golden.fixed import app_q as A
+from golden.fixed import link_q as L
+from golden.hmi import protocol
+from golden.hmi.stream import FrameDecoder
+from sim.fw import linkgen, qemu
+
+pytestmark = pytest.mark.skipif(bool(qemu.tools_missing()), reason=f"missing {qemu.tools_missing()}")
+
+
+def twin_run(chunks: list[bytes]) -> tuple[bytes, list[tuple[int, int, dict[str, int]] | None]]:
+    a = A.App()
+    A.init(a, 0)
+    tx = bytearray(A.tx_drain(a))
+    hmi = bytearray()
+    for k, c in enumerate(chunks):
+        pos = 0
+        while pos < len(c):
+            _, n = A.rx(a, c, 40 * k, pos)
+            pos += n
+        hmi += A.hmi_drain(a)
+        tx += A.tx_drain(a)
+    return bytes(hmi), L.split_replies(bytes(tx))
+
+
+def first_diff(a: bytes, b: bytes) -> str:
+    for i, (x, y) in enumerate(zip(a, b, strict=False)):
+        if x != y:
+            return f"first difference at byte {i}: QEMU {x:#04x}, twin {y:#04x} (lengths {len(a)}, {len(b)})"
+    return f"equal up to {min(len(a), len(b))} bytes; lengths {len(a)} and {len(b)}"
+
+
+def _no_cycles(r: tuple[int, int, dict[str, int]] | None) -> tuple[int, int, dict[str, int]] | None:
+    return None if r is None else (r[0], r[1], {**r[2], "cycles": 0})
+
+
+def _frames(seed: int, n: int) -> list[linkgen.LinkFrame]:
+    return linkgen.random_frames(seed, n, width=160, height=120, max_records=3, max_rois=1, max_box=(20, 8))
+
+
+def test_qemu_round_trip_equals_twin() -> None:
+    frames = _frames(21, 45)
+    chunks, seq = linkgen.chunks(frames)
+    with qemu.QemuFirmware() as q:
+        ready = q.wait_ready()
+        assert ready["selftest"] == 0 and ready["stages"] == 0x81 and ready["max_payload"] == L.MAX_PAYLOAD
+        q.send_frames(chunks)
+        code = q.stop(seq)
+        hmi, replies = q.hmi_bytes(), q.replies()
+    assert code == 0, f"semihosting exit code {code:#x} (self-test bits or a fault)"
+    want_hmi, want_replies = twin_run(chunks)
+    assert hmi == want_hmi, first_diff(hmi, want_hmi)
+    assert [_no_cycles(r) for r in replies] == [_no_cycles(r) for r in want_replies]
+    acks = [r[2] for r in replies if r is not None and r[0] == L.T_FRAME_ACK]
+    assert len(acks) == 45 and all(a["cycles"] > 0 for a in acks)
+    kinds = [f.msg.TYPE for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
+    assert kinds[0] == protocol.MsgType.CONFIG and protocol.MsgType.ALERT_STATE in kinds
+
+
+def test_qemu_corrupted_link_counts_errors_like_the_twin() -> None:
+    rng = np.random.default_rng(22)
+    chunks, seq = linkgen.chunks(_frames(23, 25))
+    bad = []
+    for k, c in enumerate(chunks):
+        b = bytearray(c)
+        if k % 3 == 1:  # keep FRAME_END intact (flow control waits for its ACK): flip inside the first message
+            b[int(rng.integers(1, 40))] ^= 1 << int(rng.integers(0, 8))
+        bad.append(bytes(b))
+    with qemu.QemuFirmware() as q:
+        q.wait_ready()
+        q.send_frames(bad)
+        assert q.stop(seq) == 0
+        hmi, replies = q.hmi_bytes(), q.replies()
+    want_hmi, want_replies = twin_run(bad)
+    assert hmi == want_hmi, first_diff(hmi, want_hmi)
+    assert [_no_cycles(r) for r in replies] == [_no_cycles(r) for r in want_replies]
+    assert [r for r in replies if r is not None][-1][2]["rx_errors"] > 0
+
+
+def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
+    chunks, seq = linkgen.chunks(_frames(24, 16))
+    with qemu.QemuFirmware() as q:
+        q.wait_ready()
+        q.send_frames(chunks[:8])
+        # quiet until the FAULT shows: APP_WATCHDOG_MS of SysTick time, which QEMU without -icount lets fall
+        # behind the wall clock when the host is busy (late timer callbacks lose SysTick interrupts)
+        t0 = time.monotonic()
+        assert q.hmi.wait_for(lambda d: any(isinstance(f.msg, protocol.Fault)  # type: ignore[union-attr]
+                                            for f in FrameDecoder().feed(d)), 20.0)
+        assert time.monotonic() - t0 >= 0.9
+        time.sleep(0.3)
+        q.send_frames(chunks[8:])
+        assert q.stop(seq) == 0
+        hmi, replies = q.hmi_bytes(), q.replies()
+    msgs = [f.msg for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
+    faults = [m for m in msgs if isinstance(m, protocol.Fault)]
+    assert [(f.code, f.active) for f in faults] == [(protocol.FaultCode.NO_CAMERA_FRAMES, True),
+                                                   (protocol.FaultCode.NO_CAMERA_FRAMES, False)]
+    hb = [m.uptime_ms for m in msgs if isinstance(m, protocol.Heartbeat)]
+    assert all(b - a == 100 for a, b in zip(hb, hb[1:], strict=False)) and hb[-1] >= 1200
+    acks = [r[2] for r in replies if r is not None and r[0] == L.T_FRAME_ACK]
+    assert acks[8]["status"] & A.F_WATCHDOG_RECOVERED
+
+
+def test_target_size_report_fits_the_part() -> None:
+    """make firmware's size report: flash and static RAM within the STM32F405, with room for the stack."""
+    import json
+    qemu.build_target()
+    r = json.loads((qemu.ELF.parent / "size.json").read_text())
+    assert 0 < r["flash_bytes"] < r["flash_total"] == 1024 * 1024
+    assert 0 < r["ram_static_bytes"] and r["ram_total"] == 128 * 1024 and r["stack_bytes"] >= 8 * 1024
+    assert (qemu.ELF.parent / "pfcw.bin").stat().st_size > 0 and (qemu.ELF.parent / "pfcw.map").is_file()
+    assert "flash" in (qemu.ELF.parent / "size.txt").read_text()
