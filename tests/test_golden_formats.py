@@ -55,8 +55,8 @@ def expected_dsp_symbols(t: FormatsTable = TABLE) -> dict[str, int]:
     """The DSP fragments' symbols (C and Python only): Q formats, constants, message layouts, enum values."""
     e: dict[str, int] = {}
     for q in t.q_formats:
-        e |= {f"Q_{q.name}_FRAC_BITS": q.frac_bits, f"Q_{q.name}_ONE": 2 ** q.frac_bits}
-    e |= {c.name: c.value for c in t.dsp_constants}
+        e |= {f"Q_{q.name.upper()}_FRAC_BITS": q.frac_bits, f"Q_{q.name.upper()}_ONE": 2 ** q.frac_bits}
+    e |= {c.name.upper(): c.value for c in t.dsp_constants}
     for m in t.messages:
         e[f"MSG_{m.name.upper()}_BYTES"] = m.bytes
         for f in m.fields:
@@ -145,7 +145,7 @@ def test_c_header_compiles_and_carries_every_value(tmp_path: Path) -> None:
                if n not in status]
     asserts += [f'_Static_assert((int)PFCW_STREAM_{c.name} == {c.value}, "{c.name}");'
                 for c in TABLE.stream_status]
-    asserts += [f'_Static_assert((int)PFCW_{n} == {v}, "{n}");' for n, v in expected_dsp_symbols().items()]
+    asserts += [f'_Static_assert((long long)PFCW_{n} == {v}LL, "{n}");' for n, v in expected_dsp_symbols().items()]
     src = '#include "pfcw_formats.h"\n#include "pfcw_formats.h"\n' + "\n".join(asserts) + \
         "\nint main(void) { pfcw_stream_status_t s = PFCW_STREAM_OK; return (int)s; }\n"
     (tmp_path / "t.c").write_text(src)

@@ -567,29 +567,29 @@ typedef enum pfcw_stream_status {
 
 /* ---- DSP side: fixed-point formats, sizes, link messages (golden/formats/dsp/) ---- */
 /* s32, unit grey level: channel levels: plate and surround medians, contrast, the level samples (exact for GREY, BLUE_YELLOW, GREEN; FLAT rounded) */
-#define PFCW_Q_corners_level_FRAC_BITS UINT32_C(8)
-#define PFCW_Q_corners_level_ONE UINT32_C(256)
+#define PFCW_Q_CORNERS_LEVEL_FRAC_BITS UINT32_C(8)
+#define PFCW_Q_CORNERS_LEVEL_ONE UINT32_C(256)
 /* s32, unit px: border points (ROI coordinates, |x| < 2^11 px): 12 bits keep the line-fit moments of 64 points (n sum x^2 < 2^58) inside int64 */
-#define PFCW_Q_corners_point_FRAC_BITS UINT32_C(12)
-#define PFCW_Q_corners_point_ONE UINT32_C(4096)
+#define PFCW_Q_CORNERS_POINT_FRAC_BITS UINT32_C(12)
+#define PFCW_Q_CORNERS_POINT_ONE UINT32_C(4096)
 /* s32, unit px: corners (ROI coordinates inside, frame coordinates in the result; within +-CORNERS_MAX_COORD), line crossings of the scan lines, side lengths, search band */
-#define PFCW_Q_corners_coord_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_corners_coord_ONE UINT32_C(65536)
+#define PFCW_Q_CORNERS_COORD_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_CORNERS_COORD_ONE UINT32_C(65536)
 /* s32, unit 1: line normals (a, b), a^2 + b^2 = 1; cosines of the angle limits */
-#define PFCW_Q_corners_unit_FRAC_BITS UINT32_C(30)
-#define PFCW_Q_corners_unit_ONE UINT32_C(1073741824)
+#define PFCW_Q_CORNERS_UNIT_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_CORNERS_UNIT_ONE UINT32_C(1073741824)
 /* s32, unit px: line offsets c (a x + b y + c), residuals, RMS, trimming thresholds */
-#define PFCW_Q_corners_dist_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_corners_dist_ONE UINT32_C(65536)
+#define PFCW_Q_CORNERS_DIST_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_CORNERS_DIST_ONE UINT32_C(65536)
 /* s32, unit 1: mix k of a FLAT channel (GREY + k x colour) */
-#define PFCW_Q_corners_mix_FRAC_BITS UINT32_C(24)
-#define PFCW_Q_corners_mix_ONE UINT32_C(16777216)
+#define PFCW_Q_CORNERS_MIX_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_CORNERS_MIX_ONE UINT32_C(16777216)
 /* s32, unit 1: fit quality 0..1 (inlier share x straightness x contrast) */
-#define PFCW_Q_corners_quality_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_corners_quality_ONE UINT32_C(65536)
+#define PFCW_Q_CORNERS_QUALITY_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_CORNERS_QUALITY_ONE UINT32_C(65536)
 /* s32, unit rad: CORDIC angles and the atan table (atan2 results are int64 in this format: |angle| <= pi) */
-#define PFCW_Q_fxtrig_angle_FRAC_BITS UINT32_C(30)
-#define PFCW_Q_fxtrig_angle_ONE UINT32_C(1073741824)
+#define PFCW_Q_FXTRIG_ANGLE_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_FXTRIG_ANGLE_ONE UINT32_C(1073741824)
 /* u16, unit m/s: own speed from CAN, >= 0 (0..255.996 m/s) */
 #define PFCW_Q_LINK_SPEED_FRAC_BITS UINT32_C(8)
 #define PFCW_Q_LINK_SPEED_ONE UINT32_C(256)
@@ -600,113 +600,113 @@ typedef enum pfcw_stream_status {
 #define PFCW_Q_LINK_ACCEL_FRAC_BITS UINT32_C(8)
 #define PFCW_Q_LINK_ACCEL_ONE UINT32_C(256)
 /* s32, unit px: input corners and pixel coordinates (1/256 px, as corners_px); |u|, |v| <= pose_max_abs_px */
-#define PFCW_Q_pose_px_FRAC_BITS UINT32_C(8)
-#define PFCW_Q_pose_px_ONE UINT32_C(256)
+#define PFCW_Q_POSE_PX_FRAC_BITS UINT32_C(8)
+#define PFCW_Q_POSE_PX_ONE UINT32_C(256)
 /* s32, unit px: intrinsics fx, fy, cx, cy (0 < fx, fy <= pose_max_focal_px) */
-#define PFCW_Q_pose_cam_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_pose_cam_ONE UINT32_C(65536)
+#define PFCW_Q_POSE_CAM_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_POSE_CAM_ONE UINT32_C(65536)
 /* s32, unit m: plate width and height (0 < size <= pose_max_plate_m) */
-#define PFCW_Q_pose_plate_FRAC_BITS UINT32_C(24)
-#define PFCW_Q_pose_plate_ONE UINT32_C(16777216)
+#define PFCW_Q_POSE_PLATE_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_POSE_PLATE_ONE UINT32_C(16777216)
 /* s32, unit 1: normalised image coordinates x = (u - cx) / fx, y = (v - cy) / fy; |x|, |y| <= pose_max_ray */
-#define PFCW_Q_pose_ray_FRAC_BITS UINT32_C(28)
-#define PFCW_Q_pose_ray_ONE UINT32_C(268435456)
+#define PFCW_Q_POSE_RAY_FRAC_BITS UINT32_C(28)
+#define PFCW_Q_POSE_RAY_ONE UINT32_C(268435456)
 /* s32, unit 1/m or 1: IPPE: homography entries, the Jacobian J, B and A = B^-1 J (1/m, or unitless for the centre's image and B) */
-#define PFCW_Q_pose_hom_FRAC_BITS UINT32_C(28)
-#define PFCW_Q_pose_hom_ONE UINT32_C(268435456)
+#define PFCW_Q_POSE_HOM_FRAC_BITS UINT32_C(28)
+#define PFCW_Q_POSE_HOM_ONE UINT32_C(268435456)
 /* s32, unit 1: paper solver: depth ratios t_i / t5 (0..2), the centre ray p5 and e = a1 p1 - p5 */
-#define PFCW_Q_pose_ratio_FRAC_BITS UINT32_C(29)
-#define PFCW_Q_pose_ratio_ONE UINT32_C(536870912)
+#define PFCW_Q_POSE_RATIO_FRAC_BITS UINT32_C(29)
+#define PFCW_Q_POSE_RATIO_ONE UINT32_C(536870912)
 /* s32, unit 1: rotation entries (plate -> camera), unit vectors, the paper solver's diagonal crossing parameters s, u (0..1) */
-#define PFCW_Q_pose_rot_FRAC_BITS UINT32_C(30)
-#define PFCW_Q_pose_rot_ONE UINT32_C(1073741824)
+#define PFCW_Q_POSE_ROT_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_POSE_ROT_ONE UINT32_C(1073741824)
 /* s32, unit m: plate-frame lengths after rotation (R P_plate), algebraic residuals */
-#define PFCW_Q_pose_len_FRAC_BITS UINT32_C(28)
-#define PFCW_Q_pose_len_ONE UINT32_C(268435456)
+#define PFCW_Q_POSE_LEN_FRAC_BITS UINT32_C(28)
+#define PFCW_Q_POSE_LEN_ONE UINT32_C(268435456)
 /* s32, unit m: translation T (plate centre in the camera frame): range +-256 m */
-#define PFCW_Q_pose_t_FRAC_BITS UINT32_C(23)
-#define PFCW_Q_pose_t_ONE UINT32_C(8388608)
+#define PFCW_Q_POSE_T_FRAC_BITS UINT32_C(23)
+#define PFCW_Q_POSE_T_ONE UINT32_C(8388608)
 /* s32, unit px: per-corner reprojection residuals; their squares sum in int64 Q24 */
-#define PFCW_Q_pose_res_FRAC_BITS UINT32_C(12)
-#define PFCW_Q_pose_res_ONE UINT32_C(4096)
+#define PFCW_Q_POSE_RES_FRAC_BITS UINT32_C(12)
+#define PFCW_Q_POSE_RES_ONE UINT32_C(4096)
 /* s32, unit px: RMS reprojection error over the four corners (floor of the integer square root) */
-#define PFCW_Q_pose_err_FRAC_BITS UINT32_C(12)
-#define PFCW_Q_pose_err_ONE UINT32_C(4096)
+#define PFCW_Q_POSE_ERR_FRAC_BITS UINT32_C(12)
+#define PFCW_Q_POSE_ERR_ONE UINT32_C(4096)
 /* s32, unit m: body-frame positions (+-32 km) */
-#define PFCW_Q_track_pos_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_pos_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_POS_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_POS_ONE UINT32_C(65536)
 /* s32, unit m/s: body-frame speeds */
-#define PFCW_Q_track_speed_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_speed_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_SPEED_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_SPEED_ONE UINT32_C(65536)
 /* s32, unit m/s^2: body-frame accelerations */
-#define PFCW_Q_track_accel_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_accel_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_ACCEL_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_ACCEL_ONE UINT32_C(65536)
 /* s32, unit SI^2: variances and covariances of the position, speed and acceleration states (m^2, m^2/s^2, m^2/s, m^2/s^4); at most 2^14 on the TTC's input */
-#define PFCW_Q_track_var_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_var_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_VAR_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_VAR_ONE UINT32_C(65536)
 /* s32, unit rad, rad/s: relative yaw and yaw rate */
-#define PFCW_Q_track_angle_FRAC_BITS UINT32_C(24)
-#define PFCW_Q_track_angle_ONE UINT32_C(16777216)
+#define PFCW_Q_TRACK_ANGLE_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_TRACK_ANGLE_ONE UINT32_C(16777216)
 /* s32, unit rad^2: yaw variance */
-#define PFCW_Q_track_angle_var_FRAC_BITS UINT32_C(24)
-#define PFCW_Q_track_angle_var_ONE UINT32_C(16777216)
+#define PFCW_Q_TRACK_ANGLE_VAR_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_TRACK_ANGLE_VAR_ONE UINT32_C(16777216)
 /* s32, unit nat: IPPE hypothesis log-likelihood ratio */
-#define PFCW_Q_track_score_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_score_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_SCORE_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_SCORE_ONE UINT32_C(65536)
 /* s32, unit px: image widths and their noise */
-#define PFCW_Q_track_px_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_px_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_PX_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_PX_ONE UINT32_C(65536)
 /* s32, unit 1/s, 1/s^2: scale filters' closing rate and closing acceleration over depth */
-#define PFCW_Q_track_rate_FRAC_BITS UINT32_C(24)
-#define PFCW_Q_track_rate_ONE UINT32_C(16777216)
+#define PFCW_Q_TRACK_RATE_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_TRACK_RATE_ONE UINT32_C(16777216)
 /* s32, unit 1/s^2, 1/s^3, 1/s^4: their variances and covariance (saturate at 8) */
-#define PFCW_Q_track_rate_var_FRAC_BITS UINT32_C(28)
-#define PFCW_Q_track_rate_var_ONE UINT32_C(268435456)
+#define PFCW_Q_TRACK_RATE_VAR_FRAC_BITS UINT32_C(28)
+#define PFCW_Q_TRACK_RATE_VAR_ONE UINT32_C(268435456)
 /* s32, unit SI^2: the filters' own covariances (position, speed, acceleration; scale filters in scaled depth m) */
-#define PFCW_Q_track_cov_FRAC_BITS UINT32_C(20)
-#define PFCW_Q_track_cov_ONE UINT32_C(1048576)
+#define PFCW_Q_TRACK_COV_FRAC_BITS UINT32_C(20)
+#define PFCW_Q_TRACK_COV_ONE UINT32_C(1048576)
 /* s32, unit rad^2, rad^2/s, rad^2/s^2: the yaw filters' covariances */
-#define PFCW_Q_track_yaw_cov_FRAC_BITS UINT32_C(28)
-#define PFCW_Q_track_yaw_cov_ONE UINT32_C(268435456)
+#define PFCW_Q_TRACK_YAW_COV_FRAC_BITS UINT32_C(28)
+#define PFCW_Q_TRACK_YAW_COV_ONE UINT32_C(268435456)
 /* s32, unit 1: rotation entries, unit vectors, relative noise, forgetting factor */
-#define PFCW_Q_track_ratio_FRAC_BITS UINT32_C(30)
-#define PFCW_Q_track_ratio_ONE UINT32_C(1073741824)
+#define PFCW_Q_TRACK_RATIO_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_TRACK_RATIO_ONE UINT32_C(1073741824)
 /* s32, unit 1 or SI: dimensionless gains, chi^2 values, process noise densities */
-#define PFCW_Q_track_gain_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_gain_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_GAIN_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_GAIN_ONE UINT32_C(65536)
 /* s32, unit s: frame interval (< 2 s) */
-#define PFCW_Q_track_dt_FRAC_BITS UINT32_C(30)
-#define PFCW_Q_track_dt_ONE UINT32_C(1073741824)
+#define PFCW_Q_TRACK_DT_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_TRACK_DT_ONE UINT32_C(1073741824)
 /* s32, unit px^2, frames: learnt width noise: weighted sum of px^2 samples and its weight */
-#define PFCW_Q_track_noise_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_track_noise_ONE UINT32_C(65536)
+#define PFCW_Q_TRACK_NOISE_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TRACK_NOISE_ONE UINT32_C(65536)
 /* s32, unit s: TTCs and their sigmas */
-#define PFCW_Q_ttc_time_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_ttc_time_ONE UINT32_C(65536)
+#define PFCW_Q_TTC_TIME_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TTC_TIME_ONE UINT32_C(65536)
 /* s32, unit 1/s, 1/s^2: closing rates (1/TTC), relative acceleration over range, their sigmas; clamped to +-2^30 (64/s) */
-#define PFCW_Q_ttc_rate_FRAC_BITS UINT32_C(24)
-#define PFCW_Q_ttc_rate_ONE UINT32_C(16777216)
+#define PFCW_Q_TTC_RATE_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_TTC_RATE_ONE UINT32_C(16777216)
 /* s32, unit 1: dimensionless factors (sigmas multipliers) */
-#define PFCW_Q_ttc_gain_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_ttc_gain_ONE UINT32_C(65536)
+#define PFCW_Q_TTC_GAIN_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_TTC_GAIN_ONE UINT32_C(65536)
 /* s32, unit 1: weights and correlation coefficients in [-1, 1] */
-#define PFCW_Q_ttc_ratio_FRAC_BITS UINT32_C(30)
-#define PFCW_Q_ttc_ratio_ONE UINT32_C(1073741824)
+#define PFCW_Q_TTC_RATIO_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_TTC_RATIO_ONE UINT32_C(1073741824)
 /* s32, unit SI: model parameters (m, s, m/s, m/s^2, gains) */
-#define PFCW_Q_warn_param_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_warn_param_ONE UINT32_C(65536)
+#define PFCW_Q_WARN_PARAM_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_WARN_PARAM_ONE UINT32_C(65536)
 /* s32, unit metric's: metric values and rule thresholds (s, 1, g, m) */
-#define PFCW_Q_warn_metric_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_warn_metric_ONE UINT32_C(65536)
+#define PFCW_Q_WARN_METRIC_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_WARN_METRIC_ONE UINT32_C(65536)
 /* s32, unit m/s: own speed (clamped to [0, 2^24] = 256 m/s) */
-#define PFCW_Q_warn_speed_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_warn_speed_ONE UINT32_C(65536)
+#define PFCW_Q_WARN_SPEED_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_WARN_SPEED_ONE UINT32_C(65536)
 /* s32, unit rad/s: own yaw rate */
-#define PFCW_Q_warn_yaw_rate_FRAC_BITS UINT32_C(24)
-#define PFCW_Q_warn_yaw_rate_ONE UINT32_C(16777216)
+#define PFCW_Q_WARN_YAW_RATE_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_WARN_YAW_RATE_ONE UINT32_C(16777216)
 /* s32, unit m/s^2: own acceleration */
-#define PFCW_Q_warn_accel_FRAC_BITS UINT32_C(16)
-#define PFCW_Q_warn_accel_ONE UINT32_C(65536)
+#define PFCW_Q_WARN_ACCEL_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_WARN_ACCEL_ONE UINT32_C(65536)
 /* firmware version in READY */
 #define PFCW_APP_FW_VERSION UINT32_C(1)
 /* no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame */
@@ -959,34 +959,28 @@ typedef enum pfcw_stream_status {
 #define PFCW_LINK_VERSION UINT32_C(1)
 /* CRC-32 (zlib) after the payload, low byte first, over header and payload */
 #define PFCW_LINK_CRC_BYTES UINT32_C(4)
-/* largest ROI (w x h) the DSP buffers; the sender must not exceed it */
+/* largest ROI (w x h) the link buffer takes (below CORNERS_MAX_ROI_PIXELS: RAM beside the corners work area); the sender must not exceed it */
 #define PFCW_LINK_ROI_MAX_PIXELS UINT32_C(8192)
 /* largest payload: an ROI of LINK_ROI_MAX_PIXELS (a full RECORDS stream is 9260) */
 #define PFCW_LINK_MAX_PAYLOAD UINT32_C(24592)
 /* ROIs the DSP takes per frame; more are dropped and counted */
 #define PFCW_LINK_MAX_ROIS UINT32_C(8)
-/* provisional ROI rule: box grown by ceil(15 % of its width) left and right ... */
-#define PFCW_LINK_ROI_MARGIN_X_PCT UINT32_C(15)
-/* ... and ceil(50 % of its height) above and below ... */
-#define PFCW_LINK_ROI_MARGIN_Y_PCT UINT32_C(50)
-/* ... but at least this many pixels, clipped to the frame */
-#define PFCW_LINK_ROI_MIN_MARGIN UINT32_C(4)
 /* STOP carries the bytes 'STOP' so that no corrupted frame ends a run */
 #define PFCW_LINK_STOP_MAGIC UINT32_C(1347376211)
 /* largest |u|, |v| of a corner in pixels: keeps the exact quad tests inside int64 and 128-bit products */
-#define PFCW_pose_max_abs_px UINT32_C(4096)
+#define PFCW_POSE_MAX_ABS_PX UINT32_C(4096)
 /* largest fx, fy in pixels: keeps the reprojection residuals' products inside int64 */
-#define PFCW_pose_max_focal_px UINT32_C(16384)
+#define PFCW_POSE_MAX_FOCAL_PX UINT32_C(16384)
 /* largest |x|, |y| of a normalised ray (45 deg off axis): every IPPE product stays inside int64 */
-#define PFCW_pose_max_ray UINT32_C(1)
+#define PFCW_POSE_MAX_RAY UINT32_C(1)
 /* largest plate width or height in metres */
-#define PFCW_pose_max_plate_m UINT32_C(2)
+#define PFCW_POSE_MAX_PLATE_M UINT32_C(2)
 /* COLLINEAR_SIN of golden/pose/validate.py is 10^-6: the test is cross^2 * 10^12 <= |b - a|^2 |c - a|^2, exact */
-#define PFCW_pose_collinear_sin_pow10 UINT32_C(6)
+#define PFCW_POSE_COLLINEAR_SIN_POW10 UINT32_C(6)
 /* EDGE_ON_SIN^2 of golden/pose/validate.py (sin^2 3 deg) in Q32, rounded */
-#define PFCW_pose_edge_on_sin2_q32 UINT32_C(11764140)
+#define PFCW_POSE_EDGE_ON_SIN2_Q32 UINT32_C(11764140)
 /* fractional bits of pose_edge_on_sin2_q32 */
-#define PFCW_pose_edge_on_q UINT32_C(32)
+#define PFCW_POSE_EDGE_ON_Q UINT32_C(32)
 /* live tracks at most */
 #define PFCW_TRACK_MAX_TRACKS UINT32_C(8)
 /* plate measurements per frame at most */

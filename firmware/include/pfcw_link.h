@@ -108,9 +108,9 @@ void pfcw_link_read_frame_end(const uint8_t *p, uint32_t *frame_number, uint32_t
 pfcw_link_status_t pfcw_link_put_frame(uint8_t *out, uint32_t cap, uint8_t type, uint8_t seq,
                                        const uint8_t *payload, uint32_t n, uint32_t *written);
 
-/* The provisional ROI rule (until the corners module exports its own): the candidate box grown by
- * max(LINK_ROI_MIN_MARGIN, ceil(pct x size / 100)) on each side, clipped to the width x height frame.
- * Returns 0, or 1 when the box is not inside the frame (then the outputs are 0). */
+/* The ROI the sender cuts for a candidate box (inclusive, inside the width x height frame): the corners
+ * module's rule, pfcw_corners_roi, as origin and size. Returns 0, or 1 when the box is not inside the frame or
+ * the corners module refuses it (too small): then the outputs are 0. */
 int pfcw_link_roi_rect(uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1, uint32_t width, uint32_t height,
                        uint32_t *rx0, uint32_t *ry0, uint32_t *w, uint32_t *h);
 

@@ -2,10 +2,10 @@
  * seed paper's closed form (one candidate).
  * The bit-true twin is golden/fixed/pose_q.py (same names without pfcw_); the float references are
  * golden/pose/ippe.py, golden/pose/paper.py and golden/pose/validate.py. Formats (golden/formats/dsp/pose.yaml):
- *   corners  int32[8] u0 v0 u1 v1 u2 v2 u3 v3 (TL, TR, BR, BL), pose_px Q8 px, |u|, |v| <= PFCW_pose_max_abs_px
- *   camera   fx, fy, cx, cy in pose_cam Q16 px, 0 < fx, fy <= PFCW_pose_max_focal_px; rays beyond
- *            |x|, |y| <= PFCW_pose_max_ray give overflow
- *   plate    width, height in pose_plate Q24 m, 0 < size <= PFCW_pose_max_plate_m
+ *   corners  int32[8] u0 v0 u1 v1 u2 v2 u3 v3 (TL, TR, BR, BL), pose_px Q8 px, |u|, |v| <= PFCW_POSE_MAX_ABS_PX
+ *   camera   fx, fy, cx, cy in pose_cam Q16 px, 0 < fx, fy <= PFCW_POSE_MAX_FOCAL_PX; rays beyond
+ *            |x|, |y| <= PFCW_POSE_MAX_RAY give overflow
+ *   plate    width, height in pose_plate Q24 m, 0 < size <= PFCW_POSE_MAX_PLATE_M
  *   result   R pose_rot Q30 (row-major, plate -> camera), T pose_t Q23 m, err pose_err Q12 px
  * No heap, no floating point; every failure is a status, never a value. */
 #ifndef PFCW_POSE_H
@@ -41,7 +41,7 @@ typedef struct {
     pfcw_pose_cand_t cand[2]; /* IPPE: the better candidate (lower reprojection error) first */
 } pfcw_pose_result_t;
 
-/* The exact quad tests of golden/pose/validate.py on Q8 pixels (corners within PFCW_pose_max_abs_px, else
+/* The exact quad tests of golden/pose/validate.py on Q8 pixels (corners within PFCW_POSE_MAX_ABS_PX, else
  * bad_input): ok, collinear, wrong_order, non_convex or edge_on, the first failing test in golden's order. */
 pfcw_pose_status_t pfcw_pose_classify_quad(const int32_t corners[8]);
 

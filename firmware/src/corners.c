@@ -28,13 +28,13 @@ _Static_assert(PFCW_CORNERS_MAX_LINES >= PFCW_CORNERS_COARSE_MAX_LINES, "point b
 
 /* the table's constants are unsigned; every use below is signed arithmetic */
 #define K(name) ((int64_t)PFCW_CORNERS_##name)
-#define Q_LEVEL ((int)PFCW_Q_corners_level_FRAC_BITS)
-#define Q_PX ((int)PFCW_Q_corners_point_FRAC_BITS)
-#define Q_POS ((int)PFCW_Q_corners_coord_FRAC_BITS)
-#define Q_UNIT ((int)PFCW_Q_corners_unit_FRAC_BITS)
-#define Q_DIST ((int)PFCW_Q_corners_dist_FRAC_BITS)
-#define Q_MIX ((int)PFCW_Q_corners_mix_FRAC_BITS)
-#define Q_QUALITY ((int)PFCW_Q_corners_quality_FRAC_BITS)
+#define Q_LEVEL ((int)PFCW_Q_CORNERS_LEVEL_FRAC_BITS)
+#define Q_PX ((int)PFCW_Q_CORNERS_POINT_FRAC_BITS)
+#define Q_POS ((int)PFCW_Q_CORNERS_COORD_FRAC_BITS)
+#define Q_UNIT ((int)PFCW_Q_CORNERS_UNIT_FRAC_BITS)
+#define Q_DIST ((int)PFCW_Q_CORNERS_DIST_FRAC_BITS)
+#define Q_MIX ((int)PFCW_Q_CORNERS_MIX_FRAC_BITS)
+#define Q_QUALITY ((int)PFCW_Q_CORNERS_QUALITY_FRAC_BITS)
 #define SH_DIST (Q_UNIT + Q_PX - Q_DIST) /* Q30 x Q12 (Q42) -> corners_dist */
 #define ONE_PX ((int64_t)1 << Q_PX)
 #define ONE_POS ((int64_t)1 << Q_POS)

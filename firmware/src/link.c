@@ -3,7 +3,8 @@
 
 #include <string.h>
 
-#include "pfcw_hmi.h" /* the warn-inject level range */
+#include "pfcw_corners.h" /* the ROI rule */
+#include "pfcw_hmi.h"     /* the warn-inject level range */
 
 #define LINK_DELIM 0x00u
 #define LINK_ESC 0x7Du
@@ -468,29 +469,22 @@ pfcw_link_status_t pfcw_link_put_frame(uint8_t *out, uint32_t cap, uint8_t type,
     return PFCW_LINK_STATUS_OK;
 }
 
-static uint32_t ceil_pct(uint32_t size, uint32_t pct)
-{
-    return (size * pct + 99u) / 100u; /* size <= 65536: no overflow */
-}
-
 int pfcw_link_roi_rect(uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1, uint32_t width, uint32_t height,
                        uint32_t *rx0, uint32_t *ry0, uint32_t *w, uint32_t *h)
 {
     *rx0 = *ry0 = *w = *h = 0;
-    if (x0 > x1 || y0 > y1 || x1 >= width || y1 >= height) {
+    if (x0 > x1 || y0 > y1 || x1 >= width || y1 >= height || width > PFCW_MAX_WIDTH || height > PFCW_MAX_HEIGHT) {
         return 1;
     }
-    uint32_t mx = ceil_pct(x1 - x0 + 1u, PFCW_LINK_ROI_MARGIN_X_PCT);
-    uint32_t my = ceil_pct(y1 - y0 + 1u, PFCW_LINK_ROI_MARGIN_Y_PCT);
-    mx = mx < PFCW_LINK_ROI_MIN_MARGIN ? PFCW_LINK_ROI_MIN_MARGIN : mx;
-    my = my < PFCW_LINK_ROI_MIN_MARGIN ? PFCW_LINK_ROI_MIN_MARGIN : my;
-    uint32_t a = x0 > mx ? x0 - mx : 0;
-    uint32_t b = y0 > my ? y0 - my : 0;
-    uint32_t c = x1 + mx < width ? x1 + mx : width - 1u;
-    uint32_t d = y1 + my < height ? y1 + my : height - 1u;
-    *rx0 = a;
-    *ry0 = b;
-    *w = c - a + 1u;
-    *h = d - b + 1u;
+    /* the corners module's rule: the ROI it will accept is the one it defines */
+    pfcw_corners_rect_t r;
+    if (pfcw_corners_roi((int32_t)x0, (int32_t)y0, (int32_t)x1, (int32_t)y1, (int32_t)width, (int32_t)height,
+                         &r) != PFCW_CORNERS_STATUS_OK) {
+        return 1;
+    }
+    *rx0 = (uint32_t)r.x0;
+    *ry0 = (uint32_t)r.y0;
+    *w = (uint32_t)(r.x1 - r.x0 + 1);
+    *h = (uint32_t)(r.y1 - r.y0 + 1);
     return 0;
 }

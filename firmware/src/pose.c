@@ -7,16 +7,16 @@
 #include "pfcw_fxmath.h"
 #include "pfcw_pose.h"
 
-#define Q_PX ((int)PFCW_Q_pose_px_FRAC_BITS)
-#define Q_CAM ((int)PFCW_Q_pose_cam_FRAC_BITS)
-#define Q_PLATE ((int)PFCW_Q_pose_plate_FRAC_BITS)
-#define Q_RAY ((int)PFCW_Q_pose_ray_FRAC_BITS)
-#define Q_HOM ((int)PFCW_Q_pose_hom_FRAC_BITS)
-#define Q_ROT ((int)PFCW_Q_pose_rot_FRAC_BITS)
-#define Q_RATIO ((int)PFCW_Q_pose_ratio_FRAC_BITS)
-#define Q_LEN ((int)PFCW_Q_pose_len_FRAC_BITS)
-#define Q_T ((int)PFCW_Q_pose_t_FRAC_BITS)
-#define Q_RES ((int)PFCW_Q_pose_res_FRAC_BITS)
+#define Q_PX ((int)PFCW_Q_POSE_PX_FRAC_BITS)
+#define Q_CAM ((int)PFCW_Q_POSE_CAM_FRAC_BITS)
+#define Q_PLATE ((int)PFCW_Q_POSE_PLATE_FRAC_BITS)
+#define Q_RAY ((int)PFCW_Q_POSE_RAY_FRAC_BITS)
+#define Q_HOM ((int)PFCW_Q_POSE_HOM_FRAC_BITS)
+#define Q_ROT ((int)PFCW_Q_POSE_ROT_FRAC_BITS)
+#define Q_RATIO ((int)PFCW_Q_POSE_RATIO_FRAC_BITS)
+#define Q_LEN ((int)PFCW_Q_POSE_LEN_FRAC_BITS)
+#define Q_T ((int)PFCW_Q_POSE_T_FRAC_BITS)
+#define Q_RES ((int)PFCW_Q_POSE_RES_FRAC_BITS)
 #define P2(s) ((int64_t)1 << (s))
 
 #define SAT PFCW_FX_STATUS_SATURATED
@@ -89,7 +89,7 @@ static int64_t cross(int64_t ax, int64_t ay, int64_t bx, int64_t by) { return ax
 
 static int corners_in_range(const int32_t c[8])
 {
-    const int64_t lim = (int64_t)PFCW_pose_max_abs_px * P2(Q_PX);
+    const int64_t lim = (int64_t)PFCW_POSE_MAX_ABS_PX * P2(Q_PX);
     for (int i = 0; i < 8; i++) {
         if (c[i] > lim || c[i] < -lim) {
             return 0;
@@ -102,8 +102,8 @@ static int corners_in_range(const int32_t c[8])
  * (0, pose_max_plate_m] */
 static int check_inputs(const int32_t c[8], const pfcw_pose_camera_t *cam, const pfcw_pose_plate_t *plate)
 {
-    const int64_t pmax = (int64_t)PFCW_pose_max_plate_m * P2(Q_PLATE);
-    const int64_t fmax = (int64_t)PFCW_pose_max_focal_px * P2(Q_CAM);
+    const int64_t pmax = (int64_t)PFCW_POSE_MAX_PLATE_M * P2(Q_PLATE);
+    const int64_t fmax = (int64_t)PFCW_POSE_MAX_FOCAL_PX * P2(Q_CAM);
     return corners_in_range(c) && cam->fx > 0 && cam->fx <= fmax && cam->fy > 0 && cam->fy <= fmax &&
            plate->width > 0 && plate->width <= pmax && plate->height > 0 && plate->height <= pmax;
 }
@@ -119,7 +119,7 @@ static pfcw_pose_status_t classify_quad(const int32_t c[8])
     }
     /* 1 / COLLINEAR_SIN^2 = 10^(2 pose_collinear_sin_pow10) = 10^12, exactly */
     uint64_t inv_sin2 = 1;
-    for (uint32_t i = 0; i < 2 * PFCW_pose_collinear_sin_pow10; i++) {
+    for (uint32_t i = 0; i < 2 * PFCW_POSE_COLLINEAR_SIN_POW10; i++) {
         inv_sin2 *= 10u;
     }
     int collinear = 0;
@@ -145,9 +145,9 @@ static pfcw_pose_status_t classify_quad(const int32_t c[8])
         return PFCW_POSE_STATUS_NON_CONVEX;
     }
     /* D^2 2^32 < sin^2(3 deg) Q32 |d1|^2 |d2|^2 (strict, as golden) */
-    u128_t lhs = mul_u128_u64(mul_u64((uint64_t)D, (uint64_t)D), (uint64_t)1 << PFCW_pose_edge_on_q);
+    u128_t lhs = mul_u128_u64(mul_u64((uint64_t)D, (uint64_t)D), (uint64_t)1 << PFCW_POSE_EDGE_ON_Q);
     u128_t rhs = mul_u128_u64(mul_u64((uint64_t)(d1x * d1x + d1y * d1y), (uint64_t)(d2x * d2x + d2y * d2y)),
-                              (uint64_t)PFCW_pose_edge_on_sin2_q32);
+                              (uint64_t)PFCW_POSE_EDGE_ON_SIN2_Q32);
     if (!le_u128(rhs, lhs)) {
         return PFCW_POSE_STATUS_EDGE_ON;
     }
@@ -483,7 +483,7 @@ static pfcw_pose_status_t prepare(const int32_t corners[8], const pfcw_pose_came
         return fail(out, st, 0);
     }
     normalise(corners, cam, x, y, fl);
-    const int64_t lim = (int64_t)PFCW_pose_max_ray * P2(Q_RAY);
+    const int64_t lim = (int64_t)PFCW_POSE_MAX_RAY * P2(Q_RAY);
     for (int i = 0; i < 4; i++) {
         if (x[i] > lim || x[i] < -lim || y[i] > lim || y[i] < -lim) {
             return fail(out, PFCW_POSE_STATUS_OVERFLOW, *fl);

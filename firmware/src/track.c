@@ -6,20 +6,20 @@
 #include "pfcw_fxmath.h"
 #include "pfcw_fxtrig.h"
 
-#define PQ ((int)PFCW_Q_track_pos_FRAC_BITS)
-#define AQ ((int)PFCW_Q_track_angle_FRAC_BITS)
-#define CQ ((int)PFCW_Q_track_cov_FRAC_BITS)
-#define YQ ((int)PFCW_Q_track_yaw_cov_FRAC_BITS)
-#define RQ ((int)PFCW_Q_track_ratio_FRAC_BITS)
-#define GQ ((int)PFCW_Q_track_gain_FRAC_BITS)
-#define DQ ((int)PFCW_Q_track_dt_FRAC_BITS)
-#define NQ ((int)PFCW_Q_track_noise_FRAC_BITS)
-#define PXQ ((int)PFCW_Q_track_px_FRAC_BITS)
-#define SQ ((int)PFCW_Q_track_score_FRAC_BITS)
-#define VQ ((int)PFCW_Q_track_var_FRAC_BITS)
-#define AVQ ((int)PFCW_Q_track_angle_var_FRAC_BITS)
-#define TRQ ((int)PFCW_Q_track_rate_FRAC_BITS)
-#define TRVQ ((int)PFCW_Q_track_rate_var_FRAC_BITS)
+#define PQ ((int)PFCW_Q_TRACK_POS_FRAC_BITS)
+#define AQ ((int)PFCW_Q_TRACK_ANGLE_FRAC_BITS)
+#define CQ ((int)PFCW_Q_TRACK_COV_FRAC_BITS)
+#define YQ ((int)PFCW_Q_TRACK_YAW_COV_FRAC_BITS)
+#define RQ ((int)PFCW_Q_TRACK_RATIO_FRAC_BITS)
+#define GQ ((int)PFCW_Q_TRACK_GAIN_FRAC_BITS)
+#define DQ ((int)PFCW_Q_TRACK_DT_FRAC_BITS)
+#define NQ ((int)PFCW_Q_TRACK_NOISE_FRAC_BITS)
+#define PXQ ((int)PFCW_Q_TRACK_PX_FRAC_BITS)
+#define SQ ((int)PFCW_Q_TRACK_SCORE_FRAC_BITS)
+#define VQ ((int)PFCW_Q_TRACK_VAR_FRAC_BITS)
+#define AVQ ((int)PFCW_Q_TRACK_ANGLE_VAR_FRAC_BITS)
+#define TRQ ((int)PFCW_Q_TRACK_RATE_FRAC_BITS)
+#define TRVQ ((int)PFCW_Q_TRACK_RATE_VAR_FRAC_BITS)
 #define MAX_TRACKS ((int)PFCW_TRACK_MAX_TRACKS)
 #define MAX_MEAS ((int)PFCW_TRACK_MAX_MEASUREMENTS)
 #define PI ((int64_t)PFCW_TRACK_PI_Q24)
@@ -112,9 +112,9 @@ int pfcw_track_config_ok(const pfcw_track_config_t *c)
     return in_range(c->cam_width, 1, ONE(14)) && in_range(c->cam_height, 1, ONE(14));
 }
 
-_Static_assert(PFCW_Q_pose_rot_FRAC_BITS == PFCW_Q_track_ratio_FRAC_BITS, "pose rotations are track_ratio");
-_Static_assert(PFCW_Q_pose_t_FRAC_BITS >= PFCW_Q_track_pos_FRAC_BITS, "pose_t rounds down to track_pos");
-_Static_assert(PFCW_Q_pose_err_FRAC_BITS <= PFCW_Q_track_px_FRAC_BITS, "pose_err shifts up to track_px");
+_Static_assert(PFCW_Q_POSE_ROT_FRAC_BITS == PFCW_Q_TRACK_RATIO_FRAC_BITS, "pose rotations are track_ratio");
+_Static_assert(PFCW_Q_POSE_T_FRAC_BITS >= PFCW_Q_TRACK_POS_FRAC_BITS, "pose_t rounds down to track_pos");
+_Static_assert(PFCW_Q_POSE_ERR_FRAC_BITS <= PFCW_Q_TRACK_PX_FRAC_BITS, "pose_err shifts up to track_px");
 
 void pfcw_track_cand_from_pose(const int32_t R[3][3], const int32_t T[3], int32_t err, const pfcw_track_config_t *c,
                                pfcw_plate_cand_t *out, uint32_t *fl)
@@ -128,12 +128,12 @@ void pfcw_track_cand_from_pose(const int32_t R[3][3], const int32_t T[3], int32_
                   + (int64_t)c->cam_r[i][2] * R[2][2], RQ);
     }
     int64_t a = pfcw_atan2_q30(n[1], n[0], fl);
-    out->yaw = fold_yaw(rr(a, (int)PFCW_Q_fxtrig_angle_FRAC_BITS - AQ));
+    out->yaw = fold_yaw(rr(a, (int)PFCW_Q_FXTRIG_ANGLE_FRAC_BITS - AQ));
     for (int i = 0; i < 3; i++) {
-        out->t[i] = (int32_t)rr(T[i], (int)PFCW_Q_pose_t_FRAC_BITS - PQ);
+        out->t[i] = (int32_t)rr(T[i], (int)PFCW_Q_POSE_T_FRAC_BITS - PQ);
     }
     /* a multiply, not a shift: err may be negative in a malformed input */
-    out->reproj = pfcw_sat32((int64_t)err * ((int64_t)1 << (PXQ - (int)PFCW_Q_pose_err_FRAC_BITS)), fl);
+    out->reproj = pfcw_sat32((int64_t)err * ((int64_t)1 << (PXQ - (int)PFCW_Q_POSE_ERR_FRAC_BITS)), fl);
 }
 
 static int meas_ok(const pfcw_plate_meas_t *m)

@@ -4,14 +4,14 @@
  * (2^30 in Q24, 64 1/s); variance inputs of the range TTC to PFCW_TTC_VAR_LIMIT (2^26 in Q16); max_ttc_s <= 64 s. */
 #include "pfcw_ttc.h"
 
-#define RATE_Q ((int)PFCW_Q_ttc_rate_FRAC_BITS)
-#define TIME_Q ((int)PFCW_Q_ttc_time_FRAC_BITS)
-#define GAIN_Q ((int)PFCW_Q_ttc_gain_FRAC_BITS)
-#define RATIO_Q ((int)PFCW_Q_ttc_ratio_FRAC_BITS)
-#define POS_Q ((int)PFCW_Q_track_pos_FRAC_BITS)
-#define VAR_Q ((int)PFCW_Q_track_var_FRAC_BITS)
-#define TRATE_Q ((int)PFCW_Q_track_rate_FRAC_BITS)
-#define TRATE_VAR_Q ((int)PFCW_Q_track_rate_var_FRAC_BITS)
+#define RATE_Q ((int)PFCW_Q_TTC_RATE_FRAC_BITS)
+#define TIME_Q ((int)PFCW_Q_TTC_TIME_FRAC_BITS)
+#define GAIN_Q ((int)PFCW_Q_TTC_GAIN_FRAC_BITS)
+#define RATIO_Q ((int)PFCW_Q_TTC_RATIO_FRAC_BITS)
+#define POS_Q ((int)PFCW_Q_TRACK_POS_FRAC_BITS)
+#define VAR_Q ((int)PFCW_Q_TRACK_VAR_FRAC_BITS)
+#define TRATE_Q ((int)PFCW_Q_TRACK_RATE_FRAC_BITS)
+#define TRATE_VAR_Q ((int)PFCW_Q_TRACK_RATE_VAR_FRAC_BITS)
 #define TIME_INF ((int32_t)PFCW_TTC_TIME_INF)
 #define RATE_LIMIT ((int64_t)PFCW_TTC_RATE_LIMIT)
 #define VAR_LIMIT ((int64_t)PFCW_TTC_VAR_LIMIT)

@@ -6,9 +6,9 @@
  * (a shift would be undefined). */
 #include "pfcw_warn.h"
 
-#define Q ((int)PFCW_Q_warn_param_FRAC_BITS)
-#define YAW_Q ((int)PFCW_Q_warn_yaw_rate_FRAC_BITS)
-#define RATE_Q ((int)PFCW_Q_ttc_rate_FRAC_BITS)
+#define Q ((int)PFCW_Q_WARN_PARAM_FRAC_BITS)
+#define YAW_Q ((int)PFCW_Q_WARN_YAW_RATE_FRAC_BITS)
+#define RATE_Q ((int)PFCW_Q_TTC_RATE_FRAC_BITS)
 #define INF ((int64_t)PFCW_WARN_METRIC_INF)
 #define SPEED_LIMIT ((int64_t)PFCW_WARN_SPEED_LIMIT)
 #define RANGE_LIMIT ((int64_t)PFCW_WARN_RANGE_LIMIT)
@@ -18,10 +18,10 @@
 #define US INT64_C(1000000)
 #define N_METRICS ((int)PFCW_WARN_NUM_METRICS)
 
-_Static_assert(PFCW_Q_warn_param_FRAC_BITS == PFCW_Q_warn_metric_FRAC_BITS, "one Q16 for parameters and metrics");
-_Static_assert(PFCW_Q_warn_param_FRAC_BITS == PFCW_Q_warn_speed_FRAC_BITS, "speeds share it");
-_Static_assert(PFCW_Q_warn_param_FRAC_BITS == PFCW_Q_track_pos_FRAC_BITS, "track positions share it");
-_Static_assert(PFCW_Q_warn_param_FRAC_BITS == PFCW_Q_ttc_time_FRAC_BITS, "TTC metrics are ttc_time");
+_Static_assert(PFCW_Q_WARN_PARAM_FRAC_BITS == PFCW_Q_WARN_METRIC_FRAC_BITS, "one Q16 for parameters and metrics");
+_Static_assert(PFCW_Q_WARN_PARAM_FRAC_BITS == PFCW_Q_WARN_SPEED_FRAC_BITS, "speeds share it");
+_Static_assert(PFCW_Q_WARN_PARAM_FRAC_BITS == PFCW_Q_TRACK_POS_FRAC_BITS, "track positions share it");
+_Static_assert(PFCW_Q_WARN_PARAM_FRAC_BITS == PFCW_Q_TTC_TIME_FRAC_BITS, "TTC metrics are ttc_time");
 
 static int64_t min64(int64_t a, int64_t b) { return a < b ? a : b; }
 static int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }

@@ -305,21 +305,16 @@ def put_frame(mtype: int, seq: int, payload: bytes) -> bytes:
     return b"\x00" + stuff(body + crc32(body).to_bytes(CRC_BYTES, "little")) + b"\x00"
 
 
-def _ceil_pct(size: int, pct: int) -> int:
-    return (size * pct + 99) // 100
-
-
 def roi_rect(x0: int, y0: int, x1: int, y1: int, width: int, height: int) -> tuple[int, int, int, int] | None:
-    """The provisional ROI rule (until the corners module exports its own): the box grown by
-    max(LINK_ROI_MIN_MARGIN, ceil(pct x size / 100)) per side, clipped to the frame: (x0, y0, w, h); None
-    (C: 1) when the box is not inside the frame."""
-    if x0 > x1 or y0 > y1 or x1 >= width or y1 >= height:
+    """The ROI the sender cuts for a box inside the frame: the corners module's rule (corners_q.roi) as
+    (x0, y0, w, h); None (C: 1) when the box is not inside the frame or the rule refuses it (too small)."""
+    from golden.fixed import corners_q  # the rule's owner; imported here so the link twin loads without it
+
+    if x0 > x1 or y0 > y1 or x1 >= width or y1 >= height or width > MAX_WIDTH or height > MAX_HEIGHT:
         return None
-    mn = TABLE.const("LINK_ROI_MIN_MARGIN")
-    mx = max(mn, _ceil_pct(x1 - x0 + 1, TABLE.const("LINK_ROI_MARGIN_X_PCT")))
-    my = max(mn, _ceil_pct(y1 - y0 + 1, TABLE.const("LINK_ROI_MARGIN_Y_PCT")))
-    a, b = max(0, x0 - mx), max(0, y0 - my)
-    c, d = min(width - 1, x1 + mx), min(height - 1, y1 + my)
+    st, (a, b, c, d), _ = corners_q.roi((x0, y0, x1, y1), width, height)
+    if st != corners_q.OK:
+        return None
     return a, b, c - a + 1, d - b + 1
 
 

@@ -64,9 +64,9 @@ def dsp_constants(t: FormatsTable = TABLE) -> list[tuple[str, int, str]]:
     the FPGA has no use for them."""
     out: list[tuple[str, int, str]] = []
     for q in t.q_formats:
-        out += [(f"Q_{q.name}_FRAC_BITS", q.frac_bits, f"{q.type}, unit {q.unit}: {q.meaning}"),
-                (f"Q_{q.name}_ONE", 1 << q.frac_bits, "")]
-    out += [(c.name, c.value, c.meaning) for c in t.dsp_constants]
+        out += [(f"Q_{_sym(q.name)}_FRAC_BITS", q.frac_bits, f"{q.type}, unit {q.unit}: {q.meaning}"),
+                (f"Q_{_sym(q.name)}_ONE", 1 << q.frac_bits, "")]
+    out += [(_sym(c.name), c.value, c.meaning) for c in t.dsp_constants]
     for m in t.messages:
         n = _sym(m.name)
         out.append((f"MSG_{n}_BYTES", m.bytes, f"message {m.name}: {m.meaning}"))

@@ -33,12 +33,9 @@ enums:
 dsp_constants:
   - {name: LINK_VERSION, value: 1, meaning: "link protocol version"}
   - {name: LINK_CRC_BYTES, value: 4, meaning: "CRC-32 (zlib) after the payload, low byte first, over header and payload"}
-  - {name: LINK_ROI_MAX_PIXELS, value: 8192, meaning: "largest ROI (w x h) the DSP buffers; the sender must not exceed it"}
+  - {name: LINK_ROI_MAX_PIXELS, value: 8192, meaning: "largest ROI (w x h) the link buffer takes (below CORNERS_MAX_ROI_PIXELS: RAM beside the corners work area); the sender must not exceed it"}
   - {name: LINK_MAX_PAYLOAD, value: 24592, meaning: "largest payload: an ROI of LINK_ROI_MAX_PIXELS (a full RECORDS stream is 9260)"}
   - {name: LINK_MAX_ROIS, value: 8, meaning: "ROIs the DSP takes per frame; more are dropped and counted"}
-  - {name: LINK_ROI_MARGIN_X_PCT, value: 15, meaning: "provisional ROI rule: box grown by ceil(15 % of its width) left and right ..."}
-  - {name: LINK_ROI_MARGIN_Y_PCT, value: 50, meaning: "... and ceil(50 % of its height) above and below ..."}
-  - {name: LINK_ROI_MIN_MARGIN, value: 4, meaning: "... but at least this many pixels, clipped to the frame"}
   - {name: LINK_STOP_MAGIC, value: 0x504f5453, meaning: "STOP carries the bytes 'STOP' so that no corrupted frame ends a run"}
 messages:
   - name: link_header
