@@ -30,8 +30,9 @@ PORT_SRC  := $(wildcard $(PORT)/*.c)
 MCU       := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # -mgeneral-regs-only: with the hard-float ABI gcc otherwise spills integers to s-registers (vpush, vldr/vstr):
 # the FPU would then be part of the algorithm path (context saves in interrupts, an FPU that must be on)
+# TGT_EXTRA_CFLAGS (empty): e.g. the built-in app configuration of the QEMU pipeline test (sim/fw/pipeline.py)
 TGT_CFLAGS := $(MCU) -mgeneral-regs-only -O2 -g -ffunction-sections -fdata-sections -ffreestanding $(WARN) $(INC) \
-              -I$(PORT)
+              -I$(PORT) $(TGT_EXTRA_CFLAGS)
 TGT_LDFLAGS := $(MCU) -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
                -T$(PORT)/stm32f405.ld -Wl,-Map=$(TGT)/pfcw.map -Wl,--no-warn-rwx-segments
 TGT_OBJ   := $(patsubst $(ROOT)/firmware/src/%.c,$(TGT)/obj/%.o,$(SRC))

@@ -124,7 +124,7 @@ def test_a_drive_gives_golden_hmistream_bytes(profile: int) -> None:
     replies = L.split_replies(tx)
     assert replies[0] is not None and replies[0][0] == L.T_READY
     ready = replies[0][2]
-    assert ready["selftest"] == 0 and ready["stages"] == 0x81 and ready["max_payload"] == L.MAX_PAYLOAD
+    assert ready["selftest"] == 0 and ready["stages"] == A.STAGES and ready["max_payload"] == L.MAX_PAYLOAD
     acks = [r[2] for r in replies[1:] if r is not None and r[0] == L.T_FRAME_ACK]
     assert [a["frame_number"] for a in acks] == list(range(450))
     assert all(a["cycles"] == 0 and a["rx_errors"] == 0 for a in acks)
@@ -171,8 +171,9 @@ def test_frame_level_checks_are_counted() -> None:
     assert count["time_jumps"] == 1 and count["no_warn"] == 3 and count["rois_missing"] == 2 + 3
     assert link["by_status"][L.BAD_STREAM] == 1  # type: ignore[index]
     acks = [r[2] for r in L.split_replies(tx) if r is not None and r[0] == L.T_FRAME_ACK]
-    st = [a["status"] for a in acks]
-    assert st[0] == A.F_ROI_REJECTED and st[1] == A.F_NUMBER_MISMATCH | A.F_NO_WARN
+    st = [a["status"] & ~A.F_NOT_CONFIGURED for a in acks]  # not configured: corners only, warn from the host
+    assert all(a["status"] & A.F_NOT_CONFIGURED for a in acks)
+    assert st[0] == A.F_ROI_REJECTED | A.F_INJECTED and st[1] == A.F_NUMBER_MISMATCH | A.F_NO_WARN
     assert st[2] == A.F_NO_RECORDS | A.F_NO_WARN | A.F_TIME_JUMP and st[3] == A.F_NO_RECORDS | A.F_NO_WARN
     kinds = [f.msg.TYPE for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
     assert kinds[:2] == [protocol.MsgType.CONFIG, protocol.MsgType.HEARTBEAT]

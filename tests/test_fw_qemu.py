@@ -3,7 +3,12 @@ itself, takes a link stream on USART1 and sends on USART2 the HMI bytes its gold
 sends for the same stream, byte for byte; its replies match the twin's but for the cycle counts; the watchdog
 raises and clears its fault in real time. Skipped where arm-none-eabi-gcc or qemu-system-arm is missing.
 
-The emulated UART takes about 3 kB/s, so the streams here are small: few records, small ROIs."""
+The emulated UART takes about 3 kB/s, so the streams here are small: few records, small ROIs.
+
+The whole pipeline on the target: a build configured at boot from a generated preset (sim/fw/pipeline.py
+build_preset_target: the short scenario's camera, plate and golden's parameters) takes the first 24 frames of
+the short scenario (its preliminary and collision onsets), with only the ROIs whose corners the twin finds (the
+same candidates reach pose, fewer bytes), and sends the twin's HMI bytes; the warning onsets are in them."""
 
 from __future__ import annotations
 
@@ -16,7 +21,7 @@ from golden.fixed import app_q as A
 from golden.fixed import link_q as L
 from golden.hmi import protocol
 from golden.hmi.stream import FrameDecoder
-from sim.fw import linkgen, qemu
+from sim.fw import linkgen, pipeline, qemu
 
 pytestmark = pytest.mark.skipif(bool(qemu.tools_missing()), reason=f"missing {qemu.tools_missing()}")
 
@@ -56,7 +61,7 @@ def test_qemu_round_trip_equals_twin() -> None:
     chunks, seq = linkgen.chunks(frames)
     with qemu.QemuFirmware() as q:
         ready = q.wait_ready()
-        assert ready["selftest"] == 0 and ready["stages"] == 0x81 and ready["max_payload"] == L.MAX_PAYLOAD
+        assert ready["selftest"] == 0 and ready["stages"] == A.STAGES and ready["max_payload"] == L.MAX_PAYLOAD
         q.send_frames(chunks)
         code = q.stop(seq)
         hmi, replies = q.hmi_bytes(), q.replies()
@@ -113,6 +118,30 @@ def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
     assert all(b - a == 100 for a, b in zip(hb, hb[1:], strict=False)) and hb[-1] >= 1200
     acks = [r[2] for r in replies if r is not None and r[0] == L.T_FRAME_ACK]
     assert acks[8]["status"] & A.F_WATCHDOG_RECOVERED
+
+
+def test_qemu_scenario_pipeline_equals_twin() -> None:
+    spec = pipeline.short_spec()
+    r = pipeline.corners_ok_only(pipeline.record(spec), 24)
+    chunks = pipeline.link_frames(r)
+    times = [f.time_ms for f in r.frames]
+    cfg = pipeline.spec_config(spec)
+    want = pipeline.run_twin(chunks, times, cfg)
+    assert [lv for _, lv in pipeline.onsets(want.levels)] == [1, 2]  # the stream reaches both onsets
+    elf = pipeline.build_preset_target(cfg)
+    with qemu.QemuFirmware(elf, build=False) as q:
+        ready = q.wait_ready()
+        assert ready["selftest"] == 0 and ready["stages"] == A.STAGES
+        q.send_frames(chunks)
+        code = q.stop(sum(len(f.rois) + 3 for f in r.frames))  # RECORDS, ROIs, OWN_MOTION, FRAME_END: one seq each
+        hmi, replies = q.hmi_bytes(), q.replies()
+    assert code == 0, f"semihosting exit code {code:#x}"
+    want_hmi = b"".join(want.hmi)
+    assert hmi == want_hmi, first_diff(hmi, want_hmi)
+    acks = [x[2] for x in replies if x is not None and x[0] == L.T_FRAME_ACK]
+    assert [{**a, "cycles": 0} for a in acks] == [{**a, "cycles": 0} for a in want.acks]
+    assert not any(a["status"] & A.F_NOT_CONFIGURED for a in acks)
+    print(f"QEMU pipeline: {len(chunks)} frames, {sum(map(len, chunks))} link bytes, {len(hmi)} HMI bytes equal")
 
 
 def test_target_size_report_fits_the_part() -> None:

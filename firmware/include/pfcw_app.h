@@ -1,17 +1,32 @@
 /* The DSP's per-frame main loop, portable (docs/dsp-link.md): link bytes in -> messages -> the pipeline, one
  * call per stage in pfcw_app_process_frame -> HMI frames out (USART2) and FRAME_ACK replies (USART1).
- * Which stages are integrated is APP_STAGES_INTEGRATED (also in READY.stages); the warn stage's output comes on
- * the link (WARN_INJECT) until that stage is integrated. A watchdog raises FAULT NO_CAMERA_FRAMES when no
- * FRAME_END came for APP_WATCHDOG_MS of local time and clears it with the next frame.
+ * Which stages are integrated is APP_STAGES_INTEGRATED (also in READY.stages): corners (on each ROI as it
+ * arrives, and classify with them when the config says so), pose (IPPE), track, ttc, warn, hmi. Not integrated:
+ * rank (no single entry point in pfcw_rank.h yet: every record with an ROI whose corners are OK is a
+ * candidate, in record order).
+ * The pipeline past corners needs pfcw_app_configure (camera intrinsics, plate, tracker and warning
+ * parameters); the link has no configuration message, so the port or the host calls it. Camera health: the
+ * record stream carries no pixels, so frame_received = 1 at every FRAME_END, frame_frozen = 0 (frozen frames
+ * are not detectable here), measurement_plausible = 1; missing frames are the watchdog's. Own motion: the last
+ * OWN_MOTION (0 until one came). WARN_INJECT stays as a test mode: it replaces the warn stage's output for its
+ * frame. A watchdog raises FAULT NO_CAMERA_FRAMES when no FRAME_END came for APP_WATCHDOG_MS of local time and
+ * clears it with the next frame. Corners are assumed undistorted (a camera without lens distortion, or a
+ * rectified image): no undistortion stage.
  * Bit-true twin: golden/fixed/app_q.py (same names without pfcw_app_). */
 #ifndef PFCW_APP_H
 #define PFCW_APP_H
 
 #include <stdint.h>
 
+#include "pfcw_classify.h"
+#include "pfcw_corners.h"
 #include "pfcw_formats.h"
 #include "pfcw_hmi.h"
 #include "pfcw_link.h"
+#include "pfcw_pose.h"
+#include "pfcw_track.h"
+#include "pfcw_ttc.h"
+#include "pfcw_warn.h"
 
 #define PFCW_APP_TX_BYTES (PFCW_APP_TX_FRAMES * PFCW_LINK_WIRE_MAX(PFCW_MSG_LINK_FRAME_ACK_BYTES))
 
@@ -37,7 +52,34 @@ typedef struct pfcw_app_counters {
     uint32_t watchdog_trips;
     uint32_t hmi_dropped; /* HMI frames that did not fit the output buffer */
     uint32_t tx_dropped;  /* replies that did not fit the TX buffer */
+    uint32_t corners_ok;  /* ROIs whose corners were found (status OK) */
+    uint32_t poses_ok;    /* candidates whose pose solve was OK (measurements) */
+    uint32_t meas_dropped; /* measurements beyond TRACK_MAX_MEASUREMENTS */
+    uint32_t stage_failures; /* track or warn calls that returned a failure status */
+    uint32_t classify_ok;    /* ROIs with OK corners whose plate type was found (use_classify) */
 } pfcw_app_counters_t;
+
+/* Everything the pipeline past corners needs. use_classify = 1: each candidate's plate type from
+ * pfcw_classify_plate (with its corners and the camera, in `region`), its size from pfcw_classify_plate_size,
+ * tracker key = type + 1; a candidate whose type is not found is dropped (golden: no size, no pose). 0: the
+ * plate and plate_key below for every candidate (golden's plate_prior). */
+typedef struct pfcw_app_config {
+    pfcw_pose_camera_t cam;    /* intrinsics, pose_cam Q16 px */
+    pfcw_pose_plate_t plate;   /* plate width, height, pose_plate Q24 m (use_classify = 0) */
+    uint32_t plate_key;        /* tracker key id of every measurement, 0 = unknown (use_classify = 0) */
+    int32_t region;            /* pfcw_plates_region_t for classify */
+    uint32_t use_classify;     /* 0 or 1 */
+    pfcw_track_config_t track; /* tracker parameters and the camera mounting (track_config) */
+    pfcw_warn_config_t warn;   /* warning parameters, with the TTC ones (warn_config) */
+} pfcw_app_config_t;
+
+/* One ROI's corners, found when the ROI arrived (its pixels live only in the link buffer). */
+typedef struct pfcw_app_cand {
+    uint32_t record;     /* index in the frame's RECORDS */
+    int32_t status;      /* pfcw_corners_status_t */
+    int32_t corners[8];  /* corners_coord Q16 frame px, TL, TR, BR, BL */
+    int32_t plate;       /* pfcw_plates_key_t from classify, -1 = none (not run or not found) */
+} pfcw_app_cand_t;
 
 typedef struct pfcw_app {
     pfcw_link_rx_t rx;
@@ -55,6 +97,20 @@ typedef struct pfcw_app {
     pfcw_record_t records[PFCW_MAX_RECORDS];
     uint8_t roi_seen[(PFCW_MAX_RECORDS + 7u) / 8u];
     pfcw_link_warn_inject_t warn;
+    pfcw_app_cand_t cand[PFCW_LINK_MAX_ROIS]; /* rois_taken of them, in arrival order */
+    /* the pipeline's memory and work space (kept across frames) */
+    uint8_t configured;
+    pfcw_app_config_t cfg;
+    pfcw_corners_work_t corners_work;
+    pfcw_corners_result_t corners_res;
+    pfcw_classify_result_t classify_res;
+    pfcw_tracker_t tracker;
+    pfcw_track_state_t tracks[PFCW_TRACK_MAX_TRACKS];
+    pfcw_plate_meas_t meas[PFCW_TRACK_MAX_MEASUREMENTS];
+    pfcw_warn_state_t warn_state;
+    pfcw_warn_output_t warn_out; /* the last warn stage output (for tests and the bench) */
+    pfcw_ttc_result_t ttc;
+    uint32_t n_tracks;
     /* kept across frames */
     uint8_t have_own;
     pfcw_link_own_motion_t own;
@@ -67,6 +123,7 @@ typedef struct pfcw_app {
     uint64_t hmi_t;             /* last time given to the HMI stream */
     uint32_t frame_cycles;      /* cycles spent on the frame in progress (cycles() deltas) */
     uint32_t cycle_mark;
+    uint32_t stage_cycles[4];   /* this frame's cycles per app_cycles value (index 0 unused: frame_cycles) */
     uint32_t (*cycles)(void);   /* the port's cycle counter, or 0 (host build: FRAME_ACK.cycles = 0) */
     uint16_t selftest;
     uint8_t stopped;
@@ -86,6 +143,12 @@ pfcw_app_event_t pfcw_app_rx(pfcw_app_t *a, const uint8_t *data, uint32_t n, uin
 pfcw_app_event_t pfcw_app_tick(pfcw_app_t *a, uint32_t now_ms);
 /* The pipeline for the frame in progress, run at its FRAME_END: one call per stage (see app.c). */
 void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_ms, uint32_t now_ms);
+/* Takes the configuration (checked whole first; on failure nothing changes) and resets the tracker and the
+ * warning state. Call after pfcw_app_init (which clears it). */
+pfcw_app_config_status_t pfcw_app_configure(pfcw_app_t *a, const pfcw_app_config_t *c);
+/* The last frame's warn stage output and live tracks (tests, bench): copies, returns the track count. */
+uint32_t pfcw_app_get_pipeline(const pfcw_app_t *a, pfcw_warn_output_t *warn, pfcw_track_state_t *tracks);
+uint32_t pfcw_app_config_size(void);
 
 /* Output and state, for ports and tests: the drains copy up to cap bytes and clear the buffer. */
 uint32_t pfcw_app_hmi_drain(pfcw_app_t *a, uint8_t *dst, uint32_t cap);

@@ -566,6 +566,15 @@ typedef enum pfcw_stream_status {
 } pfcw_stream_status_t;
 
 /* ---- DSP side: fixed-point formats, sizes, link messages (golden/formats/dsp/) ---- */
+/* s32, unit 1: confidence and background share, 0..1 */
+#define PFCW_Q_CLASSIFY_CONF_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_CLASSIFY_CONF_ONE UINT32_C(65536)
+/* s32, unit 1: natural logs (of aspect ratios, lengths) and the score exponents E = 0.5 (ln(a / a_p) / sigma)^2 + d^2 / (4 sigma_c^2) (int64 where a sum) */
+#define PFCW_Q_CLASSIFY_LOG_FRAC_BITS UINT32_C(24)
+#define PFCW_Q_CLASSIFY_LOG_ONE UINT32_C(16777216)
+/* s32, unit 1: exp(-E) terms, the ln series' z and the posterior's denominator (int64: a sum of up to plates_count terms <= 1) */
+#define PFCW_Q_CLASSIFY_EXP_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_CLASSIFY_EXP_ONE UINT32_C(1073741824)
 /* s32, unit grey level: channel levels: plate and surround medians, contrast, the level samples (exact for GREY, BLUE_YELLOW, GREEN; FLAT rounded) */
 #define PFCW_Q_CORNERS_LEVEL_FRAC_BITS UINT32_C(8)
 #define PFCW_Q_CORNERS_LEVEL_ONE UINT32_C(256)
@@ -632,6 +641,15 @@ typedef enum pfcw_stream_status {
 /* s32, unit px: RMS reprojection error over the four corners (floor of the integer square root) */
 #define PFCW_Q_POSE_ERR_FRAC_BITS UINT32_C(12)
 #define PFCW_Q_POSE_ERR_ONE UINT32_C(4096)
+/* s32, unit 1: evidence terms and the weighted total, 0..1 */
+#define PFCW_Q_RANK_SCORE_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_RANK_SCORE_ONE UINT32_C(65536)
+/* s32, unit 1: natural logarithms and exponents of the aspect evidence (ln, exp(-y)) */
+#define PFCW_Q_RANK_LOG_FRAC_BITS UINT32_C(30)
+#define PFCW_Q_RANK_LOG_ONE UINT32_C(1073741824)
+/* s32, unit 1: medians of per-row counts (transitions, turning points) and of blob heights (px): halves are exact */
+#define PFCW_Q_RANK_COUNT_FRAC_BITS UINT32_C(16)
+#define PFCW_Q_RANK_COUNT_ONE UINT32_C(65536)
 /* s32, unit m: body-frame positions (+-32 km) */
 #define PFCW_Q_TRACK_POS_FRAC_BITS UINT32_C(16)
 #define PFCW_Q_TRACK_POS_ONE UINT32_C(65536)
@@ -707,16 +725,72 @@ typedef enum pfcw_stream_status {
 /* s32, unit m/s^2: own acceleration */
 #define PFCW_Q_WARN_ACCEL_FRAC_BITS UINT32_C(16)
 #define PFCW_Q_WARN_ACCEL_ONE UINT32_C(65536)
-/* firmware version in READY */
-#define PFCW_APP_FW_VERSION UINT32_C(1)
+/* firmware version in READY (2: the DSP pipeline integrated) */
+#define PFCW_APP_FW_VERSION UINT32_C(2)
 /* no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame */
 #define PFCW_APP_WATCHDOG_MS UINT32_C(1000)
 /* a longer frame time step is a time jump, not time passing (it would have tripped the watchdog): the HMI time line does not follow it */
 #define PFCW_APP_MAX_FRAME_STEP_MS UINT32_C(1000)
 /* replies (READY, FRAME_ACK) the TX buffer holds until the port drains it; more are dropped and counted */
 #define PFCW_APP_TX_FRAMES UINT32_C(4)
-/* app_stage bits integrated in this build (records, hmi) */
-#define PFCW_APP_STAGES_INTEGRATED UINT32_C(129)
+/* app_stage bits integrated in this build (all but rank) */
+#define PFCW_APP_STAGES_INTEGRATED UINT32_C(253)
+/* sample grid: points along the plate (golden GRID[0]) ... */
+#define PFCW_CLASSIFY_GRID_U UINT32_C(24)
+/* ... and across it (GRID[1]) */
+#define PFCW_CLASSIFY_GRID_V UINT32_C(8)
+/* grid from this / 1000 of the width ... */
+#define PFCW_CLASSIFY_U_LO_PM UINT32_C(100)
+/* ... to this / 1000 (both included, evenly spaced) */
+#define PFCW_CLASSIFY_U_HI_PM UINT32_C(900)
+/* grid from this / 1000 of the height ... */
+#define PFCW_CLASSIFY_V_LO_PM UINT32_C(150)
+/* ... to this / 1000 */
+#define PFCW_CLASSIFY_V_HI_PM UINT32_C(850)
+/* dark: max(R, G, B) below this */
+#define PFCW_CLASSIFY_DARK_MAX UINT32_C(60)
+/* white: max at least this ... */
+#define PFCW_CLASSIFY_WHITE_MIN UINT32_C(100)
+/* ... and chroma below this or below max / classify_white_rel_inv */
+#define PFCW_CLASSIFY_WHITE_CHROMA UINT32_C(30)
+/* WHITE_REL = 1 / this (0.2) */
+#define PFCW_CLASSIFY_WHITE_REL_INV UINT32_C(5)
+/* yellow hue band, degrees, lower bound included */
+#define PFCW_CLASSIFY_YELLOW_LO_DEG UINT32_C(30)
+/* upper bound excluded */
+#define PFCW_CLASSIFY_YELLOW_HI_DEG UINT32_C(72)
+/* green hue band */
+#define PFCW_CLASSIFY_GREEN_LO_DEG UINT32_C(72)
+/* upper bound excluded */
+#define PFCW_CLASSIFY_GREEN_HI_DEG UINT32_C(175)
+/* blue hue band */
+#define PFCW_CLASSIFY_BLUE_LO_DEG UINT32_C(190)
+/* upper bound excluded */
+#define PFCW_CLASSIFY_BLUE_HI_DEG UINT32_C(265)
+/* background vote: twice COLOURED_WEIGHT (1.5) per coloured pixel ... */
+#define PFCW_CLASSIFY_COLOURED_WEIGHT_X2 UINT32_C(3)
+/* ... and twice 1 per white pixel */
+#define PFCW_CLASSIFY_WHITE_WEIGHT_X2 UINT32_C(2)
+/* confidence factor min(1, share / this / 1000) */
+#define PFCW_CLASSIFY_SHARE_FULL_PM UINT32_C(500)
+/* ln-aspect sigma x 1000: corners without a camera (ASPECT_SIGMA_QUAD) */
+#define PFCW_CLASSIFY_SIGMA_QUAD_PM UINT32_C(200)
+/* ... corners with a camera (ASPECT_SIGMA_CAMERA) */
+#define PFCW_CLASSIFY_SIGMA_CAMERA_PM UINT32_C(100)
+/* ... a box (ASPECT_SIGMA_BOX) */
+#define PFCW_CLASSIFY_SIGMA_BOX_PM UINT32_C(350)
+/* character colour RGB distance scale (CHAR_SIGMA) */
+#define PFCW_CLASSIFY_CHAR_SIGMA UINT32_C(60)
+/* ln 2 in classify_exp (Q30), rounded */
+#define PFCW_CLASSIFY_LN2_Q30 UINT32_C(744261118)
+/* ln(m), m in [1, 2): 2 atanh(z), z = (m - 1) / (m + 1) < 1/3, odd powers to z^13 (error < 1e-8) */
+#define PFCW_CLASSIFY_LN_TERMS UINT32_C(7)
+/* exp(-r), r in [0, ln 2): Taylor terms to r^12 / 12! (error < 1e-10) */
+#define PFCW_CLASSIFY_EXP_TERMS UINT32_C(12)
+/* |ln(measured / nominal aspect)| is clamped to this (classify_log, 8: a factor 2981, where every likelihood is 0 anyway) so the squares stay in int64 */
+#define PFCW_CLASSIFY_MAX_LOG_Q24 UINT32_C(134217728)
+/* rectangle_aspect rays fx (x, y, 1) = (u - cx, (v - cy) fx / fy, fx) in corners_coord (Q16 px) below 2^this: their products with the normalised triangle areas (< 2^30) stay below 2^61 */
+#define PFCW_CLASSIFY_RAY_MAX_BITS UINT32_C(30)
 /* widest ROI the work area takes (pixels) */
 #define PFCW_CORNERS_MAX_ROI_W UINT32_C(1024)
 /* tallest ROI (rows) */
@@ -967,6 +1041,232 @@ typedef enum pfcw_stream_status {
 #define PFCW_LINK_MAX_ROIS UINT32_C(8)
 /* STOP carries the bytes 'STOP' so that no corrupted frame ends a run */
 #define PFCW_LINK_STOP_MAGIC UINT32_C(1347376211)
+/* plate types in the table */
+#define PFCW_PLATES_COUNT UINT32_C(8)
+/* cn-blue: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_BLUE_WIDTH_Q24 UINT32_C(7381975)
+/* cn-blue: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_BLUE_HEIGHT_Q24 UINT32_C(2348810)
+/* cn-blue: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_CN_BLUE_LOG_ASPECT_Q24 UINT32_C(19212132)
+/* cn-blue: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_BLUE_TOLERANCE_Q24 UINT32_C(0)
+/* cn-blue: background R */
+#define PFCW_PLATES_CN_BLUE_BG_R UINT32_C(10)
+/* cn-blue: background G */
+#define PFCW_PLATES_CN_BLUE_BG_G UINT32_C(60)
+/* cn-blue: background B */
+#define PFCW_PLATES_CN_BLUE_BG_B UINT32_C(180)
+/* cn-blue: character R */
+#define PFCW_PLATES_CN_BLUE_CHAR_R UINT32_C(245)
+/* cn-blue: character G */
+#define PFCW_PLATES_CN_BLUE_CHAR_G UINT32_C(245)
+/* cn-blue: character B */
+#define PFCW_PLATES_CN_BLUE_CHAR_B UINT32_C(245)
+/* cn-blue: background class (blue, classify_pixel) */
+#define PFCW_PLATES_CN_BLUE_COLOUR UINT32_C(1)
+/* cn-blue: region (cn, plates_region) */
+#define PFCW_PLATES_CN_BLUE_REGION UINT32_C(1)
+/* cn-blue: character rows */
+#define PFCW_PLATES_CN_BLUE_ROWS UINT32_C(1)
+/* cn-blue: characters */
+#define PFCW_PLATES_CN_BLUE_CHARACTERS UINT32_C(7)
+/* cn-green: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_GREEN_WIDTH_Q24 UINT32_C(8053064)
+/* cn-green: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_GREEN_HEIGHT_Q24 UINT32_C(2348810)
+/* cn-green: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_CN_GREEN_LOG_ASPECT_Q24 UINT32_C(20671941)
+/* cn-green: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_GREEN_TOLERANCE_Q24 UINT32_C(0)
+/* cn-green: background R */
+#define PFCW_PLATES_CN_GREEN_BG_R UINT32_C(80)
+/* cn-green: background G */
+#define PFCW_PLATES_CN_GREEN_BG_G UINT32_C(200)
+/* cn-green: background B */
+#define PFCW_PLATES_CN_GREEN_BG_B UINT32_C(120)
+/* cn-green: character R */
+#define PFCW_PLATES_CN_GREEN_CHAR_R UINT32_C(20)
+/* cn-green: character G */
+#define PFCW_PLATES_CN_GREEN_CHAR_G UINT32_C(20)
+/* cn-green: character B */
+#define PFCW_PLATES_CN_GREEN_CHAR_B UINT32_C(20)
+/* cn-green: background class (green, classify_pixel) */
+#define PFCW_PLATES_CN_GREEN_COLOUR UINT32_C(3)
+/* cn-green: region (cn, plates_region) */
+#define PFCW_PLATES_CN_GREEN_REGION UINT32_C(1)
+/* cn-green: character rows */
+#define PFCW_PLATES_CN_GREEN_ROWS UINT32_C(1)
+/* cn-green: characters */
+#define PFCW_PLATES_CN_GREEN_CHARACTERS UINT32_C(8)
+/* cn-yellow: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_YELLOW_WIDTH_Q24 UINT32_C(7381975)
+/* cn-yellow: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_YELLOW_HEIGHT_Q24 UINT32_C(2348810)
+/* cn-yellow: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_CN_YELLOW_LOG_ASPECT_Q24 UINT32_C(19212132)
+/* cn-yellow: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_YELLOW_TOLERANCE_Q24 UINT32_C(0)
+/* cn-yellow: background R */
+#define PFCW_PLATES_CN_YELLOW_BG_R UINT32_C(235)
+/* cn-yellow: background G */
+#define PFCW_PLATES_CN_YELLOW_BG_G UINT32_C(190)
+/* cn-yellow: background B */
+#define PFCW_PLATES_CN_YELLOW_BG_B UINT32_C(20)
+/* cn-yellow: character R */
+#define PFCW_PLATES_CN_YELLOW_CHAR_R UINT32_C(20)
+/* cn-yellow: character G */
+#define PFCW_PLATES_CN_YELLOW_CHAR_G UINT32_C(20)
+/* cn-yellow: character B */
+#define PFCW_PLATES_CN_YELLOW_CHAR_B UINT32_C(20)
+/* cn-yellow: background class (yellow, classify_pixel) */
+#define PFCW_PLATES_CN_YELLOW_COLOUR UINT32_C(2)
+/* cn-yellow: region (cn, plates_region) */
+#define PFCW_PLATES_CN_YELLOW_REGION UINT32_C(1)
+/* cn-yellow: character rows */
+#define PFCW_PLATES_CN_YELLOW_ROWS UINT32_C(1)
+/* cn-yellow: characters */
+#define PFCW_PLATES_CN_YELLOW_CHARACTERS UINT32_C(7)
+/* cn-yellow-2row: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_YELLOW_2ROW_WIDTH_Q24 UINT32_C(7381975)
+/* cn-yellow-2row: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_YELLOW_2ROW_HEIGHT_Q24 UINT32_C(3690988)
+/* cn-yellow-2row: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_CN_YELLOW_2ROW_LOG_ASPECT_Q24 UINT32_C(11629080)
+/* cn-yellow-2row: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_CN_YELLOW_2ROW_TOLERANCE_Q24 UINT32_C(0)
+/* cn-yellow-2row: background R */
+#define PFCW_PLATES_CN_YELLOW_2ROW_BG_R UINT32_C(235)
+/* cn-yellow-2row: background G */
+#define PFCW_PLATES_CN_YELLOW_2ROW_BG_G UINT32_C(190)
+/* cn-yellow-2row: background B */
+#define PFCW_PLATES_CN_YELLOW_2ROW_BG_B UINT32_C(20)
+/* cn-yellow-2row: character R */
+#define PFCW_PLATES_CN_YELLOW_2ROW_CHAR_R UINT32_C(20)
+/* cn-yellow-2row: character G */
+#define PFCW_PLATES_CN_YELLOW_2ROW_CHAR_G UINT32_C(20)
+/* cn-yellow-2row: character B */
+#define PFCW_PLATES_CN_YELLOW_2ROW_CHAR_B UINT32_C(20)
+/* cn-yellow-2row: background class (yellow, classify_pixel) */
+#define PFCW_PLATES_CN_YELLOW_2ROW_COLOUR UINT32_C(2)
+/* cn-yellow-2row: region (cn, plates_region) */
+#define PFCW_PLATES_CN_YELLOW_2ROW_REGION UINT32_C(1)
+/* cn-yellow-2row: character rows */
+#define PFCW_PLATES_CN_YELLOW_2ROW_ROWS UINT32_C(2)
+/* cn-yellow-2row: characters */
+#define PFCW_PLATES_CN_YELLOW_2ROW_CHARACTERS UINT32_C(7)
+/* eu: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_EU_WIDTH_Q24 UINT32_C(8724152)
+/* eu: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_EU_HEIGHT_Q24 UINT32_C(1845494)
+/* eu: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_EU_LOG_ASPECT_Q24 UINT32_C(26060862)
+/* eu: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_EU_TOLERANCE_Q24 UINT32_C(0)
+/* eu: background R */
+#define PFCW_PLATES_EU_BG_R UINT32_C(245)
+/* eu: background G */
+#define PFCW_PLATES_EU_BG_G UINT32_C(245)
+/* eu: background B */
+#define PFCW_PLATES_EU_BG_B UINT32_C(245)
+/* eu: character R */
+#define PFCW_PLATES_EU_CHAR_R UINT32_C(20)
+/* eu: character G */
+#define PFCW_PLATES_EU_CHAR_G UINT32_C(20)
+/* eu: character B */
+#define PFCW_PLATES_EU_CHAR_B UINT32_C(20)
+/* eu: background class (white, classify_pixel) */
+#define PFCW_PLATES_EU_COLOUR UINT32_C(4)
+/* eu: region (eu, plates_region) */
+#define PFCW_PLATES_EU_REGION UINT32_C(2)
+/* eu: character rows */
+#define PFCW_PLATES_EU_ROWS UINT32_C(1)
+/* eu: characters */
+#define PFCW_PLATES_EU_CHARACTERS UINT32_C(7)
+/* jp: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_JP_WIDTH_Q24 UINT32_C(5536481)
+/* jp: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_JP_HEIGHT_Q24 UINT32_C(2768241)
+/* jp: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_JP_LOG_ASPECT_Q24 UINT32_C(11629080)
+/* jp: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_JP_TOLERANCE_Q24 UINT32_C(0)
+/* jp: background R */
+#define PFCW_PLATES_JP_BG_R UINT32_C(245)
+/* jp: background G */
+#define PFCW_PLATES_JP_BG_G UINT32_C(245)
+/* jp: background B */
+#define PFCW_PLATES_JP_BG_B UINT32_C(245)
+/* jp: character R */
+#define PFCW_PLATES_JP_CHAR_R UINT32_C(20)
+/* jp: character G */
+#define PFCW_PLATES_JP_CHAR_G UINT32_C(80)
+/* jp: character B */
+#define PFCW_PLATES_JP_CHAR_B UINT32_C(40)
+/* jp: background class (white, classify_pixel) */
+#define PFCW_PLATES_JP_COLOUR UINT32_C(4)
+/* jp: region (jp, plates_region) */
+#define PFCW_PLATES_JP_REGION UINT32_C(3)
+/* jp: character rows */
+#define PFCW_PLATES_JP_ROWS UINT32_C(2)
+/* jp: characters */
+#define PFCW_PLATES_JP_CHARACTERS UINT32_C(7)
+/* nhtsa: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_NHTSA_WIDTH_Q24 UINT32_C(5033165)
+/* nhtsa: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_NHTSA_HEIGHT_Q24 UINT32_C(2516582)
+/* nhtsa: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_NHTSA_LOG_ASPECT_Q24 UINT32_C(11629080)
+/* nhtsa: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_NHTSA_TOLERANCE_Q24 UINT32_C(251658)
+/* nhtsa: background R */
+#define PFCW_PLATES_NHTSA_BG_R UINT32_C(245)
+/* nhtsa: background G */
+#define PFCW_PLATES_NHTSA_BG_G UINT32_C(245)
+/* nhtsa: background B */
+#define PFCW_PLATES_NHTSA_BG_B UINT32_C(245)
+/* nhtsa: character R */
+#define PFCW_PLATES_NHTSA_CHAR_R UINT32_C(20)
+/* nhtsa: character G */
+#define PFCW_PLATES_NHTSA_CHAR_G UINT32_C(20)
+/* nhtsa: character B */
+#define PFCW_PLATES_NHTSA_CHAR_B UINT32_C(20)
+/* nhtsa: background class (white, classify_pixel) */
+#define PFCW_PLATES_NHTSA_COLOUR UINT32_C(4)
+/* nhtsa: region (test, plates_region) */
+#define PFCW_PLATES_NHTSA_REGION UINT32_C(4)
+/* nhtsa: character rows */
+#define PFCW_PLATES_NHTSA_ROWS UINT32_C(1)
+/* nhtsa: characters */
+#define PFCW_PLATES_NHTSA_CHARACTERS UINT32_C(7)
+/* us: width, pose_plate (Q24 m) */
+#define PFCW_PLATES_US_WIDTH_Q24 UINT32_C(5117051)
+/* us: height, pose_plate (Q24 m) */
+#define PFCW_PLATES_US_HEIGHT_Q24 UINT32_C(2550137)
+/* us: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal) */
+#define PFCW_PLATES_US_LOG_ASPECT_Q24 UINT32_C(11684178)
+/* us: size tolerance, pose_plate (Q24 m) */
+#define PFCW_PLATES_US_TOLERANCE_Q24 UINT32_C(0)
+/* us: background R */
+#define PFCW_PLATES_US_BG_R UINT32_C(245)
+/* us: background G */
+#define PFCW_PLATES_US_BG_G UINT32_C(245)
+/* us: background B */
+#define PFCW_PLATES_US_BG_B UINT32_C(245)
+/* us: character R */
+#define PFCW_PLATES_US_CHAR_R UINT32_C(30)
+/* us: character G */
+#define PFCW_PLATES_US_CHAR_G UINT32_C(40)
+/* us: character B */
+#define PFCW_PLATES_US_CHAR_B UINT32_C(120)
+/* us: background class (white, classify_pixel) */
+#define PFCW_PLATES_US_COLOUR UINT32_C(4)
+/* us: region (us, plates_region) */
+#define PFCW_PLATES_US_REGION UINT32_C(5)
+/* us: character rows */
+#define PFCW_PLATES_US_ROWS UINT32_C(1)
+/* us: characters */
+#define PFCW_PLATES_US_CHARACTERS UINT32_C(7)
 /* largest |u|, |v| of a corner in pixels: keeps the exact quad tests inside int64 and 128-bit products */
 #define PFCW_POSE_MAX_ABS_PX UINT32_C(4096)
 /* largest fx, fy in pixels: keeps the reprojection residuals' products inside int64 */
@@ -981,6 +1281,178 @@ typedef enum pfcw_stream_status {
 #define PFCW_POSE_EDGE_ON_SIN2_Q32 UINT32_C(11764140)
 /* fractional bits of pose_edge_on_sin2_q32 */
 #define PFCW_POSE_EDGE_ON_Q UINT32_C(32)
+/* RankParams.min_w: narrower clipped boxes are TOO_SMALL */
+#define PFCW_RANK_MIN_W UINT32_C(8)
+/* RankParams.min_h */
+#define PFCW_RANK_MIN_H UINT32_C(4)
+/* RankParams.small_w: narrower boxes take their character evidence from strokes */
+#define PFCW_RANK_SMALL_W UINT32_C(44)
+/* RankParams.oversize[0]: a box this many times wider than its character row ... */
+#define PFCW_RANK_OVERSIZE_W_PM UINT32_C(1600)
+/* ... or this many times taller is also fitted around the row */
+#define PFCW_RANK_OVERSIZE_H_PM UINT32_C(3000)
+/* RankParams.band_grow[0]: the row grown by ceil(this / 1000 of its width) ... */
+#define PFCW_RANK_BAND_GROW_X_PM UINT32_C(100)
+/* ... and ceil(this / 1000 of its height) */
+#define PFCW_RANK_BAND_GROW_Y_PM UINT32_C(300)
+/* RankParams.row_trust_height_px */
+#define PFCW_RANK_ROW_TRUST_HEIGHT_PX UINT32_C(10)
+/* RankParams.w_char, per mille (the weights' sum is the divisor of the total) */
+#define PFCW_RANK_W_CHAR_PM UINT32_C(350)
+/* RankParams.w_border, per mille */
+#define PFCW_RANK_W_BORDER_PM UINT32_C(200)
+/* RankParams.w_colour, per mille */
+#define PFCW_RANK_W_COLOUR_PM UINT32_C(150)
+/* RankParams.w_transitions, per mille */
+#define PFCW_RANK_W_TRANSITIONS_PM UINT32_C(100)
+/* RankParams.w_aspect, per mille */
+#define PFCW_RANK_W_ASPECT_PM UINT32_C(100)
+/* RankParams.w_fill, per mille */
+#define PFCW_RANK_W_FILL_PM UINT32_C(100)
+/* RankParams.aspect_range[0], per mille: box w / h of plates ... */
+#define PFCW_RANK_ASPECT_LO_PM UINT32_C(1500)
+/* ... aspect_range[1], per mille */
+#define PFCW_RANK_ASPECT_HI_PM UINT32_C(6500)
+/* rank._range_evidence spread (log distance), per mille */
+#define PFCW_RANK_ASPECT_SPREAD_PM UINT32_C(350)
+/* RankParams.chars_range: row members that count as full evidence ... */
+#define PFCW_RANK_CHARS_LO UINT32_C(4)
+/* ... up to this many */
+#define PFCW_RANK_CHARS_HI UINT32_C(12)
+/* rank._chars_evidence: each member missing or extra costs this per mille */
+#define PFCW_RANK_CHARS_MISS_PM UINT32_C(400)
+/* RankParams.transitions_none (per mille of a transition per row) */
+#define PFCW_RANK_TRANSITIONS_NONE_PM UINT32_C(3000)
+/* RankParams.transitions_full (per mille) */
+#define PFCW_RANK_TRANSITIONS_FULL_PM UINT32_C(12000)
+/* RankParams.small_strokes[0] (per mille of a turn per row) */
+#define PFCW_RANK_SMALL_STROKES_NONE_PM UINT32_C(2000)
+/* RankParams.small_strokes[1] */
+#define PFCW_RANK_SMALL_STROKES_FULL_PM UINT32_C(6000)
+/* RankParams.small_strokes_unfitted[0] */
+#define PFCW_RANK_UNFITTED_STROKES_NONE_PM UINT32_C(4000)
+/* RankParams.small_strokes_unfitted[1] */
+#define PFCW_RANK_UNFITTED_STROKES_FULL_PM UINT32_C(10000)
+/* colour term: plate-coloured share that is no evidence ... */
+#define PFCW_RANK_COLOUR_NONE_PM UINT32_C(100)
+/* ... and full evidence */
+#define PFCW_RANK_COLOUR_FULL_PM UINT32_C(500)
+/* fill term: component pixels over box area that is no evidence ... */
+#define PFCW_RANK_FILL_NONE_PM UINT32_C(150)
+/* ... and full evidence */
+#define PFCW_RANK_FILL_FULL_PM UINT32_C(500)
+/* RankParams.min_char: the plate decision, char_row evidence at least this */
+#define PFCW_RANK_MIN_CHAR_PM UINT32_C(500)
+/* rank_candidates min_score */
+#define PFCW_RANK_MIN_SCORE_PM UINT32_C(350)
+/* rank_candidates rel_threshold (of the best total) */
+#define PFCW_RANK_REL_THRESHOLD_PM UINT32_C(500)
+/* candidates ranked per frame at most (the record list of a frame) */
+#define PFCW_RANK_MAX_CANDIDATES UINT32_C(64)
+/* colour.DARK_MAX */
+#define PFCW_RANK_DARK_MAX UINT32_C(60)
+/* colour.WHITE_MIN */
+#define PFCW_RANK_WHITE_MIN UINT32_C(100)
+/* colour.WHITE_CHROMA */
+#define PFCW_RANK_WHITE_CHROMA UINT32_C(30)
+/* colour.WHITE_REL, per mille */
+#define PFCW_RANK_WHITE_REL_PM UINT32_C(200)
+/* colour.HUE_BANDS yellow [lo, hi) degrees */
+#define PFCW_RANK_YELLOW_LO_DEG UINT32_C(30)
+/* see RANK_YELLOW_LO_DEG */
+#define PFCW_RANK_YELLOW_HI_DEG UINT32_C(72)
+/* colour.HUE_BANDS green */
+#define PFCW_RANK_GREEN_LO_DEG UINT32_C(72)
+/* see RANK_GREEN_LO_DEG */
+#define PFCW_RANK_GREEN_HI_DEG UINT32_C(175)
+/* colour.HUE_BANDS blue */
+#define PFCW_RANK_BLUE_LO_DEG UINT32_C(190)
+/* see RANK_BLUE_LO_DEG */
+#define PFCW_RANK_BLUE_HI_DEG UINT32_C(265)
+/* ln 2 in rank_log (Q30), rounded */
+#define PFCW_RANK_LN2_Q30 UINT32_C(744261118)
+/* Taylor terms of exp(-r), 0 <= r < ln 2 (error below 2^-30) */
+#define PFCW_RANK_EXP_TERMS UINT32_C(12)
+/* widest character-search image (pixels, after the block means of tall boxes) */
+#define PFCW_RANK_MAX_ROI_W UINT32_C(1024)
+/* largest character-search image (uint8 plane in the work area; the vector suite needs up to 45570: a 294 x 155 photo candidate) */
+#define PFCW_RANK_MAX_SEARCH_PIXELS UINT32_C(49152)
+/* provisional labels per binary image (a new label at each pixel whose four earlier neighbours are background); stats are kept per provisional label; the vector suite needs up to 257 */
+#define PFCW_RANK_MAX_LABELS UINT32_C(1024)
+/* charrow.N_LEVELS: thresholds evenly spaced between the box's 2nd and 98th grey percentiles */
+#define PFCW_RANK_N_LEVELS UINT32_C(6)
+/* lower percentile of the threshold spread */
+#define PFCW_RANK_LEVEL_LO_PCT UINT32_C(2)
+/* upper percentile of the threshold spread */
+#define PFCW_RANK_LEVEL_HI_PCT UINT32_C(98)
+/* charrow.MIN_HEIGHT_PX */
+#define PFCW_RANK_MIN_HEIGHT_PX UINT32_C(5)
+/* charrow.MIN_HEIGHT = num / den of the box height (0.2) */
+#define PFCW_RANK_MIN_HEIGHT_NUM UINT32_C(1)
+/* see RANK_MIN_HEIGHT_NUM */
+#define PFCW_RANK_MIN_HEIGHT_DEN UINT32_C(5)
+/* charrow.MAX_HEIGHT = num / den (1.3) */
+#define PFCW_RANK_MAX_HEIGHT_NUM UINT32_C(13)
+/* see RANK_MAX_HEIGHT_NUM */
+#define PFCW_RANK_MAX_HEIGHT_DEN UINT32_C(10)
+/* charrow.CENTRE_SLACK = num / den box heights (0.25) */
+#define PFCW_RANK_CENTRE_SLACK_NUM UINT32_C(1)
+/* see RANK_CENTRE_SLACK_NUM */
+#define PFCW_RANK_CENTRE_SLACK_DEN UINT32_C(4)
+/* charrow.MIN_WIDTH = num / den of the blob height (0.08) */
+#define PFCW_RANK_MIN_WIDTH_NUM UINT32_C(2)
+/* see RANK_MIN_WIDTH_NUM */
+#define PFCW_RANK_MIN_WIDTH_DEN UINT32_C(25)
+/* charrow.MAX_WIDTH = num / den (1.2) */
+#define PFCW_RANK_MAX_WIDTH_NUM UINT32_C(6)
+/* see RANK_MAX_WIDTH_NUM */
+#define PFCW_RANK_MAX_WIDTH_DEN UINT32_C(5)
+/* charrow.MIN_FILL = num / den of the blob's bounding box (0.12) */
+#define PFCW_RANK_MIN_FILL_NUM UINT32_C(3)
+/* see RANK_MIN_FILL_NUM */
+#define PFCW_RANK_MIN_FILL_DEN UINT32_C(25)
+/* charrow.HEIGHT_RATIO = num / den (1.33) */
+#define PFCW_RANK_HEIGHT_RATIO_NUM UINT32_C(133)
+/* see RANK_HEIGHT_RATIO_NUM */
+#define PFCW_RANK_HEIGHT_RATIO_DEN UINT32_C(100)
+/* charrow.PITCH_MIN = num / den character heights (0.4) */
+#define PFCW_RANK_PITCH_MIN_NUM UINT32_C(2)
+/* see RANK_PITCH_MIN_NUM */
+#define PFCW_RANK_PITCH_MIN_DEN UINT32_C(5)
+/* charrow.PITCH_MAX = num / den (1.6) */
+#define PFCW_RANK_PITCH_MAX_NUM UINT32_C(8)
+/* see RANK_PITCH_MAX_NUM */
+#define PFCW_RANK_PITCH_MAX_DEN UINT32_C(5)
+/* charrow.STEP_DY = num / den character heights (0.4) */
+#define PFCW_RANK_STEP_DY_NUM UINT32_C(2)
+/* see RANK_STEP_DY_NUM */
+#define PFCW_RANK_STEP_DY_DEN UINT32_C(5)
+/* charrow.MIN_MEDIAN_WIDTH = num / den (0.3) */
+#define PFCW_RANK_MIN_MEDIAN_WIDTH_NUM UINT32_C(3)
+/* see RANK_MIN_MEDIAN_WIDTH_NUM */
+#define PFCW_RANK_MIN_MEDIAN_WIDTH_DEN UINT32_C(10)
+/* charrow.MAX_BLOBS: character-like blobs kept per binary image (the largest) */
+#define PFCW_RANK_MAX_BLOBS UINT32_C(64)
+/* charrow.MIDDLE = num / den of the box height gives the transitions (0.5) */
+#define PFCW_RANK_MIDDLE_NUM UINT32_C(1)
+/* see RANK_MIDDLE_NUM */
+#define PFCW_RANK_MIDDLE_DEN UINT32_C(2)
+/* charrow.MIN_TRANSITIONS: fewer per middle row in every third of the box, no search */
+#define PFCW_RANK_MIN_TRANSITIONS UINT32_C(3)
+/* band_transitions: the Otsu classes' means differ by at least this (grey levels) */
+#define PFCW_RANK_MIN_CONTRAST UINT32_C(20)
+/* charrow.STROKE_REL = num / den of the 10..90 percentile spread (0.25) */
+#define PFCW_RANK_STROKE_REL_NUM UINT32_C(1)
+/* see RANK_STROKE_REL_NUM */
+#define PFCW_RANK_STROKE_REL_DEN UINT32_C(4)
+/* charrow.STROKE_MIN_LEVELS (grey levels) */
+#define PFCW_RANK_STROKE_MIN_LEVELS UINT32_C(12)
+/* stroke_extrema: lower percentile of the spread */
+#define PFCW_RANK_STROKE_LO_PCT UINT32_C(10)
+/* stroke_extrema: upper percentile of the spread */
+#define PFCW_RANK_STROKE_HI_PCT UINT32_C(90)
+/* charrow.MAX_SEARCH_HEIGHT: taller boxes are searched at 1 / (height // this) resolution */
+#define PFCW_RANK_MAX_SEARCH_HEIGHT UINT32_C(40)
 /* live tracks at most */
 #define PFCW_TRACK_MAX_TRACKS UINT32_C(8)
 /* plate measurements per frame at most */
@@ -1023,6 +1495,44 @@ typedef enum pfcw_stream_status {
 #define PFCW_WARN_DECEL_INF_BITS UINT32_C(40)
 /* frozen and implausible frame counters stop at this */
 #define PFCW_WARN_COUNT_LIMIT UINT32_C(1073741824)
+/* message classify_result: pfcw_classify_result_t: every field int32, in this order (the tests compare it byte for byte with the twin) */
+#define PFCW_MSG_CLASSIFY_RESULT_BYTES UINT32_C(48)
+/* classify_result status (s32): classify_status */
+#define PFCW_MSG_CLASSIFY_RESULT_STATUS_OFFSET UINT32_C(0)
+#define PFCW_MSG_CLASSIFY_RESULT_STATUS_SIZE UINT32_C(4)
+/* classify_result plate (s32): plates_key of the winner (0 unless ok) */
+#define PFCW_MSG_CLASSIFY_RESULT_PLATE_OFFSET UINT32_C(4)
+#define PFCW_MSG_CLASSIFY_RESULT_PLATE_SIZE UINT32_C(4)
+/* classify_result confidence (s32): classify_conf: min(1, share / 0.5) x posterior x sqrt(aspect likelihood) (0 unless ok) */
+#define PFCW_MSG_CLASSIFY_RESULT_CONFIDENCE_OFFSET UINT32_C(8)
+#define PFCW_MSG_CLASSIFY_RESULT_CONFIDENCE_SIZE UINT32_C(4)
+/* classify_result samples (s32): grid points inside the ROI */
+#define PFCW_MSG_CLASSIFY_RESULT_SAMPLES_OFFSET UINT32_C(12)
+#define PFCW_MSG_CLASSIFY_RESULT_SAMPLES_SIZE UINT32_C(4)
+/* classify_result background (s32): classify_pixel of the background vote's winner */
+#define PFCW_MSG_CLASSIFY_RESULT_BACKGROUND_OFFSET UINT32_C(16)
+#define PFCW_MSG_CLASSIFY_RESULT_BACKGROUND_SIZE UINT32_C(4)
+/* classify_result bg_count (s32): samples of that class */
+#define PFCW_MSG_CLASSIFY_RESULT_BG_COUNT_OFFSET UINT32_C(20)
+#define PFCW_MSG_CLASSIFY_RESULT_BG_COUNT_SIZE UINT32_C(4)
+/* classify_result character (s32): classify_pixel of the character class (the largest other clear class) */
+#define PFCW_MSG_CLASSIFY_RESULT_CHARACTER_OFFSET UINT32_C(24)
+#define PFCW_MSG_CLASSIFY_RESULT_CHARACTER_SIZE UINT32_C(4)
+/* classify_result char_count (s32): samples of that class (0: no character colour, its likelihood is 1) */
+#define PFCW_MSG_CLASSIFY_RESULT_CHAR_COUNT_OFFSET UINT32_C(28)
+#define PFCW_MSG_CLASSIFY_RESULT_CHAR_COUNT_SIZE UINT32_C(4)
+/* classify_result log_aspect (s32): classify_log: ln of the measured aspect (width / height) */
+#define PFCW_MSG_CLASSIFY_RESULT_LOG_ASPECT_OFFSET UINT32_C(32)
+#define PFCW_MSG_CLASSIFY_RESULT_LOG_ASPECT_SIZE UINT32_C(4)
+/* classify_result candidates (s32): plate types scored */
+#define PFCW_MSG_CLASSIFY_RESULT_CANDIDATES_OFFSET UINT32_C(36)
+#define PFCW_MSG_CLASSIFY_RESULT_CANDIDATES_SIZE UINT32_C(4)
+/* classify_result posterior (s32): classify_conf: the winner's share of the scores */
+#define PFCW_MSG_CLASSIFY_RESULT_POSTERIOR_OFFSET UINT32_C(40)
+#define PFCW_MSG_CLASSIFY_RESULT_POSTERIOR_SIZE UINT32_C(4)
+/* classify_result fx_flags (s32): fx_status flags OR-ed over the run */
+#define PFCW_MSG_CLASSIFY_RESULT_FX_FLAGS_OFFSET UINT32_C(44)
+#define PFCW_MSG_CLASSIFY_RESULT_FX_FLAGS_SIZE UINT32_C(4)
 /* message corners_result: pfcw_corners_result_t: every field int32, in this order (the tests compare it byte for byte with the twin) */
 #define PFCW_MSG_CORNERS_RESULT_BYTES UINT32_C(164)
 /* corners_result status (s32): corners_status */
@@ -1446,6 +1956,91 @@ typedef enum pfcw_stream_status {
 /* pose_result c1_tz (s32): candidate 1: T z, pose_t */
 #define PFCW_MSG_POSE_RESULT_C1_TZ_OFFSET UINT32_C(116)
 #define PFCW_MSG_POSE_RESULT_C1_TZ_SIZE UINT32_C(4)
+/* message rank_score: pfcw_rank_score_t without its corner result: every field int32, in this order */
+#define PFCW_MSG_RANK_SCORE_BYTES UINT32_C(64)
+/* rank_score status (s32): rank_status */
+#define PFCW_MSG_RANK_SCORE_STATUS_OFFSET UINT32_C(0)
+#define PFCW_MSG_RANK_SCORE_STATUS_SIZE UINT32_C(4)
+/* rank_score total (s32): weighted evidence (rank_score) */
+#define PFCW_MSG_RANK_SCORE_TOTAL_OFFSET UINT32_C(4)
+#define PFCW_MSG_RANK_SCORE_TOTAL_SIZE UINT32_C(4)
+/* rank_score char_row (s32): char_row term (rank_score) */
+#define PFCW_MSG_RANK_SCORE_CHAR_ROW_OFFSET UINT32_C(8)
+#define PFCW_MSG_RANK_SCORE_CHAR_ROW_SIZE UINT32_C(4)
+/* rank_score border (s32): border term: the kept fit's corners_quality, 0 unless OK */
+#define PFCW_MSG_RANK_SCORE_BORDER_OFFSET UINT32_C(12)
+#define PFCW_MSG_RANK_SCORE_BORDER_SIZE UINT32_C(4)
+/* rank_score colour (s32): colour term (rank_score) */
+#define PFCW_MSG_RANK_SCORE_COLOUR_OFFSET UINT32_C(16)
+#define PFCW_MSG_RANK_SCORE_COLOUR_SIZE UINT32_C(4)
+/* rank_score transitions (s32): transitions term (rank_score) */
+#define PFCW_MSG_RANK_SCORE_TRANSITIONS_OFFSET UINT32_C(20)
+#define PFCW_MSG_RANK_SCORE_TRANSITIONS_SIZE UINT32_C(4)
+/* rank_score aspect (s32): aspect term (rank_score) */
+#define PFCW_MSG_RANK_SCORE_ASPECT_OFFSET UINT32_C(24)
+#define PFCW_MSG_RANK_SCORE_ASPECT_SIZE UINT32_C(4)
+/* rank_score fill (s32): fill term (rank_score) */
+#define PFCW_MSG_RANK_SCORE_FILL_OFFSET UINT32_C(28)
+#define PFCW_MSG_RANK_SCORE_FILL_SIZE UINT32_C(4)
+/* rank_score n_chars (s32): members of the character row */
+#define PFCW_MSG_RANK_SCORE_N_CHARS_OFFSET UINT32_C(32)
+#define PFCW_MSG_RANK_SCORE_N_CHARS_SIZE UINT32_C(4)
+/* rank_score plate (s32): the plate decision, 0 or 1 */
+#define PFCW_MSG_RANK_SCORE_PLATE_OFFSET UINT32_C(36)
+#define PFCW_MSG_RANK_SCORE_PLATE_SIZE UINT32_C(4)
+/* rank_score box_x0 (s32): plate box, frame pixels, inclusive */
+#define PFCW_MSG_RANK_SCORE_BOX_X0_OFFSET UINT32_C(40)
+#define PFCW_MSG_RANK_SCORE_BOX_X0_SIZE UINT32_C(4)
+/* rank_score box_y0 (s32): plate box top */
+#define PFCW_MSG_RANK_SCORE_BOX_Y0_OFFSET UINT32_C(44)
+#define PFCW_MSG_RANK_SCORE_BOX_Y0_SIZE UINT32_C(4)
+/* rank_score box_x1 (s32): plate box right */
+#define PFCW_MSG_RANK_SCORE_BOX_X1_OFFSET UINT32_C(48)
+#define PFCW_MSG_RANK_SCORE_BOX_X1_SIZE UINT32_C(4)
+/* rank_score box_y1 (s32): plate box bottom */
+#define PFCW_MSG_RANK_SCORE_BOX_Y1_OFFSET UINT32_C(52)
+#define PFCW_MSG_RANK_SCORE_BOX_Y1_SIZE UINT32_C(4)
+/* rank_score fitted (s32): 1 if the corner result below holds a fit attempt (its status says whether it fitted), 0 if none was made */
+#define PFCW_MSG_RANK_SCORE_FITTED_OFFSET UINT32_C(56)
+#define PFCW_MSG_RANK_SCORE_FITTED_SIZE UINT32_C(4)
+/* rank_score strokes (s32): stroke count used by a small box (rank_count), 0 otherwise */
+#define PFCW_MSG_RANK_SCORE_STROKES_OFFSET UINT32_C(60)
+#define PFCW_MSG_RANK_SCORE_STROKES_SIZE UINT32_C(4)
+/* message rank_charrow: pfcw_charrow_t: every field int32, in this order (the tests compare it byte for byte with the twin) */
+#define PFCW_MSG_RANK_CHARROW_BYTES UINT32_C(44)
+/* rank_charrow status (s32): rank_charrow_status */
+#define PFCW_MSG_RANK_CHARROW_STATUS_OFFSET UINT32_C(0)
+#define PFCW_MSG_RANK_CHARROW_STATUS_SIZE UINT32_C(4)
+/* rank_charrow n_chars (s32): members of the best row (0: none) */
+#define PFCW_MSG_RANK_CHARROW_N_CHARS_OFFSET UINT32_C(4)
+#define PFCW_MSG_RANK_CHARROW_N_CHARS_SIZE UINT32_C(4)
+/* rank_charrow x0 (s32): row box, ROI pixels (0 .. -1 when there is no row) */
+#define PFCW_MSG_RANK_CHARROW_X0_OFFSET UINT32_C(8)
+#define PFCW_MSG_RANK_CHARROW_X0_SIZE UINT32_C(4)
+/* rank_charrow y0 (s32): row box top */
+#define PFCW_MSG_RANK_CHARROW_Y0_OFFSET UINT32_C(12)
+#define PFCW_MSG_RANK_CHARROW_Y0_SIZE UINT32_C(4)
+/* rank_charrow x1 (s32): row box right (inclusive) */
+#define PFCW_MSG_RANK_CHARROW_X1_OFFSET UINT32_C(16)
+#define PFCW_MSG_RANK_CHARROW_X1_SIZE UINT32_C(4)
+/* rank_charrow y1 (s32): row box bottom (inclusive) */
+#define PFCW_MSG_RANK_CHARROW_Y1_OFFSET UINT32_C(20)
+#define PFCW_MSG_RANK_CHARROW_Y1_SIZE UINT32_C(4)
+/* rank_charrow height (s32): median member height, px (rank_count) */
+#define PFCW_MSG_RANK_CHARROW_HEIGHT_OFFSET UINT32_C(24)
+#define PFCW_MSG_RANK_CHARROW_HEIGHT_SIZE UINT32_C(4)
+/* rank_charrow polarity (s32): +1 characters brighter than the background, -1 darker, 0 no row */
+#define PFCW_MSG_RANK_CHARROW_POLARITY_OFFSET UINT32_C(28)
+#define PFCW_MSG_RANK_CHARROW_POLARITY_SIZE UINT32_C(4)
+/* rank_charrow transitions (s32): median binary transitions per middle row of the box (rank_count) */
+#define PFCW_MSG_RANK_CHARROW_TRANSITIONS_OFFSET UINT32_C(32)
+#define PFCW_MSG_RANK_CHARROW_TRANSITIONS_SIZE UINT32_C(4)
+/* rank_charrow factor (s32): search resolution divisor (1: full; height // RANK_MAX_SEARCH_HEIGHT) */
+#define PFCW_MSG_RANK_CHARROW_FACTOR_OFFSET UINT32_C(36)
+#define PFCW_MSG_RANK_CHARROW_FACTOR_SIZE UINT32_C(4)
+/* rank_charrow labels (s32): most provisional labels any binary image needed (the work-area bound) */
+#define PFCW_MSG_RANK_CHARROW_LABELS_OFFSET UINT32_C(40)
+#define PFCW_MSG_RANK_CHARROW_LABELS_SIZE UINT32_C(4)
 /* message track_state: one track after a frame (pfcw_track_state_t; golden TrackState minus the width history) */
 #define PFCW_MSG_TRACK_STATE_BYTES UINT32_C(144)
 /* track_state time_us (s64): frame time (us) */
@@ -2146,12 +2741,12 @@ typedef enum pfcw_stream_status {
 /* the DSP pipeline's stages, one call each in pfcw_app_process_frame; bit i of READY.stages says stage i is integrated */
 typedef enum pfcw_app_stage {
     PFCW_APP_STAGE_RECORDS = 0, /* record stream decode and checks (link.c): integrated */
-    PFCW_APP_STAGE_RANK = 1, /* candidate ranking (not integrated: every record is a candidate) */
-    PFCW_APP_STAGE_CORNERS = 2, /* corners per ROI (not integrated: ROIs are checked and counted) */
-    PFCW_APP_STAGE_POSE = 3, /* plate pose (not integrated) */
-    PFCW_APP_STAGE_TRACK = 4, /* tracking (not integrated) */
-    PFCW_APP_STAGE_TTC = 5, /* time to collision (not integrated) */
-    PFCW_APP_STAGE_WARN = 6, /* warning state machine (not integrated: its output comes in WARN_INJECT) */
+    PFCW_APP_STAGE_RANK = 1, /* candidate ranking (not integrated: every record with an ROI is a candidate, in record order) */
+    PFCW_APP_STAGE_CORNERS = 2, /* corners per ROI (corners.c, run when the ROI arrives): integrated */
+    PFCW_APP_STAGE_POSE = 3, /* plate type (classify.c, when the config says use_classify; else the config's plate) and pose (pose.c IPPE): integrated */
+    PFCW_APP_STAGE_TRACK = 4, /* tracking (track.c): integrated */
+    PFCW_APP_STAGE_TTC = 5, /* time to collision of the threat (ttc.c): integrated */
+    PFCW_APP_STAGE_WARN = 6, /* threat selection and warning state machine (warn.c): integrated; WARN_INJECT overrides it (test mode) */
     PFCW_APP_STAGE_HMI = 7, /* HMI stream encoder (hmi.c): integrated */
 } pfcw_app_stage_t;
 
@@ -2165,6 +2760,10 @@ typedef enum pfcw_app_frame {
     PFCW_APP_FRAME_NO_WARN = 16, /* no warning output this frame (no WARN_INJECT): level NONE sent */
     PFCW_APP_FRAME_HMI_OVERFLOW = 32, /* HMI output buffer overflowed */
     PFCW_APP_FRAME_WATCHDOG_RECOVERED = 64, /* first frame after a watchdog fault */
+    PFCW_APP_FRAME_NOT_CONFIGURED = 128, /* no app configuration (pfcw_app_configure): corners ran, pose/track/warn did not */
+    PFCW_APP_FRAME_STAGE_FAILED = 256, /* a stage returned a failure status (track or warn time not increasing after a time jump, table full, ...): its output this frame is empty */
+    PFCW_APP_FRAME_MEAS_DROPPED = 512, /* more plate measurements than TRACK_MAX_MEASUREMENTS: the later records' were dropped */
+    PFCW_APP_FRAME_INJECTED = 1024, /* the warning output of this frame is the host's WARN_INJECT (test mode), not the warn stage's */
 } pfcw_app_frame_t;
 
 /* boot self-test failures (READY.selftest, semihosting exit code) */
@@ -2176,6 +2775,44 @@ typedef enum pfcw_app_selftest {
     PFCW_APP_SELFTEST_LINK_LOOPBACK = 8, /* a link frame encoded and parsed back did not match */
     PFCW_APP_SELFTEST_FXMATH = 16, /* a fixed-point known answer wrong (int64 arithmetic) */
 } pfcw_app_selftest_t;
+
+/* pfcw_app_configure's result; on any failure the app keeps its previous configuration */
+typedef enum pfcw_app_config_status {
+    PFCW_APP_CONFIG_STATUS_OK = 0, /* taken: the tracker and the warning state are reset */
+    PFCW_APP_CONFIG_STATUS_NULL_ARG = 1, /* a null pointer */
+    PFCW_APP_CONFIG_STATUS_BAD_CAMERA = 2, /* fx, fy not in (0, POSE_MAX_FOCAL_PX] (pose_cam Q16) */
+    PFCW_APP_CONFIG_STATUS_BAD_PLATE = 3, /* plate width or height not in (0, POSE_MAX_PLATE_M] (pose_plate Q24) */
+    PFCW_APP_CONFIG_STATUS_BAD_TRACK = 4, /* pfcw_track_config_ok refused the tracker configuration */
+    PFCW_APP_CONFIG_STATUS_BAD_WARN = 5, /* pfcw_warn_config_ok refused the warning configuration */
+    PFCW_APP_CONFIG_STATUS_BAD_CLASSIFY = 6, /* use_classify not 0 or 1 */
+} pfcw_app_config_status_t;
+
+/* what FRAME_ACK.cycles counts: the build's PFCW_APP_BENCH_STAGE (-D, default total); sim/fw/bench.py builds one target per value */
+typedef enum pfcw_app_cycles {
+    PFCW_APP_CYCLES_TOTAL = 0, /* everything in pfcw_app_rx and the frame's processing (the default) */
+    PFCW_APP_CYCLES_CORNERS = 1, /* pfcw_corners_extract and pfcw_classify_plate over the frame's ROIs */
+    PFCW_APP_CYCLES_POSE = 2, /* the pose stage over the frame's candidates (IPPE, width, cand_from_pose); classify runs with corners */
+    PFCW_APP_CYCLES_TRACK_WARN = 3, /* pfcw_track_update, threat selection, TTC and the warning tick */
+} pfcw_app_cycles_t;
+
+/* outcome of pfcw_classify_plate (golden.plate.classify.PlateClassifyError split by cause) */
+typedef enum pfcw_classify_status {
+    PFCW_CLASSIFY_STATUS_OK = 0, /* classified: plate, confidence valid */
+    PFCW_CLASSIFY_STATUS_BAD_INPUT = 1, /* null pointer, region not a plates_region, ROI size or stride invalid, box not ordered, coordinate beyond CORNERS_MAX_COORD, fx or fy outside (0, POSE_MAX_FOCAL_PX] or (v - cy) fx / fy beyond classify_ray_max_bits */
+    PFCW_CLASSIFY_STATUS_OUT_OF_IMAGE = 2, /* no sample point lies inside the ROI */
+    PFCW_CLASSIFY_STATUS_DEGENERATE = 3, /* corners do not form a rectangle's image, zero height or zero width */
+    PFCW_CLASSIFY_STATUS_NO_CANDIDATE = 4, /* the table has no plate type with this background colour (never with the built-in table) */
+} pfcw_classify_status_t;
+
+/* pixel colour class (golden.plate.colour.PixelClass) */
+typedef enum pfcw_classify_pixel {
+    PFCW_CLASSIFY_PIXEL_OTHER = 0, /* grey or a hue outside the bands */
+    PFCW_CLASSIFY_PIXEL_BLUE = 1, /* hue in [classify_blue_lo_deg, classify_blue_hi_deg) */
+    PFCW_CLASSIFY_PIXEL_YELLOW = 2, /* hue in [classify_yellow_lo_deg, classify_yellow_hi_deg) */
+    PFCW_CLASSIFY_PIXEL_GREEN = 3, /* hue in [classify_green_lo_deg, classify_green_hi_deg) */
+    PFCW_CLASSIFY_PIXEL_WHITE = 4, /* low chroma and max >= classify_white_min */
+    PFCW_CLASSIFY_PIXEL_DARK = 5, /* max < classify_dark_max */
+} pfcw_classify_pixel_t;
 
 /* outcome of pfcw_corners_extract: golden.plate.corners.CornerStatus, plus the firmware's own input limits */
 typedef enum pfcw_corners_status {
@@ -2266,6 +2903,28 @@ typedef enum pfcw_link_status {
     PFCW_LINK_STATUS_BAD_STREAM = 10, /* a RECORDS payload failed the record stream checks (stream_status says which) */
 } pfcw_link_status_t;
 
+/* plate type (golden.plates.PLATES key), in sorted key order */
+typedef enum pfcw_plates_key {
+    PFCW_PLATES_KEY_CN_BLUE = 0, /* cn-blue: China small car, blue */
+    PFCW_PLATES_KEY_CN_GREEN = 1, /* cn-green: China new-energy small car, green */
+    PFCW_PLATES_KEY_CN_YELLOW = 2, /* cn-yellow: China large vehicle, yellow, one row */
+    PFCW_PLATES_KEY_CN_YELLOW_2ROW = 3, /* cn-yellow-2row: China large vehicle rear, yellow, two rows */
+    PFCW_PLATES_KEY_EU = 4, /* eu: EU */
+    PFCW_PLATES_KEY_JP = 5, /* jp: Japan */
+    PFCW_PLATES_KEY_NHTSA = 6, /* nhtsa: NHTSA FCW target vehicle plate, 300 +- 15 x 150 +- 15 mm */
+    PFCW_PLATES_KEY_US = 7, /* us: US 12 x 6 in */
+} pfcw_plates_key_t;
+
+/* region a plate type belongs to; generic: every region */
+typedef enum pfcw_plates_region {
+    PFCW_PLATES_REGION_GENERIC = 0, /* generic */
+    PFCW_PLATES_REGION_CN = 1, /* cn */
+    PFCW_PLATES_REGION_EU = 2, /* eu */
+    PFCW_PLATES_REGION_JP = 3, /* jp */
+    PFCW_PLATES_REGION_TEST = 4, /* test */
+    PFCW_PLATES_REGION_US = 5, /* us */
+} pfcw_plates_region_t;
+
 /* status of a pose solve (and of each IPPE candidate); values 0-7 are golden.pose.common.PoseStatus */
 typedef enum pfcw_pose_status {
     PFCW_POSE_STATUS_OK = 0, /* solved; the outputs are valid */
@@ -2279,6 +2938,34 @@ typedef enum pfcw_pose_status {
     PFCW_POSE_STATUS_OVERFLOW = 8, /* a ray beyond pose_max_ray, or an intermediate left its fixed-point range (a sticky fx flag, in flags) */
     PFCW_POSE_STATUS_NO_CANDIDATE = 9, /* candidate slot only: it holds no pose (the paper solver's second slot: R = I, T = 0, err = 0) */
 } pfcw_pose_status_t;
+
+/* outcome of pfcw_charrow_row and the other character-row entry points */
+typedef enum pfcw_rank_charrow_status {
+    PFCW_RANK_CHARROW_STATUS_OK = 0, /* evidence computed (n_chars may be 0: no row) */
+    PFCW_RANK_CHARROW_STATUS_BAD_INPUT = 1, /* null pointer, box not inside the ROI or not ordered, stride below 3 x width */
+    PFCW_RANK_CHARROW_STATUS_TOO_LARGE = 2, /* the search image exceeds RANK_MAX_ROI_W / RANK_MAX_SEARCH_PIXELS (the work area) or the ROI the frame limits MAX_WIDTH / MAX_HEIGHT; golden has no such limit */
+    PFCW_RANK_CHARROW_STATUS_TOO_MANY_LABELS = 3, /* a level's labelling needed more than RANK_MAX_LABELS provisional labels; golden has no such limit */
+} pfcw_rank_charrow_status_t;
+
+/* outcome of pfcw_rank_score: golden.plate.rank.RankStatus, plus the firmware's own limits */
+typedef enum pfcw_rank_status {
+    PFCW_RANK_STATUS_OK = 0, /* scored (the plate decision may be no) */
+    PFCW_RANK_STATUS_BAD_INPUT = 1, /* NULL pointer, box not x0 <= x1, y0 <= y1, frame or window size invalid, window not inside the frame */
+    PFCW_RANK_STATUS_OUT_OF_IMAGE = 2, /* box does not overlap the frame */
+    PFCW_RANK_STATUS_TOO_SMALL = 3, /* box below RANK_MIN_W x RANK_MIN_H after clipping */
+    PFCW_RANK_STATUS_OUTSIDE_WINDOW = 4, /* a region the score reads (character search ROI, a corner ROI, the fitted plate, the plate box) lies outside the pixels given; golden reads the whole frame */
+    PFCW_RANK_STATUS_WORK_LIMIT = 5, /* the character search or a corner fit exceeded its work area (charrow TOO_LARGE / TOO_MANY_LABELS, corners TOO_LARGE) */
+} pfcw_rank_status_t;
+
+/* per-pixel colour class (golden.plate.colour.PixelClass) */
+typedef enum pfcw_rank_colour_class {
+    PFCW_RANK_COLOUR_CLASS_OTHER = 0, /* grey, or a hue outside the plate bands */
+    PFCW_RANK_COLOUR_CLASS_BLUE = 1, /* hue in [190, 265) deg */
+    PFCW_RANK_COLOUR_CLASS_YELLOW = 2, /* hue in [30, 72) deg */
+    PFCW_RANK_COLOUR_CLASS_GREEN = 3, /* hue in [72, 175) deg */
+    PFCW_RANK_COLOUR_CLASS_WHITE = 4, /* chroma below max(30, max / 5) and max >= 100 */
+    PFCW_RANK_COLOUR_CLASS_DARK = 5, /* max < 60 */
+} pfcw_rank_colour_class_t;
 
 /* return status of pfcw_track_update */
 typedef enum pfcw_track_status {

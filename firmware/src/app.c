@@ -5,6 +5,21 @@
 
 #include "pfcw_fxmath.h"
 
+/* A build with -DPFCW_APP_PRESET and -I<dir> holding a generated pfcw_app_preset.h (sim/fw/pipeline.py
+ * write_preset: `static const uint8_t pfcw_app_preset[]`, a pfcw_app_config_t's bytes from golden's camera,
+ * plate and default parameters) configures itself in pfcw_app_init: the target has no other way to get its
+ * configuration (the link has no configuration message). The default builds have none. */
+#ifdef PFCW_APP_PRESET
+#include "pfcw_app_preset.h"
+#endif
+
+/* What FRAME_ACK.cycles reports (app_cycles): the total unless a bench build says a stage */
+#ifndef PFCW_APP_BENCH_STAGE
+#define PFCW_APP_BENCH_STAGE PFCW_APP_CYCLES_TOTAL
+#endif
+_Static_assert(PFCW_APP_BENCH_STAGE >= PFCW_APP_CYCLES_TOTAL && PFCW_APP_BENCH_STAGE <= PFCW_APP_CYCLES_TRACK_WARN,
+               "PFCW_APP_BENCH_STAGE is an app_cycles value");
+
 _Static_assert(PFCW_LINK_MAX_ROIS <= PFCW_MAX_RECORDS, "more ROIs than candidates");
 _Static_assert(PFCW_APP_STAGES_INTEGRATED < (1u << 16), "READY.stages is a u16");
 
@@ -115,6 +130,14 @@ void pfcw_app_init(pfcw_app_t *a, uint8_t profile, uint32_t (*cycles)(void))
         pfcw_hmi_stream_init(&a->hmi, (uint8_t)PFCW_HMI_PROFILE_PAPER); /* the paper profile, not silence */
     }
     reset_frame(a);
+#ifdef PFCW_APP_PRESET
+    {
+        pfcw_app_config_t c;
+        _Static_assert(sizeof(pfcw_app_preset) == sizeof(c), "preset is a pfcw_app_config_t");
+        memcpy(&c, pfcw_app_preset, sizeof(c)); /* little-endian int32 fields, as the target */
+        (void)pfcw_app_configure(a, &c);         /* refused: FRAME_ACK says not_configured */
+    }
+#endif
     uint8_t p[PFCW_MSG_LINK_READY_BYTES];
     put_u16(p + PFCW_MSG_LINK_READY_FW_VERSION_OFFSET, PFCW_APP_FW_VERSION);
     put_u16(p + PFCW_MSG_LINK_READY_TABLE_VERSION_OFFSET, PFCW_TABLE_VERSION);
@@ -137,14 +160,15 @@ static void stage_records(pfcw_app_t *a, uint32_t frame_number)
     }
 }
 
-/* rank (not integrated): every record stays a candidate, in record order */
+/* rank (not integrated; no pfcw_rank.h yet): every record whose ROI came and gave corners is a candidate, in
+ * record order (pose below walks the records in order) */
 static void stage_rank(pfcw_app_t *a)
 {
     (void)a;
 }
 
-/* corners (not integrated): each ROI was checked and counted on arrival (on_roi); here the records left
- * without one are counted */
+/* corners (integrated): each ROI was searched on arrival (on_roi); here the records left without one are
+ * counted */
 static void stage_corners(pfcw_app_t *a)
 {
     if (a->have_records && a->hdr.record_count > a->rois_taken) {
@@ -152,55 +176,10 @@ static void stage_corners(pfcw_app_t *a)
     }
 }
 
-/* pose, track, ttc (not integrated): nothing is computed; the warn output below carries their result */
-static void stage_pose(pfcw_app_t *a)
-{
-    (void)a;
-}
-
-static void stage_track(pfcw_app_t *a)
-{
-    (void)a;
-}
-
-static void stage_ttc(pfcw_app_t *a)
-{
-    (void)a;
-}
-
-/* warn (not integrated): the host's WARN_INJECT for this frame, else level NONE without a track */
-static void stage_warn(pfcw_app_t *a, pfcw_hmi_warn_t *w)
-{
-    memset(w, 0, sizeof(*w));
-    if (!a->have_warn) {
-        a->frame_status |= PFCW_APP_FRAME_NO_WARN;
-        a->count.no_warn++;
-        return;
-    }
-    w->level = a->warn.level;
-    w->reason = a->warn.reason;
-    w->ttc_valid = (uint8_t)(a->warn.valid & 1u);
-    w->range_valid = (uint8_t)((a->warn.valid >> 1) & 1u);
-    w->ttc_ms = a->warn.ttc_ms;
-    w->range_cm = a->warn.range_cm;
-    w->closing_cms = a->warn.closing_cms;
-    w->track_id = a->warn.track_id;
-}
-
-static void hmi_update(pfcw_app_t *a, uint64_t t, const pfcw_hmi_warn_t *w)
-{
-    uint32_t before = a->hmi_out.dropped;
-    (void)pfcw_hmi_stream_update(&a->hmi, t, w, &a->hmi_out); /* t never decreases, w is in range: never refused */
-    if (a->hmi_out.dropped != before) {
-        a->count.hmi_dropped += a->hmi_out.dropped - before;
-        a->frame_status |= PFCW_APP_FRAME_HMI_OVERFLOW;
-    }
-    a->hmi_t = t;
-}
-
-/* hmi (integrated): the frame's time on the HMI time line: the last frame's plus the frame time step (ms since
- * the first frame, never backwards) */
-static void stage_hmi(pfcw_app_t *a, uint32_t time_ms, const pfcw_hmi_warn_t *w)
+/* The frame's time on the HMI time line (ms since the first frame, never backwards): the last frame's plus the
+ * frame time step. Also the tracker's and the warning machine's time (x 1000 us), so that a time jump, which
+ * the HMI time line does not follow, shows there as a repeated time (refused, stage_failed). */
+static void stage_time(pfcw_app_t *a, uint32_t time_ms)
 {
     if (!a->have_frame) {
         a->have_frame = 1;
@@ -219,6 +198,202 @@ static void stage_hmi(pfcw_app_t *a, uint32_t time_ms, const pfcw_hmi_warn_t *w)
     a->last_frame_raw_ms = time_ms;
     /* after a watchdog stall the HMI time line is ahead of the frames: it waits for them, then both go on */
     a->frame_t = a->frame_t > a->hmi_t ? a->frame_t : a->hmi_t;
+}
+
+/* golden plate_width_px on the Q16 corners: the mean of the top (TL-TR) and bottom (BL-BR) edge lengths.
+ * Differences of corners_coord values (|c| <= 2^31) squared in uint64 (each < 2^62, the sum < 2^63), the
+ * integer root of a Q32 sum is Q16; the mean rounds half up. Result track_px Q16 (the same 16 fraction bits). */
+static uint32_t edge_q16(const int32_t *c, int i, int j)
+{
+    int64_t dx = (int64_t)c[2 * j] - c[2 * i];
+    int64_t dy = (int64_t)c[2 * j + 1] - c[2 * i + 1];
+    uint64_t s = (uint64_t)(dx * dx) + (uint64_t)(dy * dy);
+    return pfcw_isqrt64(s); /* floor of the root */
+}
+
+static int32_t width_q16(const int32_t c[8], pfcw_fx_flags_t *fl)
+{
+    _Static_assert(PFCW_Q_CORNERS_COORD_FRAC_BITS == PFCW_Q_TRACK_PX_FRAC_BITS, "width_px in corners' format");
+    /* two edges < 2^32 each summed in int64, halved with rounding; saturated (flagged) past int32, which a frame
+     * of at most 2^14 px never reaches */
+    return pfcw_sat32(pfcw_rshift_round((int64_t)edge_q16(c, 0, 1) + edge_q16(c, 3, 2), 1), fl);
+}
+
+/* pose (integrated): IPPE on every candidate's corners, record order, corners_coord Q16 -> pose_px Q8 by a
+ * rounding shift; the plate size of the config (no classify stage). A solve that is OK gives one measurement:
+ * the better candidate, and the second where it is OK in front of the camera (golden measurements_from_poses:
+ * a finite error and T_z > 0). Returns the measurement count. */
+static uint32_t stage_pose(pfcw_app_t *a)
+{
+    uint32_t n = 0;
+    if (!a->have_records) {
+        return 0;
+    }
+    for (uint32_t k = 0; k < a->hdr.record_count; k++) {
+        const pfcw_app_cand_t *cd = 0;
+        for (uint32_t i = 0; i < a->rois_taken; i++) {
+            if (a->cand[i].record == k) {
+                cd = &a->cand[i];
+            }
+        }
+        if (cd == 0 || cd->status != (int32_t)PFCW_CORNERS_STATUS_OK) {
+            continue;
+        }
+        pfcw_pose_plate_t plate = a->cfg.plate;
+        uint32_t key = a->cfg.plate_key;
+        if (a->cfg.use_classify) { /* no type, no size: dropped, as golden drops a plate without a size */
+            if (cd->plate < 0 || pfcw_classify_plate_size(cd->plate, &plate) != PFCW_CLASSIFY_STATUS_OK) {
+                continue;
+            }
+            key = (uint32_t)cd->plate + 1u; /* 0 is the tracker's unknown key */
+        }
+        int32_t q8[8];
+        for (int i = 0; i < 8; i++) { /* |c| < 2^31 Q16 -> Q8: 8 bits fewer, always fits */
+            q8[i] = (int32_t)pfcw_rshift_round(cd->corners[i],
+                                               (int)(PFCW_Q_CORNERS_COORD_FRAC_BITS - PFCW_Q_POSE_PX_FRAC_BITS));
+        }
+        pfcw_pose_result_t pr;
+        if (pfcw_pose_ippe(q8, &a->cfg.cam, &plate, &pr) != PFCW_POSE_STATUS_OK) {
+            continue;
+        }
+        a->count.poses_ok++;
+        if (n >= PFCW_TRACK_MAX_MEASUREMENTS) {
+            a->count.meas_dropped++;
+            a->frame_status |= PFCW_APP_FRAME_MEAS_DROPPED;
+            continue;
+        }
+        pfcw_plate_meas_t *m = &a->meas[n++];
+        memset(m, 0, sizeof(*m));
+        m->key = key;
+        pfcw_fx_flags_t wfl = 0;
+        m->width_px = width_q16(cd->corners, &wfl);
+        m->n_cand = 0;
+        for (uint32_t c = 0; c < 2; c++) {
+            const pfcw_pose_cand_t *pc = &pr.cand[c];
+            if (pc->status != (int32_t)PFCW_POSE_STATUS_OK || pc->t[2] <= 0) {
+                continue;
+            }
+            int32_t R[3][3];
+            for (int i = 0; i < 9; i++) {
+                R[i / 3][i % 3] = pc->r[i];
+            }
+            uint32_t fl = 0;
+            pfcw_track_cand_from_pose((const int32_t(*)[3])R, pc->t, pc->err, &a->cfg.track, &m->cand[m->n_cand], &fl);
+            m->n_cand++;
+        }
+    }
+    return n;
+}
+
+/* track (integrated): t_us = HMI time line ms x 1000 (exact in int64). A refused update (time not increasing
+ * after a time jump) leaves no tracks this frame; TABLE_FULL still gives the tracks updated. */
+static void stage_track(pfcw_app_t *a, int64_t t_us, uint32_t n_meas)
+{
+    uint32_t fl = 0;
+    uint32_t n_out = 0;
+    pfcw_track_status_t st = pfcw_track_update(&a->tracker, t_us, a->meas, n_meas, &a->cfg.track, a->tracks, &n_out,
+                                               &fl);
+    if (st == PFCW_TRACK_STATUS_OK || st == PFCW_TRACK_STATUS_TABLE_FULL) {
+        a->n_tracks = n_out;
+    } else {
+        a->n_tracks = 0;
+    }
+    if (st != PFCW_TRACK_STATUS_OK) {
+        a->frame_status |= PFCW_APP_FRAME_STAGE_FAILED;
+        a->count.stage_failures++;
+    }
+}
+
+/* Q conversions of the link's own motion (LINK_SPEED Q8, LINK_YAW_RATE Q12, LINK_ACCEL Q8) into warn's
+ * (warn_speed Q16, warn_yaw_rate Q24, warn_accel Q16): left shifts, exact (16-bit fields, at most 2^28). */
+static void own_motion(const pfcw_app_t *a, pfcw_own_motion_t *o)
+{
+    o->speed_mps = (int32_t)a->own.speed * (int32_t)(1u << (PFCW_Q_WARN_SPEED_FRAC_BITS - PFCW_Q_LINK_SPEED_FRAC_BITS));
+    o->yaw_rate_rps = (int32_t)a->own.yaw_rate *
+                      (int32_t)(1u << (PFCW_Q_WARN_YAW_RATE_FRAC_BITS - PFCW_Q_LINK_YAW_RATE_FRAC_BITS));
+    o->accel_mps2 = (int32_t)a->own.accel * (int32_t)(1u << (PFCW_Q_WARN_ACCEL_FRAC_BITS - PFCW_Q_LINK_ACCEL_FRAC_BITS));
+}
+
+/* Q16 (ttc_time s, track_pos m, track_speed m/s) x scale (1000 ms, 100 cm, 100 cm/s) -> integer units: int64
+ * product (|x| < 2^31, scale <= 1000), rounding shift by 16. */
+static int64_t q16_to_units(int32_t x, int32_t scale)
+{
+    return pfcw_rshift_round((int64_t)x * scale, 16);
+}
+
+/* ttc, warn (integrated): the threat of the live tracks, its TTCs, one state machine tick; then the output in
+ * HMI units (golden AlertState.from_si: ms, cm, cm/s; a negative TTC or range, or range INF, is not valid). */
+static void stage_warn(pfcw_app_t *a, int64_t t_us, pfcw_hmi_warn_t *w)
+{
+    _Static_assert(PFCW_Q_TTC_TIME_FRAC_BITS == 16 && PFCW_Q_TRACK_POS_FRAC_BITS == 16, "q16_to_units");
+    memset(w, 0, sizeof(*w));
+    if (a->configured) {
+        pfcw_own_motion_t own;
+        own_motion(a, &own);
+        pfcw_camera_health_t health = {1u, 0u, 1u}; /* see pfcw_app.h: no pixels, so no frozen-frame test */
+        int32_t idx = -1;
+        const pfcw_track_state_t *threat = 0;
+        const pfcw_ttc_result_t *ttc = 0;
+        if (pfcw_warn_select_threat(a->tracks, a->n_tracks, &own, &a->cfg.warn, &idx) == PFCW_WARN_STATUS_OK &&
+            idx >= 0) {
+            threat = &a->tracks[idx];
+            if (pfcw_ttc_for_track(threat, &a->cfg.warn.ttc, &a->ttc) == PFCW_TTC_CALL_OK) {
+                ttc = &a->ttc;
+            }
+        }
+        pfcw_warn_output_t *o = &a->warn_out;
+        if (pfcw_warn_update(&a->warn_state, t_us, threat, &own, &health, ttc, &a->cfg.warn, o) ==
+            PFCW_WARN_STATUS_OK) {
+            w->level = (uint8_t)o->level;
+            w->reason = (uint8_t)o->reason;
+            if (o->ttc_valid && o->ttc_s >= 0) {
+                w->ttc_valid = 1;
+                w->ttc_ms = (uint32_t)q16_to_units(o->ttc_s, 1000); /* < 2^31 x 1000 / 2^16: fits */
+            }
+            if (o->range_m != PFCW_WARN_METRIC_INF && o->range_m >= 0) {
+                w->range_valid = 1;
+                w->range_cm = (uint32_t)q16_to_units(o->range_m, 100);
+            }
+            if (o->track_id) {
+                w->closing_cms = (int32_t)q16_to_units(o->closing_speed_mps, 100); /* |x| < 2^31 x 100 / 2^16 */
+                w->track_id = (uint16_t)(o->track_id > 0xFFFFu ? 0xFFFFu : o->track_id);
+            }
+        } else {
+            a->frame_status |= PFCW_APP_FRAME_STAGE_FAILED;
+            a->count.stage_failures++;
+        }
+    }
+    if (a->have_warn) { /* test mode: the host's output replaces the stage's */
+        a->frame_status |= PFCW_APP_FRAME_INJECTED;
+        memset(w, 0, sizeof(*w));
+        w->level = a->warn.level;
+        w->reason = a->warn.reason;
+        w->ttc_valid = (uint8_t)(a->warn.valid & 1u);
+        w->range_valid = (uint8_t)((a->warn.valid >> 1) & 1u);
+        w->ttc_ms = a->warn.ttc_ms;
+        w->range_cm = a->warn.range_cm;
+        w->closing_cms = a->warn.closing_cms;
+        w->track_id = a->warn.track_id;
+    } else if (!a->configured) {
+        a->frame_status |= PFCW_APP_FRAME_NO_WARN;
+        a->count.no_warn++;
+    }
+}
+
+static void hmi_update(pfcw_app_t *a, uint64_t t, const pfcw_hmi_warn_t *w)
+{
+    uint32_t before = a->hmi_out.dropped;
+    (void)pfcw_hmi_stream_update(&a->hmi, t, w, &a->hmi_out); /* t never decreases, w is in range: never refused */
+    if (a->hmi_out.dropped != before) {
+        a->count.hmi_dropped += a->hmi_out.dropped - before;
+        a->frame_status |= PFCW_APP_FRAME_HMI_OVERFLOW;
+    }
+    a->hmi_t = t;
+}
+
+/* hmi (integrated): the frame's warning at its time on the HMI time line (stage_time) */
+static void stage_hmi(pfcw_app_t *a, const pfcw_hmi_warn_t *w)
+{
     hmi_update(a, a->frame_t, w);
 }
 
@@ -230,13 +405,23 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
         a->frame_status |= PFCW_APP_FRAME_WATCHDOG_RECOVERED;
     }
     stage_records(a, frame_number);
+    stage_time(a, time_ms);
+    int64_t t_us = (int64_t)a->frame_t * 1000; /* < 2^63: frame_t is ms since the first frame */
     stage_rank(a);
     stage_corners(a);
-    stage_pose(a);
-    stage_track(a);
-    stage_ttc(a);
-    stage_warn(a, &w);
-    stage_hmi(a, time_ms, &w);
+    uint32_t c0 = now_cycles(a);
+    if (a->configured) {
+        uint32_t n = stage_pose(a);
+        uint32_t c1 = now_cycles(a);
+        a->stage_cycles[PFCW_APP_CYCLES_POSE] += c1 - c0;
+        c0 = c1;
+        stage_track(a, t_us, n);
+    } else {
+        a->frame_status |= PFCW_APP_FRAME_NOT_CONFIGURED;
+    }
+    stage_warn(a, t_us, &w);
+    a->stage_cycles[PFCW_APP_CYCLES_TRACK_WARN] += now_cycles(a) - c0;
+    stage_hmi(a, &w);
     a->last_frame_local = now_ms;
     a->count.frames++;
 
@@ -245,12 +430,14 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
     a->cycle_mark = c;
     uint8_t p[PFCW_MSG_LINK_FRAME_ACK_BYTES];
     put_u32(p + PFCW_MSG_LINK_FRAME_ACK_FRAME_NUMBER_OFFSET, frame_number);
-    put_u32(p + PFCW_MSG_LINK_FRAME_ACK_CYCLES_OFFSET, a->frame_cycles);
+    put_u32(p + PFCW_MSG_LINK_FRAME_ACK_CYCLES_OFFSET,
+            PFCW_APP_BENCH_STAGE == PFCW_APP_CYCLES_TOTAL ? a->frame_cycles : a->stage_cycles[PFCW_APP_BENCH_STAGE]);
     put_u32(p + PFCW_MSG_LINK_FRAME_ACK_RX_ERRORS_OFFSET, a->rx.count.errors);
     put_u16(p + PFCW_MSG_LINK_FRAME_ACK_HMI_FRAMES_OFFSET, a->hmi_out.frames & 0xFFFFu);
     put_u16(p + PFCW_MSG_LINK_FRAME_ACK_STATUS_OFFSET, a->frame_status);
     reply(a, PFCW_LINK_TYPE_FRAME_ACK, p, sizeof(p));
     a->frame_cycles = 0;
+    memset(a->stage_cycles, 0, sizeof(a->stage_cycles));
     reset_frame(a);
 }
 
@@ -300,9 +487,31 @@ static void on_roi(pfcw_app_t *a, const uint8_t *p)
         return;
     }
     a->roi_seen[k / 8u] = (uint8_t)(a->roi_seen[k / 8u] | (1u << (k % 8u)));
+    /* corners (integrated): the ROI is searched now, while its pixels are in the link buffer */
+    pfcw_app_cand_t *cd = &a->cand[a->rois_taken];
+    cd->record = k;
+    uint32_t c0 = now_cycles(a);
+    pfcw_corners_status_t cs = pfcw_corners_extract(
+        p + PFCW_MSG_LINK_ROI_BYTES, roi.x0, roi.y0, roi.w, roi.h, (int32_t)(3u * roi.w), (int32_t)r->x0,
+        (int32_t)r->y0, (int32_t)r->x1, (int32_t)r->y1, (int32_t)a->hdr.width, (int32_t)a->hdr.height,
+        &a->corners_work, &a->corners_res);
+    cd->status = (int32_t)cs;
+    memcpy(cd->corners, a->corners_res.corners, sizeof(cd->corners));
+    cd->plate = -1;
+    if (cs == PFCW_CORNERS_STATUS_OK) {
+        a->count.corners_ok++;
+        /* classify: the type of the fitted quad, with the camera (true aspect), while the pixels are here */
+        if (a->configured && a->cfg.use_classify &&
+            pfcw_classify_plate(p + PFCW_MSG_LINK_ROI_BYTES, roi.x0, roi.y0, roi.w, roi.h, (int32_t)(3u * roi.w),
+                                cd->corners, 0, a->cfg.region, &a->cfg.cam, &a->classify_res) ==
+                PFCW_CLASSIFY_STATUS_OK) {
+            cd->plate = a->classify_res.plate;
+            a->count.classify_ok++;
+        }
+    }
+    a->stage_cycles[PFCW_APP_CYCLES_CORNERS] += now_cycles(a) - c0;
     a->rois_taken++;
     a->count.rois_ok++;
-    /* corners (not integrated): the ROI would be searched here, while its pixels are in the link buffer */
 }
 
 static pfcw_app_event_t on_message(pfcw_app_t *a, uint32_t now_ms)
@@ -419,6 +628,49 @@ void pfcw_app_get_counters(const pfcw_app_t *a, pfcw_app_counters_t *c, pfcw_lin
 {
     *c = a->count;
     *link = a->rx.count;
+}
+
+pfcw_app_config_status_t pfcw_app_configure(pfcw_app_t *a, const pfcw_app_config_t *c)
+{
+    if (a == 0 || c == 0) {
+        return PFCW_APP_CONFIG_STATUS_NULL_ARG;
+    }
+    const int32_t max_f = (int32_t)(PFCW_POSE_MAX_FOCAL_PX << PFCW_Q_POSE_CAM_FRAC_BITS);
+    if (c->cam.fx <= 0 || c->cam.fy <= 0 || c->cam.fx > max_f || c->cam.fy > max_f) {
+        return PFCW_APP_CONFIG_STATUS_BAD_CAMERA;
+    }
+    const int32_t max_p = (int32_t)(PFCW_POSE_MAX_PLATE_M << PFCW_Q_POSE_PLATE_FRAC_BITS);
+    if (c->plate.width <= 0 || c->plate.height <= 0 || c->plate.width > max_p || c->plate.height > max_p) {
+        return PFCW_APP_CONFIG_STATUS_BAD_PLATE;
+    }
+    if (c->use_classify > 1u) {
+        return PFCW_APP_CONFIG_STATUS_BAD_CLASSIFY;
+    }
+    if (!pfcw_track_config_ok(&c->track)) {
+        return PFCW_APP_CONFIG_STATUS_BAD_TRACK;
+    }
+    if (!pfcw_warn_config_ok(&c->warn)) {
+        return PFCW_APP_CONFIG_STATUS_BAD_WARN;
+    }
+    a->cfg = *c;
+    a->configured = 1;
+    pfcw_track_init(&a->tracker);
+    pfcw_warn_init(&a->warn_state);
+    a->n_tracks = 0;
+    memset(&a->warn_out, 0, sizeof(a->warn_out));
+    return PFCW_APP_CONFIG_STATUS_OK;
+}
+
+uint32_t pfcw_app_get_pipeline(const pfcw_app_t *a, pfcw_warn_output_t *warn, pfcw_track_state_t *tracks)
+{
+    *warn = a->warn_out;
+    memcpy(tracks, a->tracks, a->n_tracks * sizeof(a->tracks[0]));
+    return a->n_tracks;
+}
+
+uint32_t pfcw_app_config_size(void)
+{
+    return (uint32_t)sizeof(pfcw_app_config_t);
 }
 
 uint32_t pfcw_app_size(void)

@@ -1,9 +1,15 @@
 """The DSP's per-frame main loop, the bit-true twin of firmware/src/app.c (same names without pfcw_app_).
 
-Link bytes in (golden/fixed/link_q.py) -> messages -> the pipeline at each FRAME_END, one call per stage:
-records (integrated), rank, corners, pose, track, ttc (not integrated: nothing computed; ROIs are checked and
-counted), warn (not integrated: the host's WARN_INJECT for the frame, else level NONE), hmi (integrated:
-golden/fixed/hmi_q.py). HMI time is ms since the first frame, never decreasing; FRAME_END time drives it.
+Link bytes in (golden/fixed/link_q.py) -> messages -> the pipeline. Each ROI is searched for corners when it
+arrives (corners_q.extract; its pixels live only in the link buffer). At each FRAME_END, one call per stage:
+records, time, rank (not integrated: no rank module yet, so every record with an ROI whose corners are OK is a
+candidate, in record order), pose (pose_q.ippe; corners Q16 -> pose_px Q8 by a rounding shift; the plate size
+and key of the app config: no classify module yet), track (track_q.update), ttc and warn (warn_q.select_threat,
+ttc_q.for_track, warn_q.update; own motion from the last OWN_MOTION, camera health frame_received = 1,
+frame_frozen = 0, plausible = 1: the record stream has no pixels to compare), hmi (hmi_q). The stages past
+corners run only once configure() took an AppConfig (the link has no configuration message). WARN_INJECT is a
+test mode: it replaces the warn stage's output for its frame. HMI time is ms since the first frame, never
+decreasing; FRAME_END time drives it, and the tracker and the state machine run on it x 1000 us.
 A watchdog, armed by the first frame, raises FAULT NO_CAMERA_FRAMES when no FRAME_END came for APP_WATCHDOG_MS
 of local time, keeps the heartbeats going on the local clock, and clears with the next frame. Replies to the
 host (READY at start, FRAME_ACK per frame) are link frames; cycles are 0 here (the host build has no counter).
@@ -11,10 +17,21 @@ host (READY at start, FRAME_ACK per frame) are link frames; cycles are 0 here (t
 
 from __future__ import annotations
 
+import math
+import struct
 from dataclasses import dataclass, field
 
+import numpy as np
+
+from golden.fixed import classify_q as KL
+from golden.fixed import corners_q as CQ
 from golden.fixed import hmi_q as H
 from golden.fixed import link_q as L
+from golden.fixed import pose_q as PQ
+from golden.fixed import track_q as KQ
+from golden.fixed import ttc_q as TQ
+from golden.fixed import warn_q as WQ
+from golden.fixed.fxmath import FxFlags, rshift_round, sat32
 from golden.formats import TABLE
 
 EVENT_NONE, EVENT_FRAME, EVENT_STOP = 0, 1, 2
@@ -23,6 +40,23 @@ F_OK, F_NO_RECORDS, F_NUMBER_MISMATCH = _F.value("ok"), _F.value("no_records"), 
 F_ROI_REJECTED, F_TIME_JUMP = _F.value("roi_rejected"), _F.value("time_jump")
 F_NO_WARN, F_HMI_OVERFLOW = _F.value("no_warn"), _F.value("hmi_overflow")
 F_WATCHDOG_RECOVERED = _F.value("watchdog_recovered")
+F_NOT_CONFIGURED, F_STAGE_FAILED = _F.value("not_configured"), _F.value("stage_failed")
+F_MEAS_DROPPED, F_INJECTED = _F.value("meas_dropped"), _F.value("injected")
+_CS = TABLE.enum("app_config_status")
+CFG_OK, CFG_NULL_ARG, CFG_BAD_CAMERA = _CS.value("ok"), _CS.value("null_arg"), _CS.value("bad_camera")
+CFG_BAD_PLATE, CFG_BAD_TRACK, CFG_BAD_WARN = _CS.value("bad_plate"), _CS.value("bad_track"), _CS.value("bad_warn")
+CFG_BAD_CLASSIFY = _CS.value("bad_classify")
+MAX_MEAS = TABLE.const("TRACK_MAX_MEASUREMENTS")
+STAGES = TABLE.const("APP_STAGES_INTEGRATED")
+SH_POSE_PX = CQ.Q_POS - PQ.Q_PX  # corners_coord Q16 -> pose_px Q8
+Q_UNITS = TABLE.q("ttc_time").frac_bits  # ttc_time, track_pos, track_speed: all Q16
+assert Q_UNITS == TABLE.q("track_pos").frac_bits == TABLE.q("track_speed").frac_bits == 16
+assert CQ.Q_POS == TABLE.q("track_px").frac_bits
+SH_SPEED = WQ.Q - TABLE.q("LINK_SPEED").frac_bits
+SH_YAW = WQ.YAW_Q - TABLE.q("LINK_YAW_RATE").frac_bits
+SH_ACCEL = TABLE.q("warn_accel").frac_bits - TABLE.q("LINK_ACCEL").frac_bits
+MAX_FOCAL_Q = PQ.MAX_FOCAL_PX << PQ.Q_CAM
+MAX_PLATE_Q = PQ.MAX_PLATE_M << PQ.Q_PLATE
 _ST = TABLE.enum("app_selftest")
 WATCHDOG_MS = TABLE.const("APP_WATCHDOG_MS")
 MAX_FRAME_STEP_MS = TABLE.const("APP_MAX_FRAME_STEP_MS")
@@ -31,7 +65,54 @@ MAX_ROIS = TABLE.const("LINK_MAX_ROIS")
 TX_BYTES = TABLE.const("APP_TX_FRAMES") * (2 * (L.HEADER.bytes + L.FRAME_ACK.bytes + L.CRC_BYTES) + 2)
 COUNTERS = ("frames", "records_ok", "records_bad", "frames_unterminated", "number_mismatch", "rois_ok",
             "rois_rejected", "rois_dropped", "rois_missing", "own_motion", "no_warn", "time_jumps",
-            "watchdog_trips", "hmi_dropped", "tx_dropped")
+            "watchdog_trips", "hmi_dropped", "tx_dropped", "corners_ok", "poses_ok", "meas_dropped",
+            "stage_failures", "classify_ok")
+
+
+@dataclass
+class AppConfig:
+    """pfcw_app_config_t: camera (fx, fy, cx, cy) pose_cam Q16, plate (width, height) pose_plate Q24 and the
+    plate key id of every measurement (used when use_classify is 0), the classify region (plates_region),
+    use_classify, the tracker and the warning configurations."""
+
+    cam: tuple[int, int, int, int]
+    plate: tuple[int, int]
+    plate_key: int
+    region: int
+    use_classify: int
+    track: KQ.TrackConfigQ
+    warn: WQ.WarnConfigQ
+
+    def to_bytes(self) -> bytes:
+        """The C struct's bytes (int32 fields, no padding: pfcw_app_config_size() says the size)."""
+        return (struct.pack("<6iIiI", *self.cam, *self.plate, self.plate_key, self.region, self.use_classify)
+                + self.track.to_bytes() + self.warn.to_bytes())
+
+    @classmethod
+    def from_golden(cls, camera: object, plate_size_m: tuple[float, float], plate_key: int = 0,
+                    tracker: object | None = None, warn: object | None = None, *, use_classify: bool = True,
+                    region: str = "generic") -> AppConfig:
+        """From a golden Camera, a plate size (m) and golden TrackerConfig / WarnConfig (defaults if None)."""
+        from golden.track import TrackerConfig
+        from golden.warn import WarnConfig
+
+        cam = camera
+        q = TQ.to_q
+        return cls((q(cam.fx, PQ.Q_CAM), q(cam.fy, PQ.Q_CAM), q(cam.cx, PQ.Q_CAM), q(cam.cy, PQ.Q_CAM)),  # type: ignore[attr-defined]
+                   (q(plate_size_m[0], PQ.Q_PLATE), q(plate_size_m[1], PQ.Q_PLATE)), plate_key,
+                   TABLE.enum("plates_region").value(region), int(use_classify),
+                   KQ.TrackConfigQ.from_golden(tracker if tracker is not None else TrackerConfig(), cam),
+                   WQ.WarnConfigQ.from_golden(warn if warn is not None else WarnConfig()))
+
+
+@dataclass
+class Cand:
+    """pfcw_app_cand_t: one ROI's corners."""
+
+    record: int
+    status: int
+    corners: list[int]
+    plate: int = -1  # plates_key from classify, -1 = none
 
 
 @dataclass
@@ -62,6 +143,12 @@ class App:
     selftest: int = 0
     stopped: bool = False
     count: dict[str, int] = field(default_factory=lambda: dict.fromkeys(COUNTERS, 0))
+    cand: list[Cand] = field(default_factory=list)
+    cfg: AppConfig | None = None
+    tracker: KQ.TrackerQ = field(default_factory=KQ.TrackerQ)
+    tracks: list[TQ.TrackStateQ] = field(default_factory=list)
+    warn_state: WQ.WarnState = field(default_factory=WQ.WarnState)
+    warn_out: WQ.WarnOutputQ | None = None
 
 
 def selftest() -> int:
@@ -83,6 +170,7 @@ def _reset_frame(a: App) -> None:
     a.rois_taken = 0
     a.frame_status = F_OK
     a.roi_seen = set()
+    a.cand = []
 
 
 def init(a: App, profile: int) -> None:
@@ -92,7 +180,7 @@ def init(a: App, profile: int) -> None:
         H.stream_init(a.hmi, H.PROFILE_PAPER)  # the paper profile, not silence
     _reset_frame(a)
     _reply(a, L.T_READY, L.pack(L.READY, fw_version=TABLE.const("APP_FW_VERSION"), table_version=TABLE.table_version,
-                                 stages=TABLE.const("APP_STAGES_INTEGRATED"), selftest=a.selftest,
+                                 stages=STAGES, selftest=a.selftest,
                                  max_payload=L.MAX_PAYLOAD))
 
 
@@ -105,48 +193,17 @@ def _stage_records(a: App, frame_number: int) -> None:
 
 
 def _stage_rank(a: App) -> None:
-    """Not integrated: every record stays a candidate, in record order."""
+    """Not integrated (no rank module yet): the candidates are the records with OK corners, in record order."""
 
 
 def _stage_corners(a: App) -> None:
-    """Not integrated: ROIs were checked on arrival; the records left without one are counted."""
+    """Integrated: ROIs were searched on arrival; the records left without one are counted."""
     if a.have_records and a.hdr["record_count"] > a.rois_taken:
         a.count["rois_missing"] += a.hdr["record_count"] - a.rois_taken
 
 
-def _stage_pose(a: App) -> None:
-    """Not integrated."""
-
-
-def _stage_track(a: App) -> None:
-    """Not integrated."""
-
-
-def _stage_ttc(a: App) -> None:
-    """Not integrated."""
-
-
-def _stage_warn(a: App) -> H.HmiWarn:
-    """Not integrated: the host's WARN_INJECT for this frame, else level NONE without a track."""
-    if not a.have_warn:
-        a.frame_status |= F_NO_WARN
-        a.count["no_warn"] += 1
-        return H.HmiWarn()
-    w = a.warn
-    return H.HmiWarn(w["level"], w["reason"], bool(w["valid"] & 1), bool(w["valid"] & 2), w["ttc_ms"],
-                     w["range_cm"], w["closing_cms"], w["track_id"])
-
-
-def _hmi_update(a: App, t: int, w: H.HmiWarn) -> None:
-    before = a.hmi_out.dropped
-    H.stream_update(a.hmi, t, w, a.hmi_out)
-    if a.hmi_out.dropped != before:
-        a.count["hmi_dropped"] += a.hmi_out.dropped - before
-        a.frame_status |= F_HMI_OVERFLOW
-    a.hmi_t = t
-
-
-def _stage_hmi(a: App, time_ms: int, w: H.HmiWarn) -> None:
+def _stage_time(a: App, time_ms: int) -> None:
+    """The frame's time on the HMI time line (ms since the first frame, never backwards), also the tracker's."""
     if not a.have_frame:
         a.have_frame = True
         a.frame_t = 0
@@ -159,6 +216,122 @@ def _stage_hmi(a: App, time_ms: int, w: H.HmiWarn) -> None:
             a.frame_t += d
     a.last_frame_raw_ms = time_ms
     a.frame_t = max(a.frame_t, a.hmi_t)  # after a watchdog stall the HMI time line is ahead: it waits
+
+
+def width_q16(c: list[int], fl: FxFlags) -> int:
+    """golden plate_width_px on Q16 corners: floor roots of the two edges' Q32 squared lengths, their sum halved
+    with rounding, saturated to int32 (track_px Q16)."""
+    def edge(i: int, j: int) -> int:
+        return math.isqrt((c[2 * j] - c[2 * i]) ** 2 + (c[2 * j + 1] - c[2 * i + 1]) ** 2)
+
+    return sat32(rshift_round(edge(0, 1) + edge(3, 2), 1), fl)
+
+
+def _stage_pose(a: App) -> list[KQ.MeasQ]:
+    """IPPE on every candidate's corners in record order; an OK solve gives one measurement (the second
+    candidate where it is OK and in front, as golden measurements_from_poses)."""
+    assert a.cfg is not None
+    out: list[KQ.MeasQ] = []
+    if not a.have_records:
+        return out
+    for k in range(a.hdr["record_count"]):
+        cd = next((c for c in reversed(a.cand) if c.record == k), None)
+        if cd is None or cd.status != CQ.OK:
+            continue
+        plate, key = a.cfg.plate, a.cfg.plate_key
+        if a.cfg.use_classify:  # no type, no size: dropped (golden drops a plate without a size)
+            if cd.plate < 0:
+                continue
+            p = KL.plates_q()[cd.plate]
+            plate, key = (p.width, p.height), cd.plate + 1  # 0 is the tracker's unknown key
+        q8 = np.array([rshift_round(v, SH_POSE_PX) for v in cd.corners], dtype=np.int64).reshape(4, 2)
+        pr = PQ.ippe(q8, a.cfg.cam, plate)
+        if int(pr.status[0]) != PQ.OK:
+            continue
+        a.count["poses_ok"] += 1
+        if len(out) >= MAX_MEAS:
+            a.count["meas_dropped"] += 1
+            a.frame_status |= F_MEAS_DROPPED
+            continue
+        cands = []
+        for c in range(2):
+            if int(pr.cand_status[0, c]) != PQ.OK or int(pr.T[0, c, 2]) <= 0:
+                continue
+            R = [[int(pr.R[0, c, i, j]) for j in range(3)] for i in range(3)]
+            cands.append(KQ.cand_from_pose(R, [int(v) for v in pr.T[0, c]], int(pr.err[0, c]), a.cfg.track,
+                                           FxFlags()))
+        out.append(KQ.MeasQ(key, width_q16(cd.corners, FxFlags()), cands))
+    return out
+
+
+def _stage_track(a: App, t_us: int, meas: list[KQ.MeasQ]) -> None:
+    assert a.cfg is not None
+    st, states, _ = KQ.update(a.tracker, t_us, meas, a.cfg.track)
+    a.tracks = states if st in (KQ.ST_OK, KQ.ST_TABLE_FULL) else []
+    if st != KQ.ST_OK:
+        a.frame_status |= F_STAGE_FAILED
+        a.count["stage_failures"] += 1
+
+
+def own_motion(a: App) -> WQ.OwnMotionQ:
+    """LINK_SPEED Q8, LINK_YAW_RATE Q12, LINK_ACCEL Q8 -> warn_speed Q16, warn_yaw_rate Q24, warn_accel Q16."""
+    o = a.own or {"speed": 0, "yaw_rate": 0, "accel": 0}
+    return WQ.OwnMotionQ(o["speed"] << SH_SPEED, o["yaw_rate"] << SH_YAW, o["accel"] << SH_ACCEL)
+
+
+def _units(x: int, scale: int) -> int:
+    """Q16 x scale -> integer units, rounding shift."""
+    return rshift_round(x * scale, Q_UNITS)
+
+
+def _stage_warn(a: App, t_us: int) -> H.HmiWarn:
+    """Threat, its TTCs, one state machine tick; the output in HMI units (ms, cm, cm/s). WARN_INJECT (test
+    mode) replaces it."""
+    w = H.HmiWarn()
+    if a.cfg is not None:
+        own = own_motion(a)
+        st, idx = WQ.select_threat(a.tracks, own, a.cfg.warn)
+        threat = a.tracks[idx] if st == WQ.ST_OK and idx >= 0 else None
+        ttc = None
+        if threat is not None:
+            call, ttc = TQ.for_track(threat, a.cfg.warn.ttc)
+            ttc = ttc if call == TQ.CALL_OK else None
+        st, o = WQ.update(a.warn_state, t_us, threat, own, WQ.HealthQ(1, 0, 1), ttc, a.cfg.warn)
+        if st == WQ.ST_OK:
+            assert o is not None
+            a.warn_out = o
+            w = H.HmiWarn(o.level, o.reason)
+            if o.ttc_valid and o.ttc_s >= 0:
+                w.ttc_valid, w.ttc_ms = True, _units(o.ttc_s, 1000)
+            if o.range_m != WQ.INF and o.range_m >= 0:
+                w.range_valid, w.range_cm = True, _units(o.range_m, 100)
+            if o.track_id:
+                w.closing_cms = _units(o.closing_speed_mps, 100)
+                w.track_id = min(o.track_id, 0xFFFF)
+        else:
+            a.frame_status |= F_STAGE_FAILED
+            a.count["stage_failures"] += 1
+    if a.have_warn:
+        a.frame_status |= F_INJECTED
+        v = a.warn
+        return H.HmiWarn(v["level"], v["reason"], bool(v["valid"] & 1), bool(v["valid"] & 2), v["ttc_ms"],
+                         v["range_cm"], v["closing_cms"], v["track_id"])
+    if a.cfg is None:
+        a.frame_status |= F_NO_WARN
+        a.count["no_warn"] += 1
+    return w
+
+
+def _hmi_update(a: App, t: int, w: H.HmiWarn) -> None:
+    before = a.hmi_out.dropped
+    H.stream_update(a.hmi, t, w, a.hmi_out)
+    if a.hmi_out.dropped != before:
+        a.count["hmi_dropped"] += a.hmi_out.dropped - before
+        a.frame_status |= F_HMI_OVERFLOW
+    a.hmi_t = t
+
+
+def _stage_hmi(a: App, w: H.HmiWarn) -> None:
     _hmi_update(a, a.frame_t, w)
 
 
@@ -167,13 +340,16 @@ def process_frame(a: App, frame_number: int, time_ms: int, now_ms: int) -> None:
         a.watchdog_fault = False
         a.frame_status |= F_WATCHDOG_RECOVERED
     _stage_records(a, frame_number)
+    _stage_time(a, time_ms)
+    t_us = a.frame_t * 1000
     _stage_rank(a)
     _stage_corners(a)
-    _stage_pose(a)
-    _stage_track(a)
-    _stage_ttc(a)
-    w = _stage_warn(a)
-    _stage_hmi(a, time_ms, w)
+    if a.cfg is not None:
+        _stage_track(a, t_us, _stage_pose(a))
+    else:
+        a.frame_status |= F_NOT_CONFIGURED
+    w = _stage_warn(a, t_us)
+    _stage_hmi(a, w)
     a.last_frame_local = now_ms & 0xFFFFFFFF
     a.count["frames"] += 1
     _reply(a, L.T_FRAME_ACK, L.pack(L.FRAME_ACK, frame_number=frame_number, cycles=0,
@@ -216,6 +392,20 @@ def _on_roi(a: App, p: bytes) -> None:
         a.frame_status |= F_ROI_REJECTED
         return
     a.roi_seen.add(k)
+    # corners: searched now, while the pixels are in the link buffer
+    rgb = np.frombuffer(p, dtype=np.uint8, count=3 * roi["w"] * roi["h"], offset=L.ROI.bytes)
+    res = CQ.extract(rgb.reshape(roi["h"], roi["w"], 3), roi["x0"], roi["y0"], (r["x0"], r["y0"], r["x1"], r["y1"]),
+                     a.hdr["width"], a.hdr["height"])
+    cd = Cand(k, res.status, list(res.corners))
+    a.cand.append(cd)
+    if res.status == CQ.OK:
+        a.count["corners_ok"] += 1
+        if a.cfg is not None and a.cfg.use_classify:  # the quad's type, with the camera, while the pixels are here
+            cl = KL.classify_plate(rgb.reshape(roi["h"], roi["w"], 3), roi["x0"], roi["y0"], cd.corners, None,
+                                   a.cfg.region, a.cfg.cam)
+            if cl.status == KL.OK:
+                cd.plate = cl.plate
+                a.count["classify_ok"] += 1
     a.rois_taken += 1
     a.count["rois_ok"] += 1
 
@@ -277,6 +467,23 @@ def tick(a: App, now_ms: int) -> int:
         a.count["hmi_dropped"] += a.hmi_out.dropped - dropped
         a.hmi_t = t
     return EVENT_FRAME if len(a.hmi_out.buf) != before else EVENT_NONE
+
+
+def configure(a: App, c: AppConfig) -> int:
+    """pfcw_app_configure: checks the whole configuration first; OK resets the tracker and the warning state."""
+    if not (0 < c.cam[0] <= MAX_FOCAL_Q and 0 < c.cam[1] <= MAX_FOCAL_Q):
+        return CFG_BAD_CAMERA
+    if not (0 < c.plate[0] <= MAX_PLATE_Q and 0 < c.plate[1] <= MAX_PLATE_Q):
+        return CFG_BAD_PLATE
+    if c.use_classify not in (0, 1):
+        return CFG_BAD_CLASSIFY
+    if not KQ.config_ok(c.track):
+        return CFG_BAD_TRACK
+    if not WQ.config_ok(c.warn):
+        return CFG_BAD_WARN
+    a.cfg = c
+    a.tracker, a.tracks, a.warn_state, a.warn_out = KQ.TrackerQ(), [], WQ.WarnState(), None
+    return CFG_OK
 
 
 def hmi_drain(a: App) -> bytes:

@@ -1,4 +1,5 @@
 """ctypes mirrors of the firmware's public structs and signatures (firmware/include/pfcw_{hmi,link,app}.h).
+The app's configuration goes in as bytes (golden/fixed/app_q.py AppConfig.to_bytes), its size checked.
 
 `hmi(lib)`, `link(lib)`, `app(lib)` declare argtypes/restype on a loaded libpfcw (host or host-san build) and
 return it, so tests and the fuzz harness drive the C the same way. Array sizes come from the formats table.
@@ -110,7 +111,8 @@ def c_feed_all(lib: C.CDLL, rx: LinkRx, data: bytes) -> list[tuple[int, int, int
 class AppCounters(C.Structure):
     _fields_ = [(n, U32) for n in ("frames", "records_ok", "records_bad", "frames_unterminated", "number_mismatch",
                                    "rois_ok", "rois_rejected", "rois_dropped", "rois_missing", "own_motion",
-                                   "no_warn", "time_jumps", "watchdog_trips", "hmi_dropped", "tx_dropped")]
+                                   "no_warn", "time_jumps", "watchdog_trips", "hmi_dropped", "tx_dropped",
+                                   "corners_ok", "poses_ok", "meas_dropped", "stage_failures", "classify_ok")]
 
     def as_dict(self) -> dict[str, int]:
         return {n: getattr(self, n) for n, _ in self._fields_}
@@ -127,6 +129,9 @@ def app(lib: C.CDLL) -> C.CDLL:
         "pfcw_app_hmi_drain": ([V, P(U8), U32], U32),
         "pfcw_app_tx_drain": ([V, P(U8), U32], U32),
         "pfcw_app_get_counters": ([V, P(AppCounters), P(LinkCounters)], None),
+        "pfcw_app_configure": ([V, C.c_char_p], C.c_int),
+        "pfcw_app_config_size": ([], U32),
+        "pfcw_app_get_pipeline": ([V, C.c_char_p, C.c_char_p], U32),
     })
 
 
@@ -156,6 +161,20 @@ class CApp:
     def tx_drain(self) -> bytes:
         n = self.lib.pfcw_app_tx_drain(self.p, self._buf, len(self._buf))
         return bytes(self._buf[:n])
+
+    def configure(self, config: bytes) -> int:
+        """pfcw_app_configure with a pfcw_app_config_t's bytes (golden/fixed/app_q.py AppConfig.to_bytes)."""
+        if len(config) != self.lib.pfcw_app_config_size():
+            raise ValueError(f"config is {len(config)} bytes, pfcw_app_config_t {self.lib.pfcw_app_config_size()}")
+        return int(self.lib.pfcw_app_configure(self.p, config))
+
+    def pipeline(self) -> tuple[bytes, list[bytes]]:
+        """The last warn stage output (warn_output bytes) and the live tracks (track_state bytes each)."""
+        wb = C.create_string_buffer(TABLE.message("warn_output").bytes)
+        n_max, sb = TABLE.const("TRACK_MAX_TRACKS"), TABLE.message("track_state").bytes
+        tb = C.create_string_buffer(n_max * sb)
+        n = self.lib.pfcw_app_get_pipeline(self.p, wb, tb)
+        return wb.raw, [tb.raw[i * sb:(i + 1) * sb] for i in range(n)]
 
     def counters(self) -> tuple[dict[str, int], dict[str, object]]:
         a, lc = AppCounters(), LinkCounters()

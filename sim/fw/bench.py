@@ -1,11 +1,19 @@
-"""Per-frame cost of the firmware's app path on the Cortex-M4F, counted in QEMU (netduinoplus2, -icount shift=0).
+"""Per-frame cost of the firmware's DSP pipeline on the Cortex-M4F, counted in QEMU (netduinoplus2,
+-icount shift=0), against the budget (5 ms per frame at 168 MHz; flash < 64 KB, static RAM < 64 KB).
 
 With -icount shift=0 every guest instruction takes 1 ns of virtual time and SysTick runs on the 168 MHz
-processor clock, so the firmware's FRAME_ACK.cycles (SysTick cycles spent inside pfcw_app_rx and the frame's
-processing, the UART waits excluded) are 0.168 x the instructions executed. Reported: instructions per frame,
-and what they would take at 168 MHz with one cycle per instruction (a floor: the real M4 needs more for loads,
-branches and flash wait states). Frames vary in record count and ROI size; the bytes through the link parser
-(CRC, unstuffing, checks) dominate while the corners...warn stages are not integrated.
+processor clock, so FRAME_ACK.cycles are 0.168 x the instructions executed. Reported: instructions and what
+they would take at 168 MHz with one cycle per instruction (a floor: the real M4 needs more for loads, branches
+and flash wait states). FRAME_ACK.cycles counts what the build's PFCW_APP_BENCH_STAGE says (app_cycles: total,
+corners, pose, track_warn), so the bench builds four targets (build/fw/bench/<stage>/), each configured at
+boot with the short scenario's preset (sim/fw/pipeline.py), and runs the same link stream through each:
+
+- the short scenario's first 24 frames (its preliminary and collision onsets), only the ROIs whose corners
+  are found (one real candidate a frame): warms the tracker up to a confirmed, warned track;
+- then 6 frames of 4 candidates: the plate's record and ROI of the scenario frame, four times.
+
+Rows: corners per candidate, pose per candidate (IPPE, width, cand_from_pose), track + TTC + warn per frame,
+the whole frame (link parsing of every byte included) for 1 and for 4 candidates; medians.
 
     python -m sim.fw.bench --json build/bench/fw.json     # also writes build/bench/fw.md
 """
@@ -15,86 +23,123 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from golden.fixed import link_q as L
+from golden.formats import TABLE
 from golden.locate import records as rec
-from sim.fw import linkgen
+from sim.fw import pipeline
 from sim.fw.qemu import QemuFirmware
 
 TICKS_PER_INSN = 0.168  # SysTick at 168 MHz, 1 ns per instruction
+MHZ = 168
+BUDGET_MS = 5.0
+FLASH_BUDGET, RAM_BUDGET = 64 * 1024, 64 * 1024
+_CYC = TABLE.enum("app_cycles")
+STAGES = {s: _CYC.value(s) for s in ("total", "corners", "pose", "track_warn")}
+REPO = Path(__file__).resolve().parents[2]
+N_WARM, N_FOUR = 24, 6
 
 
-def bench_frames(seed: int = 3) -> list[tuple[str, linkgen.LinkFrame]]:
-    """Labelled frames: records only (0, 4, 16), and records with one ROI of growing size."""
-    rng = np.random.default_rng(seed)
-    out = []
-    k, t = 0, 0
-    cases = [("0 records", 0, None), ("4 records", 4, None), ("16 records", 16, None),
-             ("4 records + ROI 32x16", 4, (32, 16)), ("4 records + ROI 64x24", 4, (64, 24)),
-             ("4 records + ROI 96x40", 4, (96, 40))]
-    for label, n, roi in cases:
-        for _ in range(3):
-            t += 33
-            res = linkgen.random_records(rng, k, 320, 240, n, max_box=(20, 8))
-            f = linkgen.LinkFrame(k, t, [(L.T_RECORDS, rec.pack(res))])
-            if roi is not None and res.records:
-                r = res.records[0]
-                w, h = roi
-                x0, y0 = max(0, min(r.x0, 320 - w)), max(0, min(r.y0, 240 - h))
-                # an ROI of exactly this size around the box (the rule's own size varies with the box)
-                r0 = rec.CandidateRecord(**{**vars(r), "x0": x0 + 2, "x1": x0 + 10, "first_x": x0 + 2,
-                                            "y0": y0 + 2, "y1": y0 + 4, "sum_x": (x0 + 2) * r.area,
-                                            "sum_y": (y0 + 2) * r.area})
-                res = rec.FrameResult(res.header, (r0, *res.records[1:]))
-                f.messages[0] = (L.T_RECORDS, rec.pack(res))
-                f.messages.append((L.T_ROI, L.pack_roi(k, 0, x0, y0, w, h, bytes(rng.integers(
-                    0, 256, 3 * w * h, dtype=np.uint8)))))
-            f.messages.append((L.T_WARN_INJECT, linkgen.warn_payload(1, 1, 2500, 1800, 400, 1)))
-            f.messages.append((L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=k, time_ms=t)))
-            out.append((label, f))
-            k += 1
-    return out
+def four_candidates(f: pipeline.FrameIn) -> pipeline.FrameIn:
+    """The frame with its first ROI's record and pixels repeated as records 0..3 (4 candidates)."""
+    fr = rec.unpack(f.records)
+    k, x0, y0, w, h, px = f.rois[0]
+    r = fr.records[k]
+    hdr = replace(fr.header, record_count=4, passed_count=max(fr.header.passed_count, 4),
+                  component_count=max(fr.header.component_count, fr.header.passed_count, 4))
+    return replace(f, records=rec.pack(rec.FrameResult(hdr, (r, r, r, r))),
+                   rois=[(i, x0, y0, w, h, px) for i in range(4)])
 
 
-def run(seed: int = 3) -> dict[str, object]:
-    labelled = bench_frames(seed)
-    chunks, seq = linkgen.chunks([f for _, f in labelled])
+def bench_recording() -> tuple[pipeline.Recording, Any]:
+    spec = pipeline.short_spec()
+    full = pipeline.record(spec)
+    r = pipeline.corners_ok_only(full, N_WARM + N_FOUR)
+    frames = r.frames[:N_WARM]
+    for f in r.frames[N_WARM:]:
+        if f.rois:
+            frames.append(four_candidates(f))
+    return replace(r, frames=frames), spec
+
+
+def run() -> dict[str, Any]:
+    r, spec = bench_recording()
+    cfg = pipeline.spec_config(spec)
+    chunks = pipeline.link_frames(r)
+    seq = sum(len(f.rois) + 3 for f in r.frames)
+    n_cand = [len(f.rois) for f in r.frames]
+    want = pipeline.run_twin(chunks, [f.time_ms for f in r.frames], cfg)
+    cycles: dict[str, list[int]] = {}
     t0 = time.monotonic()
-    with QemuFirmware(icount=True, timeout_s=120.0) as q:
-        q.wait_ready(30.0)
-        q.send_frames(chunks, window=1)
-        code = q.stop(seq)
-        acks = [r[2] for r in q.replies() if r is not None and r[0] == L.T_FRAME_ACK]
+    for name, v in STAGES.items():
+        out = REPO / "build" / "fw" / "bench" / name
+        elf = pipeline.build_preset_target(cfg, out, extra=f"-DPFCW_APP_BENCH_STAGE={v}")
+        with QemuFirmware(elf, icount=True, build=False, timeout_s=120.0) as q:
+            q.wait_ready(30.0)
+            q.send_frames(chunks, window=1)
+            code = q.stop(seq)
+            acks = [x[2] for x in q.replies() if x is not None and x[0] == L.T_FRAME_ACK]
+            hmi = q.hmi_bytes()
+        if code != 0 or len(acks) != len(chunks):
+            raise RuntimeError(f"bench run {name} failed: exit code {code}, {len(acks)} of {len(chunks)} ACKs")
+        if hmi != b"".join(want.hmi):
+            raise RuntimeError(f"bench run {name}: HMI bytes differ from the twin's")
+        cycles[name] = [int(a["cycles"]) for a in acks]
     wall = time.monotonic() - t0
-    if code != 0 or len(acks) != len(chunks):
-        raise RuntimeError(f"bench run failed: exit code {code}, {len(acks)} of {len(chunks)} FRAME_ACKs")
-    rows: dict[str, list[tuple[int, int]]] = {}
-    for (label, _), chunk, ack in zip(labelled, chunks, acks, strict=True):
-        rows.setdefault(label, []).append((len(chunk), int(ack["cycles"])))
-    cases = []
-    for label, vals in rows.items():
-        nbytes = int(np.median([b for b, _ in vals]))
-        ticks = int(np.median([c for _, c in vals]))
-        insns = ticks / TICKS_PER_INSN
-        cases.append({"case": label, "link_bytes": nbytes, "systick_cycles": ticks, "instructions": round(insns),
-                      "instructions_per_byte": round(insns / max(nbytes, 1), 1),
-                      "ms_at_168mhz_cpi1": round(insns / 168e3, 3)})
-    return {"bench": "fw", "machine": "qemu netduinoplus2 (STM32F405), -icount shift=0", "frames": len(chunks),
-            "wall_s": round(wall, 1), "cases": cases}
+
+    def ms(insns: float) -> float:
+        return round(insns / (MHZ * 1e3), 3)
+
+    def med(name: str, frames: list[int]) -> float:
+        return float(np.median([cycles[name][k] / TICKS_PER_INSN for k in frames]))
+
+    one = [k for k in range(10, N_WARM) if n_cand[k] == 1]
+    four = [k for k in range(N_WARM, len(r.frames)) if n_cand[k] == 4]
+    def per_cand(name: str) -> float:
+        return float(np.median([cycles[name][k] / TICKS_PER_INSN / n_cand[k] for k in one + four]))
+
+    rows = [("corner extraction, per candidate", per_cand("corners")),
+            ("pose solve (IPPE + measurement), per candidate", per_cand("pose")),
+            ("track + TTC + warn, per frame (1 candidate)", med("track_warn", one)),
+            ("track + TTC + warn, per frame (4 candidates)", med("track_warn", four)),
+            ("whole frame, 1 candidate (link parsing included)", med("total", one)),
+            ("whole frame, 4 candidates (link parsing included)", med("total", four))]
+    size = json.loads((REPO / "build" / "fw" / "bench" / "total" / "stm32f405" / "size.json").read_text())
+    whole4 = rows[-1][1]
+    return {
+        "bench": "fw", "machine": "qemu netduinoplus2 (STM32F405), -icount shift=0", "scenario": spec.name,
+        "camera": spec.camera.name, "frames": len(chunks), "frames_1_candidate": len(one),
+        "frames_4_candidates": len(four), "link_bytes": sum(map(len, chunks)), "wall_s": round(wall, 1),
+        "rows": [{"what": w, "instructions": round(i), "ms_at_168mhz_cpi1": ms(i)} for w, i in rows],
+        "budget": {"frame_ms": BUDGET_MS, "frame_4_candidates_ms": ms(whole4),
+                   "frame_ok": ms(whole4) <= BUDGET_MS, "flash_bytes": size["flash_bytes"],
+                   "flash_budget": FLASH_BUDGET, "flash_ok": size["flash_bytes"] < FLASH_BUDGET,
+                   "ram_static_bytes": size["ram_static_bytes"], "ram_budget": RAM_BUDGET,
+                   "ram_ok": size["ram_static_bytes"] < RAM_BUDGET, "stack_bytes": size["stack_bytes"]},
+    }
 
 
-def markdown(r: dict[str, object]) -> str:
-    lines = [f"## Firmware app path per frame ({r['machine']})", "",
-             "| frame | link bytes | instructions | instructions/byte | ms at 168 MHz, CPI 1 |",
-             "|---|---|---|---|---|"]
-    for c in r["cases"]:  # type: ignore[attr-defined]
-        lines.append(f"| {c['case']} | {c['link_bytes']} | {c['instructions']} | {c['instructions_per_byte']} | "
-                     f"{c['ms_at_168mhz_cpi1']} |")
-    lines += ["", "Instructions from SysTick under -icount shift=0 (0.168 SysTick cycles per instruction); "
-              "stages integrated: records, hmi (corners..warn not yet).", ""]
+def markdown(r: dict[str, Any]) -> str:
+    b = r["budget"]
+    lines = [f"## Firmware DSP pipeline per frame ({r['machine']})", "",
+             f"Scenario {r['scenario']} ({r['camera']}), {r['frames']} frames, {r['link_bytes']} link bytes; "
+             f"medians over {r['frames_1_candidate']} one-candidate and {r['frames_4_candidates']} "
+             "four-candidate frames.", "",
+             "| work | instructions | ms at 168 MHz, CPI 1 |", "|---|---|---|"]
+    lines += [f"| {x['what']} | {x['instructions']} | {x['ms_at_168mhz_cpi1']} |" for x in r["rows"]]
+    ok = {True: "yes", False: "**no**"}
+    lines += ["", "| budget | used | limit | within |", "|---|---|---|---|",
+              f"| frame, 4 candidates | {b['frame_4_candidates_ms']} ms | {b['frame_ms']} ms | {ok[b['frame_ok']]} |",
+              f"| flash | {b['flash_bytes']} B | {b['flash_budget']} B | {ok[b['flash_ok']]} |",
+              f"| static RAM | {b['ram_static_bytes']} B | {b['ram_budget']} B | {ok[b['ram_ok']]} |", "",
+              "Instructions from SysTick under -icount shift=0 (0.168 SysTick cycles per instruction); CPI 1 is a "
+              "floor for the real part. Static RAM: the corners work area (CORNERS_MAX_ROI_PIXELS) and the link "
+              "buffer (LINK_MAX_PAYLOAD) are most of it.", ""]
     return "\n".join(lines)
 
 

@@ -4,12 +4,12 @@ enums:
     meaning: "the DSP pipeline's stages, one call each in pfcw_app_process_frame; bit i of READY.stages says stage i is integrated"
     values:
       - {name: records, value: 0, meaning: "record stream decode and checks (link.c): integrated"}
-      - {name: rank, value: 1, meaning: "candidate ranking (not integrated: every record is a candidate)"}
-      - {name: corners, value: 2, meaning: "corners per ROI (not integrated: ROIs are checked and counted)"}
-      - {name: pose, value: 3, meaning: "plate pose (not integrated)"}
-      - {name: track, value: 4, meaning: "tracking (not integrated)"}
-      - {name: ttc, value: 5, meaning: "time to collision (not integrated)"}
-      - {name: warn, value: 6, meaning: "warning state machine (not integrated: its output comes in WARN_INJECT)"}
+      - {name: rank, value: 1, meaning: "candidate ranking (not integrated: every record with an ROI is a candidate, in record order)"}
+      - {name: corners, value: 2, meaning: "corners per ROI (corners.c, run when the ROI arrives): integrated"}
+      - {name: pose, value: 3, meaning: "plate type (classify.c, when the config says use_classify; else the config's plate) and pose (pose.c IPPE): integrated"}
+      - {name: track, value: 4, meaning: "tracking (track.c): integrated"}
+      - {name: ttc, value: 5, meaning: "time to collision of the threat (ttc.c): integrated"}
+      - {name: warn, value: 6, meaning: "threat selection and warning state machine (warn.c): integrated; WARN_INJECT overrides it (test mode)"}
       - {name: hmi, value: 7, meaning: "HMI stream encoder (hmi.c): integrated"}
   - name: app_frame
     meaning: "per-frame status bits (FRAME_ACK.status)"
@@ -22,6 +22,10 @@ enums:
       - {name: no_warn, value: 16, meaning: "no warning output this frame (no WARN_INJECT): level NONE sent"}
       - {name: hmi_overflow, value: 32, meaning: "HMI output buffer overflowed"}
       - {name: watchdog_recovered, value: 64, meaning: "first frame after a watchdog fault"}
+      - {name: not_configured, value: 128, meaning: "no app configuration (pfcw_app_configure): corners ran, pose/track/warn did not"}
+      - {name: stage_failed, value: 256, meaning: "a stage returned a failure status (track or warn time not increasing after a time jump, table full, ...): its output this frame is empty"}
+      - {name: meas_dropped, value: 512, meaning: "more plate measurements than TRACK_MAX_MEASUREMENTS: the later records' were dropped"}
+      - {name: injected, value: 1024, meaning: "the warning output of this frame is the host's WARN_INJECT (test mode), not the warn stage's"}
   - name: app_selftest
     meaning: "boot self-test failures (READY.selftest, semihosting exit code)"
     values:
@@ -31,9 +35,26 @@ enums:
       - {name: hmi_example, value: 4, meaning: "the protocol document's worked HEARTBEAT example not reproduced"}
       - {name: link_loopback, value: 8, meaning: "a link frame encoded and parsed back did not match"}
       - {name: fxmath, value: 16, meaning: "a fixed-point known answer wrong (int64 arithmetic)"}
+  - name: app_config_status
+    meaning: "pfcw_app_configure's result; on any failure the app keeps its previous configuration"
+    values:
+      - {name: ok, value: 0, meaning: "taken: the tracker and the warning state are reset"}
+      - {name: null_arg, value: 1, meaning: "a null pointer"}
+      - {name: bad_camera, value: 2, meaning: "fx, fy not in (0, POSE_MAX_FOCAL_PX] (pose_cam Q16)"}
+      - {name: bad_plate, value: 3, meaning: "plate width or height not in (0, POSE_MAX_PLATE_M] (pose_plate Q24)"}
+      - {name: bad_track, value: 4, meaning: "pfcw_track_config_ok refused the tracker configuration"}
+      - {name: bad_warn, value: 5, meaning: "pfcw_warn_config_ok refused the warning configuration"}
+      - {name: bad_classify, value: 6, meaning: "use_classify not 0 or 1"}
+  - name: app_cycles
+    meaning: "what FRAME_ACK.cycles counts: the build's PFCW_APP_BENCH_STAGE (-D, default total); sim/fw/bench.py builds one target per value"
+    values:
+      - {name: total, value: 0, meaning: "everything in pfcw_app_rx and the frame's processing (the default)"}
+      - {name: corners, value: 1, meaning: "pfcw_corners_extract and pfcw_classify_plate over the frame's ROIs"}
+      - {name: pose, value: 2, meaning: "the pose stage over the frame's candidates (IPPE, width, cand_from_pose); classify runs with corners"}
+      - {name: track_warn, value: 3, meaning: "pfcw_track_update, threat selection, TTC and the warning tick"}
 dsp_constants:
-  - {name: APP_FW_VERSION, value: 1, meaning: "firmware version in READY"}
+  - {name: APP_FW_VERSION, value: 2, meaning: "firmware version in READY (2: the DSP pipeline integrated)"}
   - {name: APP_WATCHDOG_MS, value: 1000, meaning: "no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame"}
   - {name: APP_MAX_FRAME_STEP_MS, value: 1000, meaning: "a longer frame time step is a time jump, not time passing (it would have tripped the watchdog): the HMI time line does not follow it"}
   - {name: APP_TX_FRAMES, value: 4, meaning: "replies (READY, FRAME_ACK) the TX buffer holds until the port drains it; more are dropped and counted"}
-  - {name: APP_STAGES_INTEGRATED, value: 0x81, meaning: "app_stage bits integrated in this build (records, hmi)"}
+  - {name: APP_STAGES_INTEGRATED, value: 0xFD, meaning: "app_stage bits integrated in this build (all but rank)"}

@@ -1,0 +1,657 @@
+/* Character-row evidence in integers; the twin is golden/fixed/charrow_q.py (see pfcw_charrow.h). Every ratio of
+ * golden/plate/charrow.py is an integer fraction RANK_*_NUM / _DEN of the formats table, so each of its float
+ * comparisons is an exact cross-multiplication here; medians of counts are halves, exact in rank_count (Q16);
+ * percentiles are numpy's linear ones held in exact hundredths. */
+#include "pfcw_charrow.h"
+
+#define I(c) ((int32_t)(c))
+#define I64(c) ((int64_t)(c))
+#define ST(s) PFCW_RANK_CHARROW_STATUS_##s
+#define QC I(PFCW_Q_RANK_COUNT_FRAC_BITS)
+
+typedef struct {
+    const uint8_t *rgb;
+    int32_t stride;
+} src_t;
+
+/* (R + 2G + B) >> 2: golden.plate.rank._grey; the sum is below 2^10, so no rounding question. */
+static int32_t grey_at(const src_t *s, int32_t x, int32_t y)
+{
+    const uint8_t *p = s->rgb + (size_t)y * (size_t)s->stride + 3u * (size_t)x;
+    return (I(p[0]) + 2 * I(p[1]) + I(p[2])) >> 2;
+}
+
+/* Shell sort of uint16 counts (ascending); deterministic, in place. */
+static void sort_u16(uint16_t *a, int32_t n)
+{
+    for (int32_t gap = n / 2; gap > 0; gap /= 2) {
+        for (int32_t i = gap; i < n; i++) {
+            uint16_t v = a[i];
+            int32_t j = i;
+            while (j >= gap && a[j - gap] > v) {
+                a[j] = a[j - gap];
+                j -= gap;
+            }
+            a[j] = v;
+        }
+    }
+}
+
+/* np.median of integers in Q16: the two middle values' sum times 2^15 (a half is exact). */
+static int32_t median_q(uint16_t *a, int32_t n)
+{
+    if (n <= 0) {
+        return 0;
+    }
+    sort_u16(a, n);
+    return (I(a[(n - 1) / 2]) + I(a[n / 2])) * (1 << (QC - 1));
+}
+
+/* The k-th smallest (0-based) value of a 256-bin histogram. */
+static int32_t kth(const uint32_t *hist, int64_t k)
+{
+    int64_t cum = 0;
+    for (int32_t v = 0; v < 256; v++) {
+        cum += hist[v];
+        if (cum > k) {
+            return v;
+        }
+    }
+    return 255;
+}
+
+/* numpy's linear percentile q (integer percent) of n values, times 100: position q (n - 1) / 100, exact. */
+static int64_t percentile100(const uint32_t *hist, int64_t n, int32_t q)
+{
+    int64_t pos = I64(q) * (n - 1);
+    int64_t i = pos / 100, frac = pos % 100;
+    int64_t a = kth(hist, i);
+    int64_t b = frac ? kth(hist, i + 1) : a;
+    return 100 * a + frac * (b - a);
+}
+
+/* round(num / den) with ties to even (Python's round of the float reference's exact quarters), num >= 0. */
+static int32_t round_half_even(int32_t num, int32_t den)
+{
+    int32_t q = num / den, r = num % den;
+    return (2 * r > den || (2 * r == den && (q & 1))) ? q + 1 : q;
+}
+
+/* The middle MIDDLE share of h rows: r0 .. r1 - 1. */
+static void middle_rows(int32_t h, int32_t *r0, int32_t *r1)
+{
+    const int32_t n = I(PFCW_RANK_MIDDLE_NUM), d = I(PFCW_RANK_MIDDLE_DEN);
+    *r0 = round_half_even(h * (d - n), 2 * d);
+    int32_t e = round_half_even(h * (d + n), 2 * d);
+    *r1 = e > *r0 + 1 ? e : *r0 + 1;
+}
+
+/* ---- unsigned multi-limb products for the exact Otsu comparison (d^2 w0' w1' up to 2^152) ---- */
+
+/* out[0 .. na + nb) = a x b, little-endian 32-bit limbs. */
+static void mul_limbs(const uint32_t *a, int na, const uint32_t *b, int nb, uint32_t *out)
+{
+    for (int i = 0; i < na + nb; i++) {
+        out[i] = 0;
+    }
+    for (int i = 0; i < na; i++) {
+        uint64_t carry = 0;
+        for (int j = 0; j < nb; j++) {
+            uint64_t t = (uint64_t)a[i] * b[j] + out[i + j] + carry;
+            out[i + j] = (uint32_t)t;
+            carry = t >> 32;
+        }
+        out[i + nb] = (uint32_t)carry;
+    }
+}
+
+/* d^2 x b in 6 limbs (d < 2^63, b < 2^64). */
+static void sq_times(uint64_t d, uint64_t b, uint32_t *out)
+{
+    uint32_t dl[2] = {(uint32_t)d, (uint32_t)(d >> 32)}, bl[2] = {(uint32_t)b, (uint32_t)(b >> 32)}, d2[4];
+    mul_limbs(dl, 2, dl, 2, d2);
+    mul_limbs(d2, 4, bl, 2, out);
+}
+
+static int cmp_limbs(const uint32_t *a, const uint32_t *b, int n)
+{
+    for (int i = n - 1; i >= 0; i--) {
+        if (a[i] != b[i]) {
+            return a[i] > b[i] ? 1 : -1;
+        }
+    }
+    return 0;
+}
+
+/* Otsu: the first t maximising (mt w0 - n m0)^2 / (w0 w1) over thresholds with both classes non-empty, compared
+ * as d1^2 b2 > d2^2 b1 in 192 bits (exact; the float reference's rounding may split exact ties); 0 if none.
+ * n < 2^24 (the frame limit): mt w0 < 2^56, so d fits int64. */
+static int32_t otsu(const uint32_t *hist)
+{
+    int64_t n = 0, mt = 0;
+    for (int32_t v = 0; v < 256; v++) {
+        n += hist[v];
+        mt += I64(v) * hist[v];
+    }
+    int64_t w0 = 0, m0 = 0;
+    int32_t best_t = 0;
+    int have = 0;
+    uint64_t best_d = 0, best_b = 1;
+    for (int32_t t = 0; t < 256; t++) {
+        w0 += hist[t];
+        m0 += I64(t) * hist[t];
+        int64_t w1 = n - w0;
+        if (w0 == 0 || w1 == 0) {
+            continue;
+        }
+        int64_t d = mt * w0 - n * m0;
+        uint64_t ad = (uint64_t)(d < 0 ? -d : d), b = (uint64_t)(w0 * w1);
+        uint32_t lhs[6], rhs[6];
+        sq_times(ad, best_b, lhs);
+        sq_times(best_d, b, rhs);
+        if (!have || cmp_limbs(lhs, rhs, 6) > 0) {
+            have = 1;
+            best_t = t;
+            best_d = ad;
+            best_b = b;
+        }
+    }
+    return best_t;
+}
+
+/* The band of a (bw x bh at bx, by) box: middle rows, all but a tenth of the columns at each end. */
+typedef struct {
+    int32_t x0, y0, w, h;
+} band_t;
+
+static band_t band_of(int32_t bx, int32_t by, int32_t bw, int32_t bh)
+{
+    int32_t r0, r1;
+    middle_rows(bh, &r0, &r1);
+    band_t b = {bx + bw / 10, by + r0, bw - 2 * (bw / 10), r1 - r0};
+    return b;
+}
+
+static void band_hist(const src_t *s, band_t b, uint32_t *hist)
+{
+    for (int32_t v = 0; v < 256; v++) {
+        hist[v] = 0;
+    }
+    for (int32_t y = b.y0; y < b.y0 + b.h; y++) {
+        for (int32_t x = b.x0; x < b.x0 + b.w; x++) {
+            hist[grey_at(s, x, y)]++;
+        }
+    }
+}
+
+/* band_transitions of a box (rank_count): the class means must differ by MIN_CONTRAST (cross-multiplied). */
+static int32_t transitions_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, int32_t bh, pfcw_charrow_work_t *wk)
+{
+    if (bh < 2 || bw < 4) {
+        return 0;
+    }
+    band_t b = band_of(bx, by, bw, bh);
+    band_hist(s, b, wk->hist);
+    int32_t t = otsu(wk->hist);
+    int64_t n_up = 0, n_lo = 0, s_up = 0, s_lo = 0;
+    for (int32_t v = 0; v < 256; v++) {
+        if (v > t) {
+            n_up += wk->hist[v];
+            s_up += I64(v) * wk->hist[v];
+        } else {
+            n_lo += wk->hist[v];
+            s_lo += I64(v) * wk->hist[v];
+        }
+    }
+    if (n_up == 0 || n_lo == 0) {
+        return 0;
+    }
+    /* mean_up - mean_lo < MIN_CONTRAST; sums < 2^32, counts < 2^24: products < 2^56 */
+    if (s_up * n_lo - s_lo * n_up < I64(PFCW_RANK_MIN_CONTRAST) * n_up * n_lo) {
+        return 0;
+    }
+    for (int32_t r = 0; r < b.h; r++) {
+        int32_t c = 0, prev = grey_at(s, b.x0, b.y0 + r) > t;
+        for (int32_t x = b.x0 + 1; x < b.x0 + b.w; x++) {
+            int32_t u = grey_at(s, x, b.y0 + r) > t;
+            c += u != prev;
+            prev = u;
+        }
+        wk->counts[r] = (uint16_t)c;
+    }
+    return median_q(wk->counts, b.h);
+}
+
+/* Turning points of a band row with hysteresis num / den grey levels (charrow._turns, exact). */
+static int32_t turns_of(const src_t *s, int32_t x0, int32_t y, int32_t w, int64_t num, int64_t den)
+{
+    int32_t count = 0, direction = 0;
+    int32_t lo = grey_at(s, x0, y), hi = lo, extreme = lo;
+    for (int32_t x = x0 + 1; x < x0 + w; x++) {
+        int32_t v = grey_at(s, x, y);
+        if (direction == 0) {
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+            if (I64(v - lo) * den >= num) {
+                direction = 1;
+                extreme = v;
+            } else if (I64(hi - v) * den >= num) {
+                direction = -1;
+                extreme = v;
+            }
+        } else if ((v - extreme) * direction > 0) {
+            extreme = v;
+        } else if (I64(v > extreme ? v - extreme : extreme - v) * den >= num) {
+            count++;
+            direction = -direction;
+            extreme = v;
+        }
+    }
+    return count;
+}
+
+/* stroke_extrema of a box (rank_count): step max(STROKE_REL (p90 - p10), STROKE_MIN_LEVELS) as a fraction over
+ * 100 STROKE_REL_DEN (percentiles in hundredths): no rounding. */
+static int32_t strokes_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, int32_t bh, pfcw_charrow_work_t *wk)
+{
+    if (bh < 2 || bw < 4) {
+        return 0;
+    }
+    band_t b = band_of(bx, by, bw, bh);
+    band_hist(s, b, wk->hist);
+    int64_t n = I64(b.w) * b.h;
+    int64_t lo = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_LO_PCT));
+    int64_t hi = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_HI_PCT));
+    int64_t den = 100 * I64(PFCW_RANK_STROKE_REL_DEN);
+    int64_t num = I64(PFCW_RANK_STROKE_REL_NUM) * (hi - lo);
+    int64_t floor_num = I64(PFCW_RANK_STROKE_MIN_LEVELS) * den;
+    num = num > floor_num ? num : floor_num;
+    for (int32_t r = 0; r < b.h; r++) {
+        wk->counts[r] = (uint16_t)turns_of(s, b.x0, b.y0 + r, b.w, num, den);
+    }
+    return median_q(wk->counts, b.h);
+}
+
+/* ---- labelling ---- */
+
+static uint16_t find(uint16_t *parent, uint16_t l)
+{
+    uint16_t r = l;
+    while (parent[r] != r) {
+        r = parent[r];
+    }
+    while (parent[l] != r) { /* compression keeps parent[l] <= l */
+        uint16_t next = parent[l];
+        parent[l] = r;
+        l = next;
+    }
+    return r;
+}
+
+/* One-pass 8-connected labelling of (img <= t) == dark over W x H; roots keep the smaller label, so the roots in
+ * increasing order are the components in raster order of their first pixel. Returns the provisional label count
+ * (or PFCW_RANK_MAX_LABELS + 1 when exceeded); stats end up on the roots. */
+static int32_t label(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t t, int dark)
+{
+    int32_t n = 0;
+    uint16_t *prev = wk->lab[0], *cur = wk->lab[1];
+    for (int32_t x = 0; x < W; x++) {
+        prev[x] = 0;
+    }
+    for (int32_t y = 0; y < H; y++) {
+        const uint8_t *row = wk->img + (size_t)y * (size_t)W;
+        for (int32_t x = 0; x < W; x++) {
+            int fg = (I(row[x]) <= t) == dark;
+            if (!fg) {
+                cur[x] = 0;
+                continue;
+            }
+            uint16_t nb[4] = {x > 0 ? cur[x - 1] : 0, x > 0 ? prev[x - 1] : 0, prev[x], x + 1 < W ? prev[x + 1] : 0};
+            uint16_t m = 0;
+            for (int k = 0; k < 4; k++) {
+                if (nb[k]) {
+                    nb[k] = find(wk->parent, nb[k]);
+                    m = (m == 0 || nb[k] < m) ? nb[k] : m;
+                }
+            }
+            if (m == 0) {
+                if (n >= I(PFCW_RANK_MAX_LABELS)) {
+                    return n + 1;
+                }
+                m = (uint16_t)++n;
+                wk->parent[m] = m;
+                pfcw_charrow_stat_t z = {(int16_t)x, (int16_t)y, (int16_t)x, (int16_t)y, 0};
+                wk->stat[m] = z;
+            } else {
+                for (int k = 0; k < 4; k++) {
+                    if (nb[k] && nb[k] != m) {
+                        wk->parent[nb[k]] = m;
+                    }
+                }
+            }
+            cur[x] = m;
+            pfcw_charrow_stat_t *s = &wk->stat[m];
+            s->x0 = (int16_t)(x < s->x0 ? x : s->x0);
+            s->x1 = (int16_t)(x > s->x1 ? x : s->x1);
+            s->y1 = (int16_t)y; /* rows only grow */
+            s->area++;
+        }
+        uint16_t *sw = prev;
+        prev = cur;
+        cur = sw;
+    }
+    for (int32_t l = 1; l <= n; l++) {
+        uint16_t r = find(wk->parent, (uint16_t)l);
+        if (r != l) {
+            pfcw_charrow_stat_t *a = &wk->stat[r], *b = &wk->stat[l];
+            a->x0 = b->x0 < a->x0 ? b->x0 : a->x0;
+            a->y0 = b->y0 < a->y0 ? b->y0 : a->y0;
+            a->x1 = b->x1 > a->x1 ? b->x1 : a->x1;
+            a->y1 = b->y1 > a->y1 ? b->y1 : a->y1;
+            a->area += b->area;
+        }
+    }
+    return n;
+}
+
+/* Blob geometry: x, y, w, h, area, doubled centres. */
+typedef struct {
+    int32_t x, y, w, h, a, cx2, cy2;
+} blob_t;
+
+static blob_t blob_of(const pfcw_charrow_work_t *wk, uint16_t l)
+{
+    const pfcw_charrow_stat_t *s = &wk->stat[l];
+    blob_t b;
+    b.x = s->x0;
+    b.y = s->y0;
+    b.w = s->x1 - s->x0 + 1;
+    b.h = s->y1 - s->y0 + 1;
+    b.a = s->area;
+    b.cx2 = 2 * b.x + b.w - 1;
+    b.cy2 = 2 * b.y + b.h - 1;
+    return b;
+}
+
+/* Stable merge sort of labels by area, largest first (charrow: argsort(-area, kind="stable")). */
+static void sort_by_area(pfcw_charrow_work_t *wk, int32_t n)
+{
+    uint16_t *a = wk->blobs, *t = wk->tmp;
+    for (int32_t width = 1; width < n; width *= 2) {
+        for (int32_t lo = 0; lo < n; lo += 2 * width) {
+            int32_t mid = lo + width < n ? lo + width : n, hi = lo + 2 * width < n ? lo + 2 * width : n;
+            int32_t i = lo, j = mid, k = lo;
+            while (i < mid && j < hi) {
+                t[k++] = wk->stat[a[j]].area > wk->stat[a[i]].area ? a[j++] : a[i++];
+            }
+            while (i < mid) {
+                t[k++] = a[i++];
+            }
+            while (j < hi) {
+                t[k++] = a[j++];
+            }
+        }
+        for (int32_t k = 0; k < n; k++) {
+            a[k] = t[k];
+        }
+    }
+}
+
+typedef struct {
+    int32_t n, x0, y0, x1, y1, height;
+} row_t;
+
+/* charrow._row_in_mask plus the MIN_MEDIAN_WIDTH test: the longest chain; fills *best if it beats best->n. */
+static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nl, const int32_t *sb, row_t *best)
+{
+    const int32_t x0 = sb[0], y0 = sb[1], x1 = sb[2], y1 = sb[3], hb = y1 - y0 + 1;
+    const int64_t sn = PFCW_RANK_CENTRE_SLACK_NUM, sd = PFCW_RANK_CENTRE_SLACK_DEN;
+    int32_t nb = 0;
+    for (int32_t l = 1; l <= nl; l++) {
+        if (wk->parent[l] != l) {
+            continue;
+        }
+        blob_t b = blob_of(wk, (uint16_t)l);
+        /* every ratio cross-multiplied: ints below 2^31 x 2^7, so int64 holds them */
+        int ok = b.x > 0 && b.y > 0 && b.x + b.w < W && b.y + b.h < H && b.h >= I(PFCW_RANK_MIN_HEIGHT_PX)
+                 && I64(b.h) * PFCW_RANK_MIN_HEIGHT_DEN >= I64(PFCW_RANK_MIN_HEIGHT_NUM) * hb
+                 && I64(b.h) * PFCW_RANK_MAX_HEIGHT_DEN <= I64(PFCW_RANK_MAX_HEIGHT_NUM) * hb
+                 && I64(b.w) * PFCW_RANK_MIN_WIDTH_DEN >= I64(PFCW_RANK_MIN_WIDTH_NUM) * b.h
+                 && I64(b.w) * PFCW_RANK_MAX_WIDTH_DEN <= I64(PFCW_RANK_MAX_WIDTH_NUM) * b.h
+                 && I64(b.a) * PFCW_RANK_MIN_FILL_DEN >= I64(PFCW_RANK_MIN_FILL_NUM) * b.w * b.h
+                 && b.cx2 >= 2 * x0 && b.cx2 <= 2 * x1
+                 && sd * b.cy2 >= 2 * sd * y0 - 2 * sn * hb && sd * b.cy2 <= 2 * sd * y1 + 2 * sn * hb;
+        if (ok) {
+            wk->blobs[nb++] = (uint16_t)l;
+        }
+    }
+    if (nb == 0) {
+        return 0;
+    }
+    if (nb > I(PFCW_RANK_MAX_BLOBS)) {
+        sort_by_area(wk, nb);
+        nb = I(PFCW_RANK_MAX_BLOBS);
+    }
+    blob_t bl[PFCW_RANK_MAX_BLOBS];
+    for (int32_t i = 0; i < nb; i++) {
+        bl[i] = blob_of(wk, wk->blobs[i]);
+    }
+    for (int32_t i = 1; i < nb; i++) { /* stable insertion sort by centre x */
+        blob_t v = bl[i];
+        int32_t j = i;
+        while (j > 0 && bl[j - 1].cx2 > v.cx2) {
+            bl[j] = bl[j - 1];
+            j--;
+        }
+        bl[j] = v;
+    }
+    int32_t length[PFCW_RANK_MAX_BLOBS], prev[PFCW_RANK_MAX_BLOBS];
+    for (int32_t j = 0; j < nb; j++) {
+        length[j] = 1;
+        prev[j] = -1;
+        int32_t bi = -1;
+        for (int32_t i = 0; i < j; i++) {
+            int64_t lo = bl[i].h < bl[j].h ? bl[i].h : bl[j].h, hi = bl[i].h < bl[j].h ? bl[j].h : bl[i].h;
+            int64_t dx2 = bl[j].cx2 - bl[i].cx2, dy2 = bl[j].cy2 - bl[i].cy2;
+            dy2 = dy2 < 0 ? -dy2 : dy2;
+            /* doubled centre offsets against doubled fractions of the heights */
+            if (hi * PFCW_RANK_HEIGHT_RATIO_DEN <= I64(PFCW_RANK_HEIGHT_RATIO_NUM) * lo
+                && dx2 * PFCW_RANK_PITCH_MIN_DEN >= 2 * I64(PFCW_RANK_PITCH_MIN_NUM) * lo
+                && dx2 * PFCW_RANK_PITCH_MAX_DEN <= 2 * I64(PFCW_RANK_PITCH_MAX_NUM) * hi
+                && dy2 * PFCW_RANK_STEP_DY_DEN <= 2 * I64(PFCW_RANK_STEP_DY_NUM) * hi
+                && (bi < 0 || length[i] > length[bi])) {
+                bi = i;
+            }
+        }
+        if (bi >= 0) {
+            length[j] = length[bi] + 1;
+            prev[j] = bi;
+        }
+    }
+    int32_t j = 0;
+    for (int32_t k = 1; k < nb; k++) {
+        j = length[k] > length[j] ? k : j;
+    }
+    int32_t n = length[j];
+    if (n <= best->n) {
+        return n;
+    }
+    /* members, in chain order (order does not matter below) */
+    int32_t mw[PFCW_RANK_MAX_BLOBS], mh[PFCW_RANK_MAX_BLOBS];
+    row_t r = {n, INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN, 0};
+    uint16_t hs[PFCW_RANK_MAX_BLOBS];
+    int32_t m = 0;
+    for (int32_t k = j; k >= 0; k = prev[k]) {
+        const blob_t *b = &bl[k];
+        mw[m] = b->w;
+        mh[m] = b->h;
+        hs[m] = (uint16_t)b->h;
+        r.x0 = b->x < r.x0 ? b->x : r.x0;
+        r.y0 = b->y < r.y0 ? b->y : r.y0;
+        r.x1 = b->x + b->w > r.x1 ? b->x + b->w : r.x1;
+        r.y1 = b->y + b->h > r.y1 ? b->y + b->h : r.y1;
+        m++;
+    }
+    /* median of w / h >= MIN_MEDIAN_WIDTH: ratios sorted by cross-multiplication (insertion, stable) */
+    for (int32_t i = 1; i < m; i++) {
+        int32_t vw = mw[i], vh = mh[i], k = i;
+        while (k > 0 && I64(vw) * mh[k - 1] < I64(mw[k - 1]) * vh) {
+            mw[k] = mw[k - 1];
+            mh[k] = mh[k - 1];
+            k--;
+        }
+        mw[k] = vw;
+        mh[k] = vh;
+    }
+    int32_t a = (m - 1) / 2, b = m / 2;
+    if (I64(PFCW_RANK_MIN_MEDIAN_WIDTH_DEN) * (I64(mw[a]) * mh[b] + I64(mw[b]) * mh[a])
+        < 2 * I64(PFCW_RANK_MIN_MEDIAN_WIDTH_NUM) * mh[a] * mh[b]) {
+        return n;
+    }
+    r.height = median_q(hs, m);
+    *best = r;
+    return n;
+}
+
+static void clear(pfcw_charrow_t *out, int32_t status)
+{
+    pfcw_charrow_t z = {status, 0, 0, 0, -1, -1, 0, 0, 0, 1, 0};
+    *out = z;
+}
+
+pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32_t h, int32_t stride,
+                                            int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                                            pfcw_charrow_work_t *work, pfcw_charrow_t *out)
+{
+    if (out == NULL) {
+        return ST(BAD_INPUT);
+    }
+    clear(out, ST(BAD_INPUT));
+    if (rgb == NULL || work == NULL || w < 1 || h < 1 || stride < 3 * (int64_t)w || !(0 <= x0 && x0 <= x1 && x1 < w)
+        || !(0 <= y0 && y0 <= y1 && y1 < h)) {
+        return ST(BAD_INPUT);
+    }
+    int32_t f = (y1 - y0 + 1) / I(PFCW_RANK_MAX_SEARCH_HEIGHT);
+    f = f > 1 ? f : 1;
+    if (w > I(PFCW_MAX_WIDTH) || h > I(PFCW_MAX_HEIGHT) || w / f > I(PFCW_RANK_MAX_ROI_W)
+        || I64(w / f) * (h / f) > I64(PFCW_RANK_MAX_SEARCH_PIXELS)) {
+        out->status = ST(TOO_LARGE);
+        out->factor = f;
+        return ST(TOO_LARGE);
+    }
+    out->status = ST(OK);
+    src_t s = {rgb, stride};
+    int32_t iw = x1 - x0 + 1, ih = y1 - y0 + 1;
+    if (ih < 2 || iw < 4) {
+        return ST(OK);
+    }
+    int32_t tr = transitions_of(&s, x0, y0, iw, ih, work);
+    out->transitions = tr;
+    int32_t h3 = ih / 3 > 1 ? ih / 3 : 1;
+    int32_t tex = tr, t2 = transitions_of(&s, x0, y0, iw, h3, work), t3 = transitions_of(&s, x0, y1 + 1 - h3, iw, h3, work);
+    tex = t2 > tex ? t2 : tex;
+    tex = t3 > tex ? t3 : tex;
+    if (tex < I(PFCW_RANK_MIN_TRANSITIONS) << QC) {
+        return ST(OK);
+    }
+    /* the search image: the grey, or f x f block means rounded to nearest (cv2 INTER_AREA at an integer factor:
+     * halves up for f = 2, to even otherwise; sums < 2^8 f^2) */
+    int32_t W = w / f, H = h / f, area = f * f;
+    for (int32_t y = 0; y < H; y++) {
+        for (int32_t x = 0; x < W; x++) {
+            int32_t sum = 0;
+            for (int32_t dy = 0; dy < f; dy++) {
+                for (int32_t dx = 0; dx < f; dx++) {
+                    sum += grey_at(&s, x * f + dx, y * f + dy);
+                }
+            }
+            int32_t q = sum / area, r = sum % area;
+            q += (2 * r > area || (2 * r == area && (f == 2 || (q & 1)))) ? 1 : 0;
+            work->img[(size_t)y * (size_t)W + (size_t)x] = (uint8_t)q;
+        }
+    }
+    out->factor = f;
+    int32_t sb[4] = {x0 / f, y0 / f, x1 / f < W - 1 ? x1 / f : W - 1, y1 / f < H - 1 ? y1 / f : H - 1};
+    if (sb[0] > sb[2] || sb[1] > sb[3]) { /* the box lies in the rows or columns the block means drop */
+        return ST(OK);
+    }
+    /* thresholds: floor(lo + (hi - lo) k / (N_LEVELS + 1)) of the search box's 2nd and 98th percentiles */
+    for (int32_t v = 0; v < 256; v++) {
+        work->hist[v] = 0;
+    }
+    for (int32_t y = sb[1]; y <= sb[3]; y++) {
+        for (int32_t x = sb[0]; x <= sb[2]; x++) {
+            work->hist[work->img[(size_t)y * (size_t)W + (size_t)x]]++;
+        }
+    }
+    int64_t n = I64(sb[2] - sb[0] + 1) * (sb[3] - sb[1] + 1);
+    int64_t lo = percentile100(work->hist, n, I(PFCW_RANK_LEVEL_LO_PCT));
+    int64_t hi = percentile100(work->hist, n, I(PFCW_RANK_LEVEL_HI_PCT));
+    const int64_t nl1 = I64(PFCW_RANK_N_LEVELS) + 1;
+    row_t best = {0, 0, 0, -1, -1, 0};
+    int32_t best_pol = 0, last = -1, labels = 0;
+    for (int64_t k = 1; k <= I64(PFCW_RANK_N_LEVELS); k++) {
+        int32_t t = (int32_t)((lo * nl1 + (hi - lo) * k) / (100 * nl1));
+        if (t == last) { /* rising in k: repeats are neighbours */
+            continue;
+        }
+        last = t;
+        for (int pol = -1; pol <= 1; pol += 2) {
+            int32_t nlab = label(work, W, H, t, pol < 0);
+            labels = nlab > labels ? nlab : labels;
+            if (nlab > I(PFCW_RANK_MAX_LABELS)) {
+                out->status = ST(TOO_MANY_LABELS);
+                out->labels = labels;
+                return ST(TOO_MANY_LABELS);
+            }
+            int32_t before = best.n;
+            row_in_mask(work, W, H, nlab, sb, &best);
+            if (best.n > before) {
+                best_pol = pol;
+            }
+        }
+    }
+    out->labels = labels;
+    if (best.n == 0) {
+        return ST(OK);
+    }
+    out->n_chars = best.n;
+    out->x0 = best.x0 * f;
+    out->y0 = best.y0 * f;
+    out->x1 = best.x1 * f - 1;
+    out->y1 = best.y1 * f - 1;
+    out->height = best.height * f;
+    out->polarity = best_pol;
+    return ST(OK);
+}
+
+static int box_ok(const uint8_t *rgb, int32_t w, int32_t h, int32_t stride, const void *work, const int32_t *value)
+{
+    return rgb != NULL && work != NULL && value != NULL && w >= 1 && h >= 1 && w <= I(PFCW_MAX_WIDTH)
+           && h <= I(PFCW_MAX_HEIGHT) && stride >= 3 * (int64_t)w;
+}
+
+pfcw_rank_charrow_status_t pfcw_charrow_band_transitions(const uint8_t *rgb, int32_t w, int32_t h, int32_t stride,
+                                                         pfcw_charrow_work_t *work, int32_t *value)
+{
+    if (!box_ok(rgb, w, h, stride, work, value)) {
+        return ST(BAD_INPUT);
+    }
+    src_t s = {rgb, stride};
+    *value = transitions_of(&s, 0, 0, w, h, work);
+    return ST(OK);
+}
+
+pfcw_rank_charrow_status_t pfcw_charrow_stroke_extrema(const uint8_t *rgb, int32_t w, int32_t h, int32_t stride,
+                                                       pfcw_charrow_work_t *work, int32_t *value)
+{
+    if (!box_ok(rgb, w, h, stride, work, value)) {
+        return ST(BAD_INPUT);
+    }
+    src_t s = {rgb, stride};
+    *value = strokes_of(&s, 0, 0, w, h, work);
+    return ST(OK);
+}
+
+size_t pfcw_charrow_work_size(void) { return sizeof(pfcw_charrow_work_t); }
+size_t pfcw_charrow_result_size(void) { return sizeof(pfcw_charrow_t); }

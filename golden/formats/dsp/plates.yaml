@@ -1,0 +1,137 @@
+# plates: the plate-type table for the firmware, GENERATED from golden/plates.py PLATES by
+# `python -m golden.fixed.classify_q` (tests/test_fw_classify.py checks it is current). Do not edit.
+enums:
+  - name: plates_key
+    meaning: "plate type (golden.plates.PLATES key), in sorted key order"
+    values:
+      - {name: cn_blue, value: 0, meaning: "cn-blue: China small car, blue"}
+      - {name: cn_green, value: 1, meaning: "cn-green: China new-energy small car, green"}
+      - {name: cn_yellow, value: 2, meaning: "cn-yellow: China large vehicle, yellow, one row"}
+      - {name: cn_yellow_2row, value: 3, meaning: "cn-yellow-2row: China large vehicle rear, yellow, two rows"}
+      - {name: eu, value: 4, meaning: "eu: EU"}
+      - {name: jp, value: 5, meaning: "jp: Japan"}
+      - {name: nhtsa, value: 6, meaning: "nhtsa: NHTSA FCW target vehicle plate, 300 +- 15 x 150 +- 15 mm"}
+      - {name: us, value: 7, meaning: "us: US 12 x 6 in"}
+  - name: plates_region
+    meaning: "region a plate type belongs to; generic: every region"
+    values:
+      - {name: generic, value: 0, meaning: "generic"}
+      - {name: cn, value: 1, meaning: "cn"}
+      - {name: eu, value: 2, meaning: "eu"}
+      - {name: jp, value: 3, meaning: "jp"}
+      - {name: test, value: 4, meaning: "test"}
+      - {name: us, value: 5, meaning: "us"}
+dsp_constants:
+  - {name: plates_count, value: 8, meaning: "plate types in the table"}
+  - {name: plates_cn_blue_width_q24, value: 7381975, meaning: "cn-blue: width, pose_plate (Q24 m)"}
+  - {name: plates_cn_blue_height_q24, value: 2348810, meaning: "cn-blue: height, pose_plate (Q24 m)"}
+  - {name: plates_cn_blue_log_aspect_q24, value: 19212132, meaning: "cn-blue: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_cn_blue_tolerance_q24, value: 0, meaning: "cn-blue: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_cn_blue_bg_r, value: 10, meaning: "cn-blue: background R"}
+  - {name: plates_cn_blue_bg_g, value: 60, meaning: "cn-blue: background G"}
+  - {name: plates_cn_blue_bg_b, value: 180, meaning: "cn-blue: background B"}
+  - {name: plates_cn_blue_char_r, value: 245, meaning: "cn-blue: character R"}
+  - {name: plates_cn_blue_char_g, value: 245, meaning: "cn-blue: character G"}
+  - {name: plates_cn_blue_char_b, value: 245, meaning: "cn-blue: character B"}
+  - {name: plates_cn_blue_colour, value: 1, meaning: "cn-blue: background class (blue, classify_pixel)"}
+  - {name: plates_cn_blue_region, value: 1, meaning: "cn-blue: region (cn, plates_region)"}
+  - {name: plates_cn_blue_rows, value: 1, meaning: "cn-blue: character rows"}
+  - {name: plates_cn_blue_characters, value: 7, meaning: "cn-blue: characters"}
+  - {name: plates_cn_green_width_q24, value: 8053064, meaning: "cn-green: width, pose_plate (Q24 m)"}
+  - {name: plates_cn_green_height_q24, value: 2348810, meaning: "cn-green: height, pose_plate (Q24 m)"}
+  - {name: plates_cn_green_log_aspect_q24, value: 20671941, meaning: "cn-green: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_cn_green_tolerance_q24, value: 0, meaning: "cn-green: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_cn_green_bg_r, value: 80, meaning: "cn-green: background R"}
+  - {name: plates_cn_green_bg_g, value: 200, meaning: "cn-green: background G"}
+  - {name: plates_cn_green_bg_b, value: 120, meaning: "cn-green: background B"}
+  - {name: plates_cn_green_char_r, value: 20, meaning: "cn-green: character R"}
+  - {name: plates_cn_green_char_g, value: 20, meaning: "cn-green: character G"}
+  - {name: plates_cn_green_char_b, value: 20, meaning: "cn-green: character B"}
+  - {name: plates_cn_green_colour, value: 3, meaning: "cn-green: background class (green, classify_pixel)"}
+  - {name: plates_cn_green_region, value: 1, meaning: "cn-green: region (cn, plates_region)"}
+  - {name: plates_cn_green_rows, value: 1, meaning: "cn-green: character rows"}
+  - {name: plates_cn_green_characters, value: 8, meaning: "cn-green: characters"}
+  - {name: plates_cn_yellow_width_q24, value: 7381975, meaning: "cn-yellow: width, pose_plate (Q24 m)"}
+  - {name: plates_cn_yellow_height_q24, value: 2348810, meaning: "cn-yellow: height, pose_plate (Q24 m)"}
+  - {name: plates_cn_yellow_log_aspect_q24, value: 19212132, meaning: "cn-yellow: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_cn_yellow_tolerance_q24, value: 0, meaning: "cn-yellow: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_cn_yellow_bg_r, value: 235, meaning: "cn-yellow: background R"}
+  - {name: plates_cn_yellow_bg_g, value: 190, meaning: "cn-yellow: background G"}
+  - {name: plates_cn_yellow_bg_b, value: 20, meaning: "cn-yellow: background B"}
+  - {name: plates_cn_yellow_char_r, value: 20, meaning: "cn-yellow: character R"}
+  - {name: plates_cn_yellow_char_g, value: 20, meaning: "cn-yellow: character G"}
+  - {name: plates_cn_yellow_char_b, value: 20, meaning: "cn-yellow: character B"}
+  - {name: plates_cn_yellow_colour, value: 2, meaning: "cn-yellow: background class (yellow, classify_pixel)"}
+  - {name: plates_cn_yellow_region, value: 1, meaning: "cn-yellow: region (cn, plates_region)"}
+  - {name: plates_cn_yellow_rows, value: 1, meaning: "cn-yellow: character rows"}
+  - {name: plates_cn_yellow_characters, value: 7, meaning: "cn-yellow: characters"}
+  - {name: plates_cn_yellow_2row_width_q24, value: 7381975, meaning: "cn-yellow-2row: width, pose_plate (Q24 m)"}
+  - {name: plates_cn_yellow_2row_height_q24, value: 3690988, meaning: "cn-yellow-2row: height, pose_plate (Q24 m)"}
+  - {name: plates_cn_yellow_2row_log_aspect_q24, value: 11629080, meaning: "cn-yellow-2row: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_cn_yellow_2row_tolerance_q24, value: 0, meaning: "cn-yellow-2row: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_cn_yellow_2row_bg_r, value: 235, meaning: "cn-yellow-2row: background R"}
+  - {name: plates_cn_yellow_2row_bg_g, value: 190, meaning: "cn-yellow-2row: background G"}
+  - {name: plates_cn_yellow_2row_bg_b, value: 20, meaning: "cn-yellow-2row: background B"}
+  - {name: plates_cn_yellow_2row_char_r, value: 20, meaning: "cn-yellow-2row: character R"}
+  - {name: plates_cn_yellow_2row_char_g, value: 20, meaning: "cn-yellow-2row: character G"}
+  - {name: plates_cn_yellow_2row_char_b, value: 20, meaning: "cn-yellow-2row: character B"}
+  - {name: plates_cn_yellow_2row_colour, value: 2, meaning: "cn-yellow-2row: background class (yellow, classify_pixel)"}
+  - {name: plates_cn_yellow_2row_region, value: 1, meaning: "cn-yellow-2row: region (cn, plates_region)"}
+  - {name: plates_cn_yellow_2row_rows, value: 2, meaning: "cn-yellow-2row: character rows"}
+  - {name: plates_cn_yellow_2row_characters, value: 7, meaning: "cn-yellow-2row: characters"}
+  - {name: plates_eu_width_q24, value: 8724152, meaning: "eu: width, pose_plate (Q24 m)"}
+  - {name: plates_eu_height_q24, value: 1845494, meaning: "eu: height, pose_plate (Q24 m)"}
+  - {name: plates_eu_log_aspect_q24, value: 26060862, meaning: "eu: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_eu_tolerance_q24, value: 0, meaning: "eu: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_eu_bg_r, value: 245, meaning: "eu: background R"}
+  - {name: plates_eu_bg_g, value: 245, meaning: "eu: background G"}
+  - {name: plates_eu_bg_b, value: 245, meaning: "eu: background B"}
+  - {name: plates_eu_char_r, value: 20, meaning: "eu: character R"}
+  - {name: plates_eu_char_g, value: 20, meaning: "eu: character G"}
+  - {name: plates_eu_char_b, value: 20, meaning: "eu: character B"}
+  - {name: plates_eu_colour, value: 4, meaning: "eu: background class (white, classify_pixel)"}
+  - {name: plates_eu_region, value: 2, meaning: "eu: region (eu, plates_region)"}
+  - {name: plates_eu_rows, value: 1, meaning: "eu: character rows"}
+  - {name: plates_eu_characters, value: 7, meaning: "eu: characters"}
+  - {name: plates_jp_width_q24, value: 5536481, meaning: "jp: width, pose_plate (Q24 m)"}
+  - {name: plates_jp_height_q24, value: 2768241, meaning: "jp: height, pose_plate (Q24 m)"}
+  - {name: plates_jp_log_aspect_q24, value: 11629080, meaning: "jp: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_jp_tolerance_q24, value: 0, meaning: "jp: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_jp_bg_r, value: 245, meaning: "jp: background R"}
+  - {name: plates_jp_bg_g, value: 245, meaning: "jp: background G"}
+  - {name: plates_jp_bg_b, value: 245, meaning: "jp: background B"}
+  - {name: plates_jp_char_r, value: 20, meaning: "jp: character R"}
+  - {name: plates_jp_char_g, value: 80, meaning: "jp: character G"}
+  - {name: plates_jp_char_b, value: 40, meaning: "jp: character B"}
+  - {name: plates_jp_colour, value: 4, meaning: "jp: background class (white, classify_pixel)"}
+  - {name: plates_jp_region, value: 3, meaning: "jp: region (jp, plates_region)"}
+  - {name: plates_jp_rows, value: 2, meaning: "jp: character rows"}
+  - {name: plates_jp_characters, value: 7, meaning: "jp: characters"}
+  - {name: plates_nhtsa_width_q24, value: 5033165, meaning: "nhtsa: width, pose_plate (Q24 m)"}
+  - {name: plates_nhtsa_height_q24, value: 2516582, meaning: "nhtsa: height, pose_plate (Q24 m)"}
+  - {name: plates_nhtsa_log_aspect_q24, value: 11629080, meaning: "nhtsa: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_nhtsa_tolerance_q24, value: 251658, meaning: "nhtsa: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_nhtsa_bg_r, value: 245, meaning: "nhtsa: background R"}
+  - {name: plates_nhtsa_bg_g, value: 245, meaning: "nhtsa: background G"}
+  - {name: plates_nhtsa_bg_b, value: 245, meaning: "nhtsa: background B"}
+  - {name: plates_nhtsa_char_r, value: 20, meaning: "nhtsa: character R"}
+  - {name: plates_nhtsa_char_g, value: 20, meaning: "nhtsa: character G"}
+  - {name: plates_nhtsa_char_b, value: 20, meaning: "nhtsa: character B"}
+  - {name: plates_nhtsa_colour, value: 4, meaning: "nhtsa: background class (white, classify_pixel)"}
+  - {name: plates_nhtsa_region, value: 4, meaning: "nhtsa: region (test, plates_region)"}
+  - {name: plates_nhtsa_rows, value: 1, meaning: "nhtsa: character rows"}
+  - {name: plates_nhtsa_characters, value: 7, meaning: "nhtsa: characters"}
+  - {name: plates_us_width_q24, value: 5117051, meaning: "us: width, pose_plate (Q24 m)"}
+  - {name: plates_us_height_q24, value: 2550137, meaning: "us: height, pose_plate (Q24 m)"}
+  - {name: plates_us_log_aspect_q24, value: 11684178, meaning: "us: ln(width / height) of the float sizes, classify_log (Q24; equal aspects stay equal)"}
+  - {name: plates_us_tolerance_q24, value: 0, meaning: "us: size tolerance, pose_plate (Q24 m)"}
+  - {name: plates_us_bg_r, value: 245, meaning: "us: background R"}
+  - {name: plates_us_bg_g, value: 245, meaning: "us: background G"}
+  - {name: plates_us_bg_b, value: 245, meaning: "us: background B"}
+  - {name: plates_us_char_r, value: 30, meaning: "us: character R"}
+  - {name: plates_us_char_g, value: 40, meaning: "us: character G"}
+  - {name: plates_us_char_b, value: 120, meaning: "us: character B"}
+  - {name: plates_us_colour, value: 4, meaning: "us: background class (white, classify_pixel)"}
+  - {name: plates_us_region, value: 5, meaning: "us: region (us, plates_region)"}
+  - {name: plates_us_rows, value: 1, meaning: "us: character rows"}
+  - {name: plates_us_characters, value: 7, meaning: "us: characters"}
