@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -129,6 +130,33 @@ def test_time_jump_is_a_refused_track_update(rec: pipeline.Recording) -> None:
     _, st = _drive(chunks, [f.time_ms for f in rec.frames[:10]], _config(rec))
     assert [bool(s & A.F_TIME_JUMP) for s in st] == [k in (5, 6) for k in range(10)]
     assert [bool(s & A.F_STAGE_FAILED) for s in st] == [k in (5, 6) for k in range(10)]
+
+
+def test_hostile_pixels_under_asan_ubsan_equal_twin(rec: pipeline.Recording, tmp_path: Path) -> None:
+    """The configured pipeline on the scenario's frames with hostile ROI pixels (valid framing, so they reach
+    corners, classify, pose, track), in the ASan + UBSan build (a subprocess with libasan preloaded): no report
+    (they abort), and the twin's HMI bytes and counters."""
+    import os
+    import pickle
+    import subprocess
+    import sys
+
+    bad = pipeline.corrupt_pixels(pipeline.corners_ok_only(rec, 40), 5)
+    chunks, times = pipeline.link_frames(bad), [f.time_ms for f in bad.frames]
+    cfg = _config(rec)
+    want = pipeline.run_twin(chunks, times, cfg)
+    inp, out = tmp_path / "in.pkl", tmp_path / "out.pkl"
+    inp.write_bytes(pickle.dumps((chunks, times, cfg.to_bytes())))
+    asan = subprocess.run(["gcc", "-print-file-name=libasan.so"], capture_output=True, text=True).stdout.strip()
+    env = {**os.environ, "LD_PRELOAD": asan, "ASAN_OPTIONS": "detect_leaks=0:abort_on_error=1",
+           "UBSAN_OPTIONS": "print_stacktrace=1:halt_on_error=1"}
+    r = subprocess.run([sys.executable, "-m", "sim.fw.pipeline", "--san", str(inp), str(out)], env=env,
+                       capture_output=True, text=True, timeout=300, check=False)
+    assert r.returncode == 0, r.stderr[-3000:]
+    hmi, counters = pickle.loads(out.read_bytes())
+    assert hmi == want.hmi, pipeline.first_hmi_diff(hmi, want.hmi)
+    assert counters == want.counters
+    assert counters["corners_ok"] < sum(len(f.rois) for f in bad.frames)  # some ROIs were spoilt
 
 
 def test_pipeline_figures_are_finite(figures: dict[str, Any]) -> None:

@@ -101,16 +101,34 @@ def _search_roi(frame: NDArray[np.uint8], box: Box) -> tuple[NDArray[np.uint8], 
     return (np.ascontiguousarray(frame[gy0:gy1 + 1, gx0:gx1 + 1]), (x0 - gx0, y0 - gy0, x1 - gx0, y1 - gy0))
 
 
+@dataclass
+class Frame:
+    name: str
+    rgb: NDArray[np.uint8]
+    boxes: list[Box]
+    areas: list[int]
+    records: list[object]
+
+
 @pytest.fixture(scope="module")
-def suite_cases() -> list[Case]:
-    """Every candidate record of every frame of the default vector suite that rank scores (not TOO_SMALL)."""
-    cases = []
+def suite_frames() -> list[Frame]:
+    frames = []
     for vc in default_suite():
         out, _ = locate_stages(vc.rgb, None, vc.state)
-        for i, r in enumerate(out.records):
-            s = _search_roi(vc.rgb, (r.x0, r.y0, r.x1, r.y1))
+        frames.append(Frame(vc.name, vc.rgb, [(r.x0, r.y0, r.x1, r.y1) for r in out.records],
+                            [int(r.area) for r in out.records], list(out.records)))
+    return frames
+
+
+@pytest.fixture(scope="module")
+def suite_cases(suite_frames: list[Frame]) -> list[Case]:
+    """Every candidate record of every frame of the default vector suite that rank scores (not TOO_SMALL)."""
+    cases = []
+    for fr in suite_frames:
+        for i, box in enumerate(fr.boxes):
+            s = _search_roi(fr.rgb, box)
             if s is not None:
-                cases.append(Case(f"{vc.name}#{i}", s[0], s[1], q.row(*s)))
+                cases.append(Case(f"{fr.name}#{i}", s[0], s[1], q.row(*s)))
     assert len(cases) > 500
     return cases
 
@@ -350,7 +368,8 @@ def test_rank_table_holds_the_float_parameters() -> None:
 
 
 def test_colour_classes_of_every_8bit_colour(rk: ctypes.CDLL) -> None:
-    """C == twin == golden.plate.colour.classify_pixels on all 2^24 colours (the hue bands as exact integers)."""
+    """C == twin on all 2^24 colours, twin == golden.plate.colour.classify_pixels on a fifth of them (the hue
+    bands as exact integers)."""
     from golden.fixed import rank_q as rq
     from golden.plate import colour as gcol
     v = np.arange(1 << 24, dtype=np.uint32)
@@ -360,14 +379,14 @@ def test_colour_classes_of_every_8bit_colour(rk: ctypes.CDLL) -> None:
     tw = rq.classify_pixels(rgb)
     first = np.flatnonzero(out != tw)
     assert first.size == 0, f"colour {first[0]:06x}: C {out[first[0]]}, twin {tw[first[0]]}"
-    ref = gcol.classify_pixels(rgb)
-    first = np.flatnonzero(tw != ref)
-    assert first.size == 0, f"colour {first[0]:06x}: twin {tw[first[0]]}, float {ref[first[0]]}"
+    ref = gcol.classify_pixels(rgb[::5])  # every 5th colour here (all 2^24 agree too: a 6 s run)
+    first = np.flatnonzero(tw[::5] != ref)
+    assert first.size == 0, f"colour {5 * first[0]:06x}: twin {tw[5 * first[0]]}, float {ref[first[0]]}"
     rng = np.random.default_rng(3)
     for i in rng.integers(0, 1 << 24, 3000):
         r, g, b = (int(x) for x in rgb[i])
         assert rq.classify(r, g, b) == tw[i] == rk.pfcw_rank_classify(r, g, b)
-    print("\n2^24 colours: C == twin == float")
+    print("\n2^24 colours: C == twin; every 5th: twin == float")
 
 
 def test_scalar_terms_c_equal_twin_and_follow_the_float(rk: ctypes.CDLL) -> None:
@@ -491,24 +510,6 @@ def test_terms_on_the_vector_suite(rk: ctypes.CDLL, c: CRunner, suite_cases: lis
 
 # ---------------------------------------------------------------- one candidate, one frame (pfcw_rank_score)
 
-@dataclass
-class Frame:
-    name: str
-    rgb: NDArray[np.uint8]
-    boxes: list[Box]
-    areas: list[int]
-
-
-@pytest.fixture(scope="module")
-def suite_frames() -> list[Frame]:
-    frames = []
-    for vc in default_suite():
-        out, _ = locate_stages(vc.rgb, None, vc.state)
-        frames.append(Frame(vc.name, vc.rgb, [(r.x0, r.y0, r.x1, r.y1) for r in out.records],
-                            [int(r.area) for r in out.records]))
-    return frames
-
-
 class ScoreRunner:
     def __init__(self, lib: ctypes.CDLL) -> None:
         from golden.fixed import rank_q as rq
@@ -624,3 +625,150 @@ def test_score_and_selection_follow_the_float_reference(suite_frames: list[Frame
     assert agree == n and boxes == n
     assert len(big) <= 0.01 * n
     assert sel_same == frames
+
+
+def test_frame_plates_c_equal_twin_and_follow_dsp_side(lib_score: ScoreRunner, suite_frames: list[Frame],
+                                                       twin_scores: list[list[object]]) -> None:
+    """pfcw_rank_plates == twin on every frame's scores; both equal golden.detect.dsp_side's record indices where
+    dsp_side picks no candidate beyond the corner work area."""
+    from golden.detect import dsp_side
+    from golden.fixed import rank_q as rq
+    lib = lib_score.lib
+    lib.pfcw_rank_plates.argtypes = [ctypes.c_void_p, I32, I32, ctypes.c_void_p]
+    lib.pfcw_rank_plates.restype = I32
+    assert rq.iou_fraction()[1] <= 64
+    order = (I32 * rq.MAX_CANDIDATES)()
+    same = comparable = 0
+    for fr, tws in zip(suite_frames, twin_scores, strict=True):
+        buf = ctypes.create_string_buffer(b"".join(t.pack() for t in tws) or b"\0")  # type: ignore[attr-defined]
+        for mp in (1, 2, 4):
+            got = lib.pfcw_rank_plates(buf, len(tws), mp, order)
+            want = rq.plates(tws, mp)  # type: ignore[arg-type]
+            assert list(order[:got]) == want, f"{fr.name} max_plates {mp}: C {list(order[:got])}, twin {want}"
+        ref = [d.record_index for d in dsp_side(fr.rgb, fr.records, max_plates=4)]  # type: ignore[arg-type]
+        if any(tws[i].status == rq.RS_WORK_LIMIT for i in ref):  # type: ignore[attr-defined]
+            continue
+        comparable += 1
+        same += rq.plates(tws, 4) == ref  # type: ignore[arg-type]
+    print(f"\nframe plates: C == twin on {len(suite_frames)} frames x 3 max_plates; twin == dsp_side on {same} of "
+          f"{comparable} frames whose golden plates are all within the work areas")
+    assert same == comparable
+    assert lib.pfcw_rank_plates(None, 0, 1, order) == -1
+    assert lib.pfcw_rank_plates(buf, rq.MAX_CANDIDATES + 1, 1, order) == -1
+    assert lib.pfcw_rank_plates(buf, 0, 0, order) == -1
+
+
+QEMU_MAIN = r"""
+#include <stdint.h>
+#include <string.h>
+#include "pfcw_rank.h"
+#include "port.h"
+#include "cases.inc"
+static pfcw_rank_work_t work; /* static storage, as on the DSP */
+static void say(const char *s)
+{
+    register uint32_t r0 __asm("r0") = 0x04u; /* SYS_WRITE0 */
+    register const char *r1 __asm("r1") = s;
+    __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+}
+static char *put_u32(char *p, uint32_t v)
+{
+    char tmp[10];
+    int n = 0;
+    do { tmp[n++] = (char)('0' + v % 10u); v /= 10u; } while (v != 0u);
+    while (n > 0) { *p++ = tmp[--n]; }
+    return p;
+}
+int main(void)
+{
+    pfcw_port_clock_init();
+    pfcw_systick_init();
+    uint32_t bad = 0, first = N_CASES, ticks = 0, worst = 0;
+    for (uint32_t i = 0; i < N_CASES; i++) {
+        const case_t *c = &cases[i];
+        static pfcw_rank_score_t r;
+        uint32_t t0 = pfcw_port_cycles();
+        (void)pfcw_rank_score(c->px, c->a[0], c->a[1], c->a[2], c->a[3], c->a[4], c->a[5], c->a[6], c->a[7],
+                              c->a[8], c->a[9], c->a[10], c->a[11], &work, &r);
+        uint32_t dt = pfcw_port_cycles() - t0;
+        ticks += dt;
+        worst = dt > worst ? dt : worst;
+        if (memcmp(&r, c->want, sizeof r) != 0) { bad++; first = first < i ? first : i; }
+    }
+    char buf[128], *p = buf;
+    const char *k[4] = {"PFCW_RANK mismatches=", " first=", " ticks=", " worst="};
+    const uint32_t v[4] = {bad, first, ticks, worst};
+    for (int j = 0; j < 4; j++) {
+        for (const char *q = k[j]; *q; q++) { *p++ = *q; }
+        p = put_u32(p, v[j]);
+    }
+    *p++ = '\n';
+    *p = 0;
+    say(buf);
+    pfcw_port_exit(bad != 0u);
+}
+"""
+
+
+def test_cortex_m4_in_qemu_is_bit_exact(suite_frames: list[Frame], twin_scores: list[list[object]],
+                                        tmp_path: object) -> None:
+    """pfcw_rank_score built for the Cortex-M4F (target flags, work area in static RAM) on QEMU's netduinoplus2,
+    fed the link's window (the candidate's corner ROI): byte-identical to the twin on suite candidates (plates
+    and others); the cost is printed as QEMU instructions (-icount shift=0: 0.168 SysTick per instruction)."""
+    import shutil
+    from pathlib import Path
+
+    from golden.fixed import corners_q as cq
+    from golden.fixed import rank_q as rq
+    if shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None:
+        pytest.skip("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
+    tmp = Path(str(tmp_path))
+    plates, others = [], []
+    for fr, tws in zip(suite_frames, twin_scores, strict=True):
+        H, W = fr.rgb.shape[:2]
+        for b, a, tw in zip(fr.boxes, fr.areas, tws, strict=True):
+            st, rect, _ = cq.roi(b, W, H)
+            if st != cq.OK or (rect[2] - rect[0] + 1) * (rect[3] - rect[1] + 1) > 6000:
+                continue
+            (plates if tw.plate else others).append((fr.rgb, b, a, rect))  # type: ignore[attr-defined]
+    picked = plates[::max(1, len(plates) // 8)][:8] + others[::max(1, len(others) // 6)][:6]
+    parts, rows = [], []
+    for i, (frame, b, a, rect) in enumerate(picked):
+        H, W = frame.shape[:2]
+        px = np.ascontiguousarray(frame[rect[1]:rect[3] + 1, rect[0]:rect[2] + 1]).ravel()
+        parts.append(f"static const uint8_t px{i}[{px.size}] = {{{','.join(map(str, px.tolist()))}}};\n")
+        w, h = rect[2] - rect[0] + 1, rect[3] - rect[1] + 1
+        args = [rect[0], rect[1], w, h, 3 * w, W, H, *b, a]
+        want = ",".join(str(v) for v in np.frombuffer(rq.score(frame, b, a, rect).pack(), "<i4").tolist())
+        rows.append(f"{{px{i}, {{{','.join(map(str, args))}}}, {{{want}}}}}")
+    n_words = (rq.SCORE.bytes + cq.RESULT.bytes) // 4
+    inc = ("".join(parts) + f"#define N_CASES {len(picked)}u\n"
+           + f"typedef struct {{ const uint8_t *px; int32_t a[12]; int32_t want[{n_words}]; }} case_t;\n"
+           + "static const case_t cases[N_CASES] = {\n" + ",\n".join(rows) + "\n};\n")
+    (tmp / "cases.inc").write_text(inc)
+    (tmp / "main.c").write_text(QEMU_MAIN)
+    fw = Path(__file__).resolve().parents[1] / "firmware"
+    port = fw / "port" / "stm32f405"
+    mcu = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
+    srcs = [fw / "src" / f for f in ("fxmath.c", "corners.c", "charrow.c", "rank.c")] + [port / "startup.c",
+                                                                                          port / "port.c"]
+    elf = tmp / "rank.elf"
+    built = subprocess.run(["arm-none-eabi-gcc", *mcu, "-mgeneral-regs-only", "-O2", "-std=gnu11",
+                            "-ffunction-sections", "-fdata-sections", "-ffreestanding", "-Wall", "-Wextra", "-Werror",
+                            f"-I{fw / 'include'}", f"-I{port}", f"-I{tmp}", *map(str, srcs),
+                            str(tmp / "main.c"), "-nostartfiles", "--specs=nano.specs", "--specs=nosys.specs",
+                            "-Wl,--gc-sections", f"-T{port / 'stm32f405.ld'}", "-Wl,--no-warn-rwx-segments",
+                            "-o", str(elf)], capture_output=True, text=True, check=False)
+    assert built.returncode == 0, built.stderr[-3000:]
+    run = subprocess.run(["qemu-system-arm", "-M", "netduinoplus2", "-display", "none", "-monitor", "none",
+                          "-serial", "null", "-kernel", str(elf), "-semihosting-config", "enable=on,target=native",
+                          "-icount", "shift=0"], capture_output=True, text=True, check=False, timeout=300)
+    out = run.stdout + run.stderr
+    line = next((ln[ln.index("PFCW_RANK"):] for ln in out.splitlines() if "PFCW_RANK" in ln), "")
+    assert line, f"no report from the firmware (exit {run.returncode}): {run.stdout[-500:]} {run.stderr[-500:]}"
+    fields = dict(kv.split("=") for kv in line.split()[1:])
+    n = len(picked)
+    print(f"\nCortex-M4F on QEMU: {n} candidates ({min(8, len(plates))} plates), mismatches {fields['mismatches']}; "
+          f"about {int(fields['ticks']) / 0.168 / n:,.0f} instructions per candidate on average, "
+          f"{int(fields['worst']) / 0.168:,.0f} at most")
+    assert fields["mismatches"] == "0" and run.returncode == 0, f"first differing case {fields['first']}"

@@ -123,7 +123,8 @@ typedef struct pfcw_app {
     uint64_t hmi_t;             /* last time given to the HMI stream */
     uint32_t frame_cycles;      /* cycles spent on the frame in progress (cycles() deltas) */
     uint32_t cycle_mark;
-    uint32_t stage_cycles[4];   /* this frame's cycles per app_cycles value (index 0 unused: frame_cycles) */
+    uint32_t stage_cycles[PFCW_APP_CYCLES_CLASSIFY + 1]; /* this frame's cycles per app_cycles value (index 0
+                                                          * unused: frame_cycles) */
     uint32_t (*cycles)(void);   /* the port's cycle counter, or 0 (host build: FRAME_ACK.cycles = 0) */
     uint16_t selftest;
     uint8_t stopped;

@@ -1347,8 +1347,10 @@ typedef enum pfcw_stream_status {
 #define PFCW_RANK_MIN_SCORE_PM UINT32_C(350)
 /* rank_candidates rel_threshold (of the best total) */
 #define PFCW_RANK_REL_THRESHOLD_PM UINT32_C(500)
-/* candidates ranked per frame at most (the record list of a frame) */
-#define PFCW_RANK_MAX_CANDIDATES UINT32_C(64)
+/* golden.detect.SAME_PLATE_IOU: a lower-ranked winner whose box overlaps a kept one this much (IoU) is a second record of it */
+#define PFCW_RANK_SAME_PLATE_IOU_PM UINT32_C(500)
+/* golden.detect.dsp_side ranks up to this many times max_plates before the overlap merge */
+#define PFCW_RANK_RANK_FACTOR UINT32_C(4)
 /* colour.DARK_MAX */
 #define PFCW_RANK_DARK_MAX UINT32_C(60)
 /* colour.WHITE_MIN */
@@ -2790,9 +2792,10 @@ typedef enum pfcw_app_config_status {
 /* what FRAME_ACK.cycles counts: the build's PFCW_APP_BENCH_STAGE (-D, default total); sim/fw/bench.py builds one target per value */
 typedef enum pfcw_app_cycles {
     PFCW_APP_CYCLES_TOTAL = 0, /* everything in pfcw_app_rx and the frame's processing (the default) */
-    PFCW_APP_CYCLES_CORNERS = 1, /* pfcw_corners_extract and pfcw_classify_plate over the frame's ROIs */
-    PFCW_APP_CYCLES_POSE = 2, /* the pose stage over the frame's candidates (IPPE, width, cand_from_pose); classify runs with corners */
+    PFCW_APP_CYCLES_CORNERS = 1, /* pfcw_corners_extract over the frame's ROIs */
+    PFCW_APP_CYCLES_POSE = 2, /* the pose stage over the frame's candidates (IPPE, width, cand_from_pose) */
     PFCW_APP_CYCLES_TRACK_WARN = 3, /* pfcw_track_update, threat selection, TTC and the warning tick */
+    PFCW_APP_CYCLES_CLASSIFY = 4, /* pfcw_classify_plate over the frame's ROIs with OK corners */
 } pfcw_app_cycles_t;
 
 /* outcome of pfcw_classify_plate (golden.plate.classify.PlateClassifyError split by cause) */

@@ -43,9 +43,9 @@ int32_t pfcw_rank_total(const int32_t terms[6]);
 /* The plate decision on the char_row evidence (Q16): 1 if at least RANK_MIN_CHAR_PM, else 0. */
 int32_t pfcw_rank_is_plate(int32_t e_char);
 
-/* rank_candidates' selection over n candidates (n <= RANK_MAX_CANDIDATES): those with plate[i] != 0, best total
+/* rank_candidates' selection over n candidates (n <= MAX_RECORDS): those with plate[i] != 0, best total
  * first (ties: lower index), total >= max(min_score, rel_threshold x best), at most max_plates, as indices into
- * order[]. Returns the count, or -1 (NULL pointer, n outside 0 .. RANK_MAX_CANDIDATES, max_plates < 1). */
+ * order[]. Returns the count, or -1 (NULL pointer, n outside 0 .. MAX_RECORDS, max_plates < 1). */
 int32_t pfcw_rank_select(const int32_t *totals, const int32_t *plate, int32_t n, int32_t max_plates, int32_t *order);
 
 /* One candidate's score, laid out as the rank_score message (int32 fields) followed by the kept corner result
@@ -62,8 +62,10 @@ typedef struct pfcw_rank_score {
     pfcw_corners_result_t corners;
 } pfcw_rank_score_t;
 
-/* The work area of pfcw_rank_score: the character search's and the corner fit's. Give it static storage. */
-typedef struct pfcw_rank_work {
+/* The work area of pfcw_rank_score: the character search's or the corner fit's. A union: each call into charrow
+ * or corners leaves nothing in its work area that the score needs afterwards (results are copied out), so the two
+ * never live at the same time (81 KB with the table's sizes instead of 145 KB). Give it static storage. */
+typedef union pfcw_rank_work {
     pfcw_charrow_work_t charrow;
     pfcw_corners_work_t corners;
 } pfcw_rank_work_t;
@@ -78,6 +80,12 @@ pfcw_rank_status_t pfcw_rank_score(const uint8_t *win, int32_t wx0, int32_t wy0,
                                    int32_t stride, int32_t frame_w, int32_t frame_h, int32_t x0, int32_t y0,
                                    int32_t x1, int32_t y1, int32_t pixel_count, pfcw_rank_work_t *work,
                                    pfcw_rank_score_t *out);
+
+/* golden.detect.dsp_side's plates of a frame from its n scores (n <= MAX_RECORDS): pfcw_rank_select of
+ * up to RANK_RANK_FACTOR x max_plates, then each skipped whose box (the fitted corners' bounding box, else the
+ * plate box) overlaps a kept one by IoU >= RANK_SAME_PLATE_IOU_PM, until max_plates; record indices into
+ * order[], in golden's order. Returns the count, or -1 (NULL pointer, n or max_plates outside their range). */
+int32_t pfcw_rank_plates(const pfcw_rank_score_t *scores, int32_t n, int32_t max_plates, int32_t *order);
 
 /* sizeof(pfcw_rank_work_t) and sizeof(pfcw_rank_score_t), for hosts that allocate them (ctypes). */
 size_t pfcw_rank_work_size(void);

@@ -17,7 +17,7 @@
 #ifndef PFCW_APP_BENCH_STAGE
 #define PFCW_APP_BENCH_STAGE PFCW_APP_CYCLES_TOTAL
 #endif
-_Static_assert(PFCW_APP_BENCH_STAGE >= PFCW_APP_CYCLES_TOTAL && PFCW_APP_BENCH_STAGE <= PFCW_APP_CYCLES_TRACK_WARN,
+_Static_assert(PFCW_APP_BENCH_STAGE >= PFCW_APP_CYCLES_TOTAL && PFCW_APP_BENCH_STAGE <= PFCW_APP_CYCLES_CLASSIFY,
                "PFCW_APP_BENCH_STAGE is an app_cycles value");
 
 _Static_assert(PFCW_LINK_MAX_ROIS <= PFCW_MAX_RECORDS, "more ROIs than candidates");
@@ -262,7 +262,7 @@ static uint32_t stage_pose(pfcw_app_t *a)
             a->frame_status |= PFCW_APP_FRAME_MEAS_DROPPED;
             continue;
         }
-        pfcw_plate_meas_t *m = &a->meas[n++];
+        pfcw_plate_meas_t *m = &a->meas[n];
         memset(m, 0, sizeof(*m));
         m->key = key;
         pfcw_fx_flags_t wfl = 0;
@@ -278,8 +278,14 @@ static uint32_t stage_pose(pfcw_app_t *a)
                 R[i / 3][i % 3] = pc->r[i];
             }
             uint32_t fl = 0;
-            pfcw_track_cand_from_pose((const int32_t(*)[3])R, pc->t, pc->err, &a->cfg.track, &m->cand[m->n_cand], &fl);
+            pfcw_track_cand_from_pose((const int32_t(*)[3])R, pc->t, pc->err, &a->cfg.track, &m->cand[m->n_cand],
+                                      &fl);
             m->n_cand++;
+        }
+        /* a measurement the tracker would refuse (and with it the whole frame) is not made: no candidate in
+         * front, or no width */
+        if (m->n_cand > 0 && m->width_px > 0) {
+            n++;
         }
     }
     return n;
@@ -308,10 +314,12 @@ static void stage_track(pfcw_app_t *a, int64_t t_us, uint32_t n_meas)
  * (warn_speed Q16, warn_yaw_rate Q24, warn_accel Q16): left shifts, exact (16-bit fields, at most 2^28). */
 static void own_motion(const pfcw_app_t *a, pfcw_own_motion_t *o)
 {
-    o->speed_mps = (int32_t)a->own.speed * (int32_t)(1u << (PFCW_Q_WARN_SPEED_FRAC_BITS - PFCW_Q_LINK_SPEED_FRAC_BITS));
+    o->speed_mps = (int32_t)a->own.speed *
+                   (int32_t)(1u << (PFCW_Q_WARN_SPEED_FRAC_BITS - PFCW_Q_LINK_SPEED_FRAC_BITS));
     o->yaw_rate_rps = (int32_t)a->own.yaw_rate *
                       (int32_t)(1u << (PFCW_Q_WARN_YAW_RATE_FRAC_BITS - PFCW_Q_LINK_YAW_RATE_FRAC_BITS));
-    o->accel_mps2 = (int32_t)a->own.accel * (int32_t)(1u << (PFCW_Q_WARN_ACCEL_FRAC_BITS - PFCW_Q_LINK_ACCEL_FRAC_BITS));
+    o->accel_mps2 = (int32_t)a->own.accel *
+                    (int32_t)(1u << (PFCW_Q_WARN_ACCEL_FRAC_BITS - PFCW_Q_LINK_ACCEL_FRAC_BITS));
 }
 
 /* Q16 (ttc_time s, track_pos m, track_speed m/s) x scale (1000 ms, 100 cm, 100 cm/s) -> integer units: int64
@@ -495,6 +503,8 @@ static void on_roi(pfcw_app_t *a, const uint8_t *p)
         p + PFCW_MSG_LINK_ROI_BYTES, roi.x0, roi.y0, roi.w, roi.h, (int32_t)(3u * roi.w), (int32_t)r->x0,
         (int32_t)r->y0, (int32_t)r->x1, (int32_t)r->y1, (int32_t)a->hdr.width, (int32_t)a->hdr.height,
         &a->corners_work, &a->corners_res);
+    uint32_t c1 = now_cycles(a);
+    a->stage_cycles[PFCW_APP_CYCLES_CORNERS] += c1 - c0;
     cd->status = (int32_t)cs;
     memcpy(cd->corners, a->corners_res.corners, sizeof(cd->corners));
     cd->plate = -1;
@@ -509,7 +519,7 @@ static void on_roi(pfcw_app_t *a, const uint8_t *p)
             a->count.classify_ok++;
         }
     }
-    a->stage_cycles[PFCW_APP_CYCLES_CORNERS] += now_cycles(a) - c0;
+    a->stage_cycles[PFCW_APP_CYCLES_CLASSIFY] += now_cycles(a) - c1;
     a->rois_taken++;
     a->count.rois_ok++;
 }

@@ -190,11 +190,11 @@ int32_t pfcw_rank_is_plate(int32_t e_char)
 
 int32_t pfcw_rank_select(const int32_t *totals, const int32_t *plate, int32_t n, int32_t max_plates, int32_t *order)
 {
-    if (totals == NULL || plate == NULL || order == NULL || n < 0 || n > I(PFCW_RANK_MAX_CANDIDATES)
+    if (totals == NULL || plate == NULL || order == NULL || n < 0 || n > I(PFCW_MAX_RECORDS)
         || max_plates < 1) {
         return -1;
     }
-    int32_t idx[PFCW_RANK_MAX_CANDIDATES];
+    int32_t idx[PFCW_MAX_RECORDS];
     int32_t m = 0;
     for (int32_t i = 0; i < n; i++) {
         if (plate[i]) {
@@ -431,3 +431,83 @@ pfcw_rank_status_t pfcw_rank_score(const uint8_t *win, int32_t wx0, int32_t wy0,
 
 size_t pfcw_rank_work_size(void) { return sizeof(pfcw_rank_work_t); }
 size_t pfcw_rank_score_size(void) { return sizeof(pfcw_rank_score_t); }
+
+/* ---------------------------------------------------------------- the frame's plates (golden.detect.dsp_side) */
+
+typedef struct {
+    int64_t x0, y0, x1, y1;
+} rect64_t;
+
+/* The box dsp_side compares, Q16 frame pixels: the fitted corners' bounding box, else the plate box. */
+static rect64_t plate_rect(const pfcw_rank_score_t *s)
+{
+    rect64_t r;
+    if (s->fitted && s->corners.status == PFCW_CORNERS_STATUS_OK) {
+        r.x0 = r.x1 = s->corners.corners[0];
+        r.y0 = r.y1 = s->corners.corners[1];
+        for (int k = 1; k < 4; k++) {
+            int64_t x = s->corners.corners[2 * k], y = s->corners.corners[2 * k + 1];
+            r.x0 = x < r.x0 ? x : r.x0;
+            r.x1 = x > r.x1 ? x : r.x1;
+            r.y0 = y < r.y0 ? y : r.y0;
+            r.y1 = y > r.y1 ? y : r.y1;
+        }
+    } else {
+        r.x0 = I64(s->box[0]) * 65536;
+        r.y0 = I64(s->box[1]) * 65536;
+        r.x1 = I64(s->box[2]) * 65536;
+        r.y1 = I64(s->box[3]) * 65536;
+    }
+    return r;
+}
+
+static int64_t gcd64(int64_t a, int64_t b)
+{
+    while (b) {
+        int64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+/* IoU >= SAME_PLATE_IOU, exact: den inter >= num union, union > 0, with num / den the per mille in lowest terms
+ * (1 / 2: Q32 areas below 2^56 times den stay inside int64). */
+static int same_plate(rect64_t a, rect64_t b)
+{
+    int64_t ix = (a.x1 < b.x1 ? a.x1 : b.x1) - (a.x0 > b.x0 ? a.x0 : b.x0);
+    int64_t iy = (a.y1 < b.y1 ? a.y1 : b.y1) - (a.y0 > b.y0 ? a.y0 : b.y0);
+    ix = ix > 0 ? ix : 0;
+    iy = iy > 0 ? iy : 0;
+    int64_t inter = ix * iy;
+    int64_t uni = (a.x1 - a.x0) * (a.y1 - a.y0) + (b.x1 - b.x0) * (b.y1 - b.y0) - inter;
+    int64_t g = gcd64(I64(PFCW_RANK_SAME_PLATE_IOU_PM), 1000);
+    int64_t num = I64(PFCW_RANK_SAME_PLATE_IOU_PM) / g, den = 1000 / g;
+    return uni > 0 && den * inter >= num * uni;
+}
+
+int32_t pfcw_rank_plates(const pfcw_rank_score_t *scores, int32_t n, int32_t max_plates, int32_t *order)
+{
+    if (scores == NULL || order == NULL || n < 0 || n > I(PFCW_MAX_RECORDS) || max_plates < 1
+        || max_plates > I(PFCW_MAX_RECORDS)) {
+        return -1;
+    }
+    int32_t totals[PFCW_MAX_RECORDS], ok[PFCW_MAX_RECORDS], sel[PFCW_MAX_RECORDS];
+    for (int32_t i = 0; i < n; i++) {
+        totals[i] = scores[i].total;
+        ok[i] = scores[i].status == PFCW_RANK_STATUS_OK && scores[i].plate;
+    }
+    int32_t m = pfcw_rank_select(totals, ok, n, I(PFCW_RANK_RANK_FACTOR) * max_plates, sel);
+    int32_t k = 0;
+    for (int32_t j = 0; j < m && k < max_plates; j++) {
+        rect64_t r = plate_rect(&scores[sel[j]]);
+        int dup = 0;
+        for (int32_t t = 0; t < k && !dup; t++) {
+            dup = same_plate(r, plate_rect(&scores[order[t]]));
+        }
+        if (!dup) {
+            order[k++] = sel[j];
+        }
+    }
+    return k;
+}

@@ -260,7 +260,9 @@ def _stage_pose(a: App) -> list[KQ.MeasQ]:
             R = [[int(pr.R[0, c, i, j]) for j in range(3)] for i in range(3)]
             cands.append(KQ.cand_from_pose(R, [int(v) for v in pr.T[0, c]], int(pr.err[0, c]), a.cfg.track,
                                            FxFlags()))
-        out.append(KQ.MeasQ(key, width_q16(cd.corners, FxFlags()), cands))
+        width = width_q16(cd.corners, FxFlags())
+        if cands and width > 0:  # a measurement the tracker would refuse (with the whole frame) is not made
+            out.append(KQ.MeasQ(key, width, cands))
     return out
 
 

@@ -14,6 +14,7 @@ Integer semantics shared with C: Python ints stand for int64; bounds are stated 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,7 +37,7 @@ OTHER, BLUE, YELLOW, GREEN, WHITE, DARK = (_CL.value(n) for n in ("other", "blue
                                                                   "dark"))
 N_CLASSES = 6
 WEIGHTS_PM = [C(f"RANK_W_{n}_PM") for n in ("CHAR", "BORDER", "COLOUR", "TRANSITIONS", "ASPECT", "FILL")]
-MAX_CANDIDATES = C("RANK_MAX_CANDIDATES")
+MAX_CANDIDATES = TABLE.param("MAX_RECORDS")  # a frame's records
 BANDS = [(cls, C(f"RANK_{n}_LO_DEG"), C(f"RANK_{n}_HI_DEG"))
          for cls, n in ((BLUE, "BLUE"), (YELLOW, "YELLOW"), (GREEN, "GREEN"))]
 
@@ -135,15 +136,16 @@ def classify(r: int, g: int, b: int) -> int:
     return OTHER
 
 
-def classify_pixels(rgb: NDArray[np.uint8]) -> NDArray[np.int64]:
-    """classify over (..., 3) pixels, vectorised in int64 (the same integer expressions)."""
-    p = rgb.astype(np.int64)
+def classify_pixels(rgb: NDArray[np.uint8]) -> NDArray[np.int8]:
+    """classify over (..., 3) pixels, vectorised (the same integer expressions; every product is below 2^17, so
+    int32 is exact)."""
+    p = rgb.astype(np.int32)
     r, g, b = p[..., 0], p[..., 1], p[..., 2]
     mx, mn = p.max(axis=-1), p.min(axis=-1)
     c = mx - mn
     base = np.where(mx == r, np.where(g >= b, 0, 360), np.where(mx == g, 120, 240))
     num = np.where(mx == r, g - b, np.where(mx == g, b - r, r - g))
-    out = np.full(r.shape, OTHER, np.int64)
+    out = np.full(r.shape, OTHER, np.int8)
     for cls, lo, hi in BANDS[::-1]:  # the first band that holds wins, as in classify (bands do not overlap)
         out[((lo - base) * c <= 60 * num) & (60 * num < (hi - base) * c)] = cls
     low = (c < C("RANK_WHITE_CHROMA")) | (1000 * c < C("RANK_WHITE_REL_PM") * mx)
@@ -343,3 +345,46 @@ def row_box(box: Rect, cr: charrow_q.CharRowQ, origin: tuple[int, int], W: int, 
     if 1000 * bw <= C("RANK_OVERSIZE_W_PM") * rw and 1000 * bh <= C("RANK_OVERSIZE_H_PM") * rh:
         return None
     return grown(r, C("RANK_BAND_GROW_X_PM"), C("RANK_BAND_GROW_Y_PM"), W, H)
+
+
+def plate_rect(s: ScoreQ) -> Rect:
+    """The box golden.detect.dsp_side compares, Q16 frame pixels: the fitted corners' bounding box, else the
+    plate box (integers, shifted)."""
+    if s.corners is not None and s.corners.status == cq.OK:
+        xs, ys = s.corners.corners[0::2], s.corners.corners[1::2]
+        return min(xs), min(ys), max(xs), max(ys)
+    return s.box_x0 << 16, s.box_y0 << 16, s.box_x1 << 16, s.box_y1 << 16
+
+
+def iou_fraction() -> tuple[int, int]:
+    """RANK_SAME_PLATE_IOU_PM / 1000 in lowest terms (1 / 2): the denominator must stay <= 64 (checked by the
+    tests) so that den x area (Q32 areas of up to 4096 px sides: below 2^56) stays inside int64."""
+    n, d = C("RANK_SAME_PLATE_IOU_PM"), 1000
+    g = math.gcd(n, d)
+    return n // g, d // g
+
+
+def same_plate(a: Rect, b: Rect) -> bool:
+    """golden.detect._iou(a, b) >= SAME_PLATE_IOU, exact: den inter >= num union and union > 0 (Q16 sides)."""
+    ix = max(0, min(a[2], b[2]) - max(a[0], b[0]))
+    iy = max(0, min(a[3], b[3]) - max(a[1], b[1]))
+    inter = ix * iy
+    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter
+    n, d = iou_fraction()
+    return union > 0 and d * inter >= n * union
+
+
+def plates(scores: list[ScoreQ], max_plates: int) -> list[int]:
+    """pfcw_rank_plates: golden.detect.dsp_side's winners (record indices, golden's order): select up to
+    RANK_RANK_FACTOR x max_plates, then skip each whose box is the same plate as one kept, until max_plates."""
+    totals = [s.total for s in scores]
+    ok = [s.status == RS_OK and bool(s.plate) for s in scores]
+    kept: list[int] = []
+    for i in select(totals, ok, C("RANK_RANK_FACTOR") * max_plates):
+        r = plate_rect(scores[i])
+        if any(same_plate(r, plate_rect(scores[k])) for k in kept):
+            continue
+        kept.append(i)
+        if len(kept) == max_plates:
+            break
+    return kept

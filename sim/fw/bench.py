@@ -5,14 +5,14 @@ With -icount shift=0 every guest instruction takes 1 ns of virtual time and SysT
 processor clock, so FRAME_ACK.cycles are 0.168 x the instructions executed. Reported: instructions and what
 they would take at 168 MHz with one cycle per instruction (a floor: the real M4 needs more for loads, branches
 and flash wait states). FRAME_ACK.cycles counts what the build's PFCW_APP_BENCH_STAGE says (app_cycles: total,
-corners, pose, track_warn), so the bench builds four targets (build/fw/bench/<stage>/), each configured at
+corners, classify, pose, track_warn), so the bench builds five targets (build/fw/bench/<stage>/), each configured at
 boot with the short scenario's preset (sim/fw/pipeline.py), and runs the same link stream through each:
 
 - the short scenario's first 24 frames (its preliminary and collision onsets), only the ROIs whose corners
   are found (one real candidate a frame): warms the tracker up to a confirmed, warned track;
 - then 6 frames of 4 candidates: the plate's record and ROI of the scenario frame, four times.
 
-Rows: corners per candidate, pose per candidate (IPPE, width, cand_from_pose), track + TTC + warn per frame,
+Rows: corners, classify and pose (IPPE, width, cand_from_pose) per candidate, track + TTC + warn per frame,
 the whole frame (link parsing of every byte included) for 1 and for 4 candidates; medians.
 
     python -m sim.fw.bench --json build/bench/fw.json     # also writes build/bench/fw.md
@@ -40,7 +40,7 @@ MHZ = 168
 BUDGET_MS = 5.0
 FLASH_BUDGET, RAM_BUDGET = 64 * 1024, 64 * 1024
 _CYC = TABLE.enum("app_cycles")
-STAGES = {s: _CYC.value(s) for s in ("total", "corners", "pose", "track_warn")}
+STAGES = {s: _CYC.value(s) for s in ("total", "corners", "classify", "pose", "track_warn")}
 REPO = Path(__file__).resolve().parents[2]
 N_WARM, N_FOUR = 24, 6
 
@@ -104,6 +104,7 @@ def run() -> dict[str, Any]:
         return float(np.median([cycles[name][k] / TICKS_PER_INSN / n_cand[k] for k in one + four]))
 
     rows = [("corner extraction, per candidate", per_cand("corners")),
+            ("plate type (classify), per candidate", per_cand("classify")),
             ("pose solve (IPPE + measurement), per candidate", per_cand("pose")),
             ("track + TTC + warn, per frame (1 candidate)", med("track_warn", one)),
             ("track + TTC + warn, per frame (4 candidates)", med("track_warn", four)),

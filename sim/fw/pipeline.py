@@ -276,11 +276,12 @@ def run_twin(chunks: list[bytes], times: list[int], cfg: A.AppConfig, profile: i
     return Run(hmi, levels, ttcs, acks, dict(a.count))
 
 
-def run_c(chunks: list[bytes], times: list[int], cfg: A.AppConfig, profile: int = 0) -> Run:
+def run_c(chunks: list[bytes], times: list[int], cfg: A.AppConfig, profile: int = 0, lib: Any = None) -> Run:
+    """The host build (or lib, e.g. the host-san one) on the chunks, configured with cfg."""
     from sim.fw import api
     from sim.fw.host import library
 
-    app = api.CApp(library(), profile)
+    app = api.CApp(library() if lib is None else lib, profile)
     st = app.configure(cfg.to_bytes())
     assert st == A.CFG_OK, f"pfcw_app_configure: {st}"
     tx = bytearray(app.tx_drain())
@@ -359,9 +360,57 @@ def compare_recording(r: Recording) -> dict[str, Any]:
     }
 
 
+def corrupt_pixels(r: Recording, seed: int) -> Recording:
+    """Hostile pixels with valid framing: in about half the ROIs a few rectangles of noise, saturation or a
+    constant (the CRC is made anew when the stream is built), so they reach corners, classify and pose."""
+    rng = np.random.default_rng(seed)
+    frames = []
+    for f in r.frames:
+        rois = []
+        for k, x0, y0, w, h, px in f.rois:
+            a = np.frombuffer(px, np.uint8).reshape(h, w, 3).copy()
+            if rng.random() < 0.5:
+                for _ in range(int(rng.integers(1, 4))):
+                    ya, xa = int(rng.integers(0, h)), int(rng.integers(0, w))
+                    yb, xb = ya + int(rng.integers(1, h + 1)), xa + int(rng.integers(1, w + 1))
+                    kind = rng.random()
+                    blk = a[ya:yb, xa:xb]
+                    blk[...] = (rng.integers(0, 256, blk.shape, dtype=np.uint8) if kind < 0.5
+                                else np.uint8(255 if kind < 0.75 else int(rng.integers(0, 256))))
+            rois.append((k, x0, y0, w, h, a.tobytes()))
+        frames.append(replace(f, rois=rois))
+    return replace(r, frames=frames)
+
+
+def san_main(inp: str, out: str) -> None:
+    """Subprocess side of the sanitizer run (LD_PRELOAD libasan): the host-san build on pickled (chunks,
+    times, config bytes); the Run's HMI bytes, levels, acks and counters pickled to out."""
+    import ctypes
+    import pickle
+
+    from sim.fw import api
+    from sim.fw.host import build
+
+    chunks, times, cfg_bytes = pickle.loads(Path(inp).read_bytes())
+    app = api.CApp(ctypes.CDLL(str(build("host-san"))))
+    assert app.configure(cfg_bytes) == A.CFG_OK
+    hmi = []
+    for c, t in zip(chunks, times, strict=True):
+        pos = 0
+        while pos < len(c):
+            pos += app.rx(c, t, pos)[1]
+        hmi.append(app.hmi_drain())
+        app.tx_drain()
+    Path(out).write_bytes(pickle.dumps((hmi, app.counters()[0])))
+
+
 if __name__ == "__main__":
     # python -m sim.fw.pipeline [--json OUT] [GAP_M SPEED_MPS DURATION_S]
+    # python -m sim.fw.pipeline --san IN.pkl OUT.pkl   (the sanitizer subprocess)
     args = sys.argv[1:]
+    if args[:1] == ["--san"]:
+        san_main(args[1], args[2])
+        sys.exit(0)
     rest = args[2:] if args[:1] == ["--json"] else args
     res = compare(short_spec(float(rest[2]), float(rest[0]), float(rest[1])) if len(rest) == 3 else None)
     if args[:1] == ["--json"] and len(args) > 1:

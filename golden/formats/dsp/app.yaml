@@ -49,9 +49,10 @@ enums:
     meaning: "what FRAME_ACK.cycles counts: the build's PFCW_APP_BENCH_STAGE (-D, default total); sim/fw/bench.py builds one target per value"
     values:
       - {name: total, value: 0, meaning: "everything in pfcw_app_rx and the frame's processing (the default)"}
-      - {name: corners, value: 1, meaning: "pfcw_corners_extract and pfcw_classify_plate over the frame's ROIs"}
-      - {name: pose, value: 2, meaning: "the pose stage over the frame's candidates (IPPE, width, cand_from_pose); classify runs with corners"}
+      - {name: corners, value: 1, meaning: "pfcw_corners_extract over the frame's ROIs"}
+      - {name: pose, value: 2, meaning: "the pose stage over the frame's candidates (IPPE, width, cand_from_pose)"}
       - {name: track_warn, value: 3, meaning: "pfcw_track_update, threat selection, TTC and the warning tick"}
+      - {name: classify, value: 4, meaning: "pfcw_classify_plate over the frame's ROIs with OK corners"}
 dsp_constants:
   - {name: APP_FW_VERSION, value: 2, meaning: "firmware version in READY (2: the DSP pipeline integrated)"}
   - {name: APP_WATCHDOG_MS, value: 1000, meaning: "no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame"}

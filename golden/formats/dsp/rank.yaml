@@ -66,7 +66,8 @@ dsp_constants:
   - {name: RANK_MIN_CHAR_PM, value: 500, meaning: "RankParams.min_char: the plate decision, char_row evidence at least this"}
   - {name: RANK_MIN_SCORE_PM, value: 350, meaning: "rank_candidates min_score"}
   - {name: RANK_REL_THRESHOLD_PM, value: 500, meaning: "rank_candidates rel_threshold (of the best total)"}
-  - {name: RANK_MAX_CANDIDATES, value: 64, meaning: "candidates ranked per frame at most (the record list of a frame)"}
+  - {name: RANK_SAME_PLATE_IOU_PM, value: 500, meaning: "golden.detect.SAME_PLATE_IOU: a lower-ranked winner whose box overlaps a kept one this much (IoU) is a second record of it"}
+  - {name: RANK_RANK_FACTOR, value: 4, meaning: "golden.detect.dsp_side ranks up to this many times max_plates before the overlap merge"}
   - {name: RANK_DARK_MAX, value: 60, meaning: "colour.DARK_MAX"}
   - {name: RANK_WHITE_MIN, value: 100, meaning: "colour.WHITE_MIN"}
   - {name: RANK_WHITE_CHROMA, value: 30, meaning: "colour.WHITE_CHROMA"}
