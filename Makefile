@@ -44,6 +44,9 @@ bench: setup  ## benchmarks: JSON + Markdown under build/bench, as ratios agains
 	$(PLATEFCW) bench hls    --json $(BUILD)/bench/hls.json
 	$(PLATEFCW) bench rtl    --json $(BUILD)/bench/rtl.json
 	$(PLATEFCW) bench sweep  --json $(BUILD)/bench/sweep.json
+	$(MAKE) firmware
+	$(PLATEFCW) bench fw     --json $(BUILD)/bench/fw.json
+	$(PLATEFCW) bench fwpose --json $(BUILD)/bench/fwpose.json
 	@cat $(BUILD)/bench/*.md
 
 clean:  ## remove build outputs

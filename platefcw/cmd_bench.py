@@ -71,6 +71,26 @@ def _sweep(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     return result, markdown(result)
 
 
+def _fw(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from sim.fw.bench import markdown, run
+
+    result = run()
+    return result, markdown(result)
+
+
+def _fwpose(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from sim.fw.bench_pose import run_bench
+
+    result = run_bench(args.n or 100_000, seed=args.seed)
+    rows = ["| solver | fixed-point C quads/s | float numpy quads/s | C / float |", "|---|---:|---:|---:|"]
+    for s in ("ippe", "paper"):
+        q = result["quads_per_s"]
+        rows.append(f"| {s} | {q[f'c-{s}']:,.0f} | {q[f'float-{s}']:,.0f} | {result[f'{s}_c_over_float']:.2f} |")
+    return result, (f"Pose solve on the host, {result['n']} bench quads ({result['camera']}, {result['plate']}): "
+                    "the firmware's fixed-point C (one quad per call in a C batch loop) against the golden float "
+                    "reference (numpy, vectorised over the batch).\n\n" + "\n".join(rows) + "\n")
+
+
 BENCHES: dict[str, tuple[Callable[[argparse.Namespace], tuple[dict[str, Any], str]], str]] = {
     "pose": (_pose, "pose solvers: range RMS error and rotation error by range band and corner noise, "
                     "ratio to the Cramer-Rao bound, speed against OpenCV's IPPE"),
@@ -80,6 +100,9 @@ BENCHES: dict[str, tuple[Callable[[argparse.Namespace], tuple[dict[str, Any], st
     "hls": (_hls, "HLS C-simulation frames/s at 1280x960 against the golden numpy stages, side by side"),
     "rtl": (_rtl, "RTL in the Verilator harness: cycles per frame vs W x H, last pixel -> last record latency, "
                   "simulation cycles/s"),
+    "fw": (_fw, "DSP firmware in QEMU (netduinoplus2, -icount shift=0): instructions per stage and per frame "
+                "(1 and 4 candidates) as ms at 168 MHz, flash and RAM, against the 5 ms / 64 KB budgets"),
+    "fwpose": (_fwpose, "fixed-point pose solve (IPPE, paper) on the host: C quads/s against the float reference"),
     "sweep": (_sweep, "scenario sweep: trials/min in process and on LocalClusters of 1 and 2 workers (golden "
                       "engine, LVS cut to 2 s; --n trials, default 8)"),
 }

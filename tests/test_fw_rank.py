@@ -1,5 +1,16 @@
-"""Rank (first part): the character-row evidence of plate candidates in fixed point, as a specification.
+"""Rank in fixed point (firmware/src/rank.c + charrow.c, twins golden/fixed/rank_q.py + charrow_q.py), as a
+specification:
 
+- pfcw_rank_score (score_candidate of one record, corner fits included) equals its twin byte for byte (the
+  rank_score message and the kept corners_result) on every candidate record of the vector suite, given the whole
+  frame and given only the link's window (the candidate's pfcw_corners_roi rectangle); the Cortex-M4F build on
+  QEMU's netduinoplus2 gives the same bytes; the twin follows golden.plate.rank.score_candidate (same decision
+  and plate box on every candidate it scores, terms within half a Q16 step but where golden's small-box retry
+  with a wider corner margin fits and the firmware's fixed-margin corner ROI cannot); the selection
+  (pfcw_rank_select) and the frame's plates with the overlap merge (pfcw_rank_plates) equal the twin and golden
+  (rank_candidates, detect.dsp_side) where golden picks nothing beyond the corner work area;
+- the colour classes equal golden.plate.colour on all 2^24 colours (C == twin) and on every 5th (twin == float);
+  ramps, aspect (ln, exp), character evidence, total, decision: C == twin, losses against the float printed;
 - firmware/src/charrow.c equals its twin golden/fixed/charrow_q.py byte for byte (the rank_charrow message, and
   the band_transitions / stroke_extrema values) on every candidate record of every frame of the default vector
   suite (the ROI golden.plate.rank.score_candidate searches: the box grown by its corner margins), on random
@@ -772,3 +783,35 @@ def test_cortex_m4_in_qemu_is_bit_exact(suite_frames: list[Frame], twin_scores: 
           f"about {int(fields['ticks']) / 0.168 / n:,.0f} instructions per candidate on average, "
           f"{int(fields['worst']) / 0.168:,.0f} at most")
     assert fields["mismatches"] == "0" and run.returncode == 0, f"first differing case {fields['first']}"
+
+
+def test_score_malformed_inputs_give_status_codes(lib_score: ScoreRunner) -> None:
+    from golden.fixed import rank_q as rq
+    lib = lib_score.lib
+    frame = np.full((60, 100, 3), 120, np.uint8)
+    frame[20:40, 20:80] = 230
+    frame[25:35, 24:76:6] = 10
+    cases = [((30, 10, 20, 30), None, rq.RS_BAD_INPUT), ((10, 30, 40, 20), None, rq.RS_BAD_INPUT),
+             ((-20, -20, -1, 30), None, rq.RS_OUT_OF_IMAGE), ((100, 0, 120, 30), None, rq.RS_OUT_OF_IMAGE),
+             ((10, 10, 15, 30), None, rq.RS_TOO_SMALL), ((10, 10, 40, 12), None, rq.RS_TOO_SMALL),
+             ((20, 20, 79, 39), (15, 15, 85, 45), rq.RS_OUTSIDE_WINDOW), ((20, 20, 79, 39), None, rq.RS_OK),
+             ((20, 20, 79, 39), (0, 0, 100, 59), rq.RS_BAD_INPUT)]
+    for box, win, want in cases:
+        tw = rq.score(frame, box, -1, win)
+        assert tw.status == want, (box, win, tw.status)
+        if win is not None and win[2] >= 100:  # a window beyond the frame: the C is told its real size
+            st = lib.pfcw_rank_score(frame.ctypes.data, 0, 0, 101, 60, 303, 100, 60, *box, -1, lib_score.work,
+                                     lib_score.out)
+            assert st == want
+            continue
+        st, raw = lib_score.score(frame, box, -1, win)
+        assert st == want and raw == tw.pack(), (box, win)
+    w, o = lib_score.work, lib_score.out
+    ptr = frame.ctypes.data
+    assert lib.pfcw_rank_score(None, 0, 0, 100, 60, 300, 100, 60, 20, 20, 79, 39, -1, w, o) == rq.RS_BAD_INPUT
+    assert lib.pfcw_rank_score(ptr, 0, 0, 100, 60, 300, 100, 60, 20, 20, 79, 39, -1, None, o) == rq.RS_BAD_INPUT
+    assert lib.pfcw_rank_score(ptr, 0, 0, 100, 60, 300, 100, 60, 20, 20, 79, 39, -1, w, None) == rq.RS_BAD_INPUT
+    assert lib.pfcw_rank_score(ptr, 0, 0, 100, 60, 299, 100, 60, 20, 20, 79, 39, -1, w, o) == rq.RS_BAD_INPUT
+    assert lib.pfcw_rank_score(ptr, 0, 0, 100, 60, 300, 0, 60, 20, 20, 79, 39, -1, w, o) == rq.RS_BAD_INPUT
+    assert lib.pfcw_rank_score(ptr, -1, 0, 100, 60, 300, 100, 60, 20, 20, 79, 39, -1, w, o) == rq.RS_BAD_INPUT
+    assert np.frombuffer(o.raw, "<i4")[0] == rq.RS_BAD_INPUT

@@ -33,7 +33,7 @@ typedef struct pfcw_charrow_stat {
     int32_t area;
 } pfcw_charrow_stat_t;
 
-/* The work area (about 70 KB with the table's sizes). Give it static storage. */
+/* The work area (81 KB with the table's sizes, 48 KB of it the search image). Give it static storage. */
 typedef struct pfcw_charrow_work {
     uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];          /* the search image */
     uint16_t lab[2][PFCW_RANK_MAX_ROI_W];              /* labels of the previous and the current row */

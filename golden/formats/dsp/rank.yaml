@@ -1,5 +1,6 @@
-# rank: the plate/no-plate decision on FPGA candidates (golden/plate/rank.py). First part in firmware: the
-# character-row evidence (golden/plate/charrow.py) in golden/fixed/charrow_q.py and firmware/src/charrow.c.
+# rank: the plate/no-plate decision and ranking of the FPGA candidates (golden/plate/rank.py, the selection of
+# golden/detect.py dsp_side): golden/fixed/rank_q.py + firmware/src/rank.c, with the character-row evidence
+# (golden/plate/charrow.py) in golden/fixed/charrow_q.py + firmware/src/charrow.c.
 # The float constants of golden.plate.charrow are written here as exact integer ratios (num / den) so that
 # every comparison is a cross-multiplication; tests/test_fw_rank.py checks each against the float module.
 q_formats:
