@@ -17,9 +17,6 @@ from __future__ import annotations
 
 import ctypes
 import math
-import os
-import subprocess
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,7 +30,8 @@ from golden.formats import TABLE
 from golden.plate import classify as gc
 from golden.plate.colour import DARK_MAX, HUE_BANDS, WHITE_CHROMA, WHITE_MIN, WHITE_REL, PixelClass, classify_pixels
 from golden.plates import PLATES
-from sim.fw.host import build, library
+from sim.fw.harness import run_san_script
+from sim.fw.host import library
 
 I32 = ctypes.c_int32
 Box = tuple[int, int, int, int]
@@ -438,13 +436,4 @@ print("ok")
 def test_sanitizer_build_is_clean() -> None:
     """ASan + UBSan build (firmware/Makefile host-san) on random boxes and quads over a noise frame with a
     plate, in a child process (the sanitizer runtime must be preloaded); C == twin there too."""
-    lib = build("host-san")
-    rt = [subprocess.run(["gcc", f"-print-file-name={n}"], capture_output=True, text=True, check=True).stdout.strip()
-          for n in ("libasan.so", "libubsan.so")]
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    env = {**os.environ, "LD_PRELOAD": " ".join(rt), "ASAN_OPTIONS": "detect_leaks=0",
-           "UBSAN_OPTIONS": "halt_on_error=1:print_stacktrace=1"}
-    r = subprocess.run([sys.executable, "-c", SAN_SCRIPT.format(root=root, lib=str(lib))], capture_output=True,
-                       text=True, env=env, cwd=root, check=False, timeout=300)
-    assert r.returncode == 0 and r.stdout.strip().endswith("ok"), r.stdout[-2000:] + r.stderr[-4000:]
-    assert "runtime error" not in r.stderr, r.stderr[-4000:]
+    run_san_script(SAN_SCRIPT)

@@ -21,8 +21,6 @@ from __future__ import annotations
 import ctypes
 import inspect
 import math
-import os
-import subprocess
 import sys
 from collections import Counter
 from collections.abc import Iterator
@@ -43,7 +41,8 @@ from golden.plate import channels as gch
 from golden.plate import edges as gedges
 from golden.plate import linefit as glinefit
 from golden.plate.corners import CornerParams, CornerResult, extract_corners
-from sim.fw.host import build, library
+from sim.fw.harness import case_main, px_case_table, run_case_table, run_san_script, tools_missing
+from sim.fw.host import library
 from sim.scene import Effects, Scene, Vehicle, render
 from sim.vectors import default_suite
 
@@ -456,16 +455,7 @@ print("ok")
 def test_sanitizer_build_is_clean() -> None:
     """ASan + UBSan build (firmware/Makefile host-san) on a plate and random boxes over synthetic frames, in a
     child process (the sanitizer runtime must be preloaded); C == twin there too."""
-    lib = build("host-san")
-    rt = [subprocess.run(["gcc", f"-print-file-name={n}"], capture_output=True, text=True, check=True).stdout.strip()
-          for n in ("libasan.so", "libubsan.so")]
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    env = {**os.environ, "LD_PRELOAD": " ".join(rt), "ASAN_OPTIONS": "detect_leaks=0",
-           "UBSAN_OPTIONS": "halt_on_error=1:print_stacktrace=1"}
-    r = subprocess.run([sys.executable, "-c", SAN_SCRIPT.format(root=root, lib=str(lib))], capture_output=True,
-                       text=True, env=env, cwd=root, check=False, timeout=300)
-    assert r.returncode == 0 and r.stdout.strip().endswith("ok"), r.stdout[-2000:] + r.stderr[-4000:]
-    assert "runtime error" not in r.stderr, r.stderr[-4000:]
+    run_san_script(SAN_SCRIPT)
 
 
 # ---------------------------------------------------------------- twin vs float
@@ -526,33 +516,8 @@ def test_eu_band_moves_the_left_side_out() -> None:
 
 # ---------------------------------------------------------------- Cortex-M4F (QEMU netduinoplus2)
 
-QEMU_MAIN = r"""
-#include <stdint.h>
-#include <string.h>
-#include "pfcw_corners.h"
-#include "port.h"
-#include "cases.inc"
-static pfcw_corners_work_t work; /* static storage, as on the DSP */
-static void say(const char *s)
-{
-    register uint32_t r0 __asm("r0") = 0x04u; /* SYS_WRITE0 */
-    register const char *r1 __asm("r1") = s;
-    __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-}
-static char *put_u32(char *p, uint32_t v)
-{
-    char tmp[10];
-    int n = 0;
-    do { tmp[n++] = (char)('0' + v % 10u); v /= 10u; } while (v != 0u);
-    while (n > 0) { *p++ = tmp[--n]; }
-    return p;
-}
-int main(void)
-{
-    pfcw_port_clock_init();
-    pfcw_systick_init();
-    uint32_t bad = 0, first = N_CASES, ticks = 0, worst = 0;
-    for (uint32_t i = 0; i < N_CASES; i++) {
+QEMU_MAIN = case_main("pfcw_corners.h", tag="PFCW_CORNERS", decls="uint32_t ticks = 0, worst = 0;", statics="""
+static pfcw_corners_work_t work; /* static storage, as on the DSP */""", body="""
         const case_t *c = &cases[i];
         pfcw_corners_result_t r;
         uint32_t t0 = pfcw_port_cycles();
@@ -561,21 +526,7 @@ int main(void)
         uint32_t dt = pfcw_port_cycles() - t0;
         ticks += dt;
         worst = dt > worst ? dt : worst;
-        if (memcmp(&r, c->want, sizeof r) != 0) { bad++; first = first < i ? first : i; }
-    }
-    char buf[128], *p = buf;
-    const char *k[4] = {"PFCW_CORNERS mismatches=", " first=", " ticks=", " worst="};
-    const uint32_t v[4] = {bad, first, ticks, worst};
-    for (int j = 0; j < 4; j++) {
-        for (const char *q = k[j]; *q; q++) { *p++ = *q; }
-        p = put_u32(p, v[j]);
-    }
-    *p++ = '\n';
-    *p = 0;
-    say(buf);
-    pfcw_port_exit(bad != 0u);
-}
-"""
+        MISMATCH_IF(memcmp(&r, c->want, sizeof r) != 0);""", report=[("ticks", "ticks"), ("worst", "worst")])
 
 
 def test_cortex_m4_in_qemu_is_bit_exact(render_cases: list[Case], suite_cases: list[Case], tmp_path: Path) -> None:
@@ -583,49 +534,23 @@ def test_cortex_m4_in_qemu_is_bit_exact(render_cases: list[Case], suite_cases: l
     in static RAM, run on QEMU's netduinoplus2: byte-identical to the twin on rendered plates and suite
     candidates (ROIs cut as the link would send them); the cost is printed as QEMU instructions (-icount
     shift=0: SysTick advances 0.168 per instruction at 168 MHz)."""
-    import shutil
-    if shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None:
+    if tools_missing():
         pytest.skip("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
     fits = [k for k in render_cases + suite_cases[::25] if k.twin.status != cq.TOO_LARGE]
     picked = [k for k in fits if k.twin.status == cq.OK][:10] + [k for k in fits if k.twin.status != cq.OK][:6]
-    parts, rows = [], []
-    for i, k in enumerate(picked):
+    table = []
+    for k in picked:
         H, W = k.frame.shape[:2]
         st, (rx0, ry0, rx1, ry1), _ = cq.roi(k.box, W, H)
         assert st == cq.OK
-        roi = np.ascontiguousarray(k.frame[ry0:ry1 + 1, rx0:rx1 + 1]).ravel()
-        parts.append(f"static const uint8_t px{i}[{roi.size}] = {{{','.join(map(str, roi.tolist()))}}};\n")
+        roi = np.ascontiguousarray(k.frame[ry0:ry1 + 1, rx0:rx1 + 1])
         w, h = rx1 - rx0 + 1, ry1 - ry0 + 1
-        args = [rx0, ry0, w, h, 3 * w, *k.box, W, H]
-        want = ",".join(str(v) for v in k.twin.words())
-        rows.append(f"{{px{i}, {{{','.join(map(str, args))}}}, {{{want}}}}}")
-    n_words = cq.RESULT.bytes // 4
-    inc = ("".join(parts) + f"#define N_CASES {len(picked)}u\n"
-           + f"typedef struct {{ const uint8_t *px; int32_t a[11]; int32_t want[{n_words}]; }} case_t;\n"
-           + "static const case_t cases[N_CASES] = {\n" + ",\n".join(rows) + "\n};\n")
-    (tmp_path / "cases.inc").write_text(inc)
-    (tmp_path / "main.c").write_text(QEMU_MAIN)
-    fw = Path(__file__).resolve().parents[1] / "firmware"
-    port = fw / "port" / "stm32f405"
-    mcu = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
-    srcs = [fw / "src" / f for f in ("fxmath.c", "corners.c")] + [port / "startup.c", port / "port.c"]
-    elf = tmp_path / "corners.elf"
-    built = subprocess.run(["arm-none-eabi-gcc", *mcu, "-mgeneral-regs-only", "-O2", "-std=gnu11",
-                            "-ffunction-sections", "-fdata-sections", "-ffreestanding", "-Wall", "-Wextra", "-Werror",
-                            f"-I{fw / 'include'}", f"-I{port}", f"-I{tmp_path}", *map(str, srcs),
-                            str(tmp_path / "main.c"), "-nostartfiles", "--specs=nano.specs", "--specs=nosys.specs",
-                            "-Wl,--gc-sections", f"-T{port / 'stm32f405.ld'}", "-Wl,--no-warn-rwx-segments",
-                            "-o", str(elf)], capture_output=True, text=True, check=False)
-    assert built.returncode == 0, built.stderr[-3000:]
-    run = subprocess.run(["qemu-system-arm", "-M", "netduinoplus2", "-display", "none", "-monitor", "none",
-                          "-serial", "null", "-kernel", str(elf), "-semihosting-config", "enable=on,target=native",
-                          "-icount", "shift=0"], capture_output=True, text=True, check=False, timeout=300)
-    out = run.stdout + run.stderr  # semihosting SYS_WRITE0 goes to one or the other by QEMU version
-    line = next((ln[ln.index("PFCW_CORNERS"):] for ln in out.splitlines() if "PFCW_CORNERS" in ln), "")
-    assert line, f"no report from the firmware (exit {run.returncode}): {run.stdout[-500:]} {run.stderr[-500:]}"
-    fields = dict(kv.split("=") for kv in line.split()[1:])
+        table.append((roi, [rx0, ry0, w, h, 3 * w, *k.box, W, H], k.twin.words()))
+    fields, code = run_case_table(tmp_path, tag="PFCW_CORNERS", main=QEMU_MAIN,
+                                  cases=px_case_table(table, 11, cq.RESULT.bytes // 4),
+                                  sources=("fxmath.c", "corners.c"))
     n = len(picked)
     print(f"\nCortex-M4F on QEMU: {n} ROIs, mismatches {fields['mismatches']}; about "
           f"{int(fields['ticks']) / 0.168 / n:,.0f} instructions per ROI on average, "
           f"{int(fields['worst']) / 0.168:,.0f} at most")
-    assert fields["mismatches"] == "0" and run.returncode == 0, f"first differing case {fields['first']}"
+    assert fields["mismatches"] == "0" and code == 0, f"first differing case {fields['first']}"

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from golden.fixed import fxmath as fx
+from sim.fw.harness import declare
 from sim.fw.host import library
 
 I32, I64, U64 = ctypes.c_int32, ctypes.c_int64, ctypes.c_uint64
@@ -27,10 +28,7 @@ def c() -> ctypes.CDLL:
            "pfcw_div_q": ([I64, I64, ctypes.c_int, ctypes.POINTER(FLAGS)], I32),
            "pfcw_isqrt64": ([U64], ctypes.c_uint32),
            "pfcw_sqrt_q": ([I32, ctypes.c_int, ctypes.POINTER(FLAGS)], I64)}
-    for name, (args, res) in sig.items():
-        f = getattr(lib, name)
-        f.argtypes, f.restype = args, res
-    return lib
+    return declare(lib, sig)
 
 
 def _both(c_fn, py_fn, *args):  # type: ignore[no-untyped-def]

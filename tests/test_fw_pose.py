@@ -35,6 +35,7 @@ from golden.pose import solve_ippe
 from golden.pose import validate as gval
 from golden.pose.common import Intrinsics, PoseBatch, PoseStatus
 from sim.fw.bench_pose import CCam, CPlate, c_solve, declare, golden_solve, make_cases
+from sim.fw.harness import c_array, case_main, run_case_table, tools_missing
 from sim.fw.host import FW_DIR, library
 
 F64 = NDArray[np.float64]
@@ -193,15 +194,22 @@ def test_classify_quad_matches_twin_at_the_thresholds(lib: ctypes.CDLL) -> None:
 
 # ---- C == twin, bit for bit -----------------------------------------------------------------------------------
 
-def test_c_equals_twin_bit_for_bit(runs: list[Run]) -> None:
+def check_c_equals_twin(runs: list[Run], solver: str) -> None:
+    """C == twin byte for byte on every run's quads, over 100,000 of them from the bench (also
+    tests/test_fw_pose_paper.py)."""
     total = 0
     for r in runs:
         diff = first_difference(r.c_out, r.twin.records())
         assert diff is None, f"{r.camera.name}: {diff}"
         total += r.c_out.shape[0]
     n_bench = sum(r.n_bench for r in runs)
-    print(f"\nC == twin byte for byte on {total} quads ({n_bench} bench, {total - n_bench} wild or degenerate)")
+    print(f"\n{solver}: C == twin byte for byte on {total} quads ({n_bench} bench, {total - n_bench} wild or "
+          f"degenerate)")
     assert n_bench >= 100_000
+
+
+def test_c_equals_twin_bit_for_bit(runs: list[Run]) -> None:
+    check_c_equals_twin(runs, "IPPE")
 
 
 def test_every_status_path_is_hit(runs: list[Run], lib: ctypes.CDLL) -> None:
@@ -370,33 +378,8 @@ def test_sanitizers_run_the_cases_clean(runs: list[Run], lib: ctypes.CDLL, tmp_p
 
 # ---- on the Cortex-M4F (QEMU netduinoplus2) ---------------------------------------------------------------
 
-QEMU_MAIN = r"""
-#include <stdint.h>
-#include <string.h>
-#include "pfcw_pose.h"
-#include "port.h"
-/* N_CASES; cases[i] = 8 corners, fx, fy, cx, cy, width, height; want_*[i] = the twin's pose_result words */
-#include "cases.inc"
-static void say(const char *s)
-{
-    register uint32_t r0 __asm("r0") = 0x04u; /* SYS_WRITE0 */
-    register const char *r1 __asm("r1") = s;
-    __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-}
-static char *put_u32(char *p, uint32_t v)
-{
-    char tmp[10];
-    int n = 0;
-    do { tmp[n++] = (char)('0' + v % 10u); v /= 10u; } while (v != 0u);
-    while (n > 0) { *p++ = tmp[--n]; }
-    return p;
-}
-int main(void)
-{
-    pfcw_port_clock_init();
-    pfcw_systick_init();
-    uint32_t bad = 0, first = N_CASES, t_ippe = 0, t_paper = 0;
-    for (uint32_t i = 0; i < N_CASES; i++) {
+# cases.inc: N_CASES; cases[i] = 8 corners, fx, fy, cx, cy, width, height; want_*[i] = the twin's pose_result words
+QEMU_MAIN = case_main("pfcw_pose.h", tag="PFCW_POSE", decls="uint32_t t_ippe = 0, t_paper = 0;", body="""
         const int32_t *c = cases[i];
         const pfcw_pose_camera_t cam = {c[8], c[9], c[10], c[11]};
         const pfcw_pose_plate_t plate = {c[12], c[13]};
@@ -404,38 +387,19 @@ int main(void)
         uint32_t t0 = pfcw_port_cycles();
         (void)pfcw_pose_ippe(c, &cam, &plate, &r);
         t_ippe += pfcw_port_cycles() - t0;
-        if (memcmp(&r, want_ippe[i], sizeof r) != 0) { bad++; first = first < i ? first : i; }
+        MISMATCH_IF(memcmp(&r, want_ippe[i], sizeof r) != 0);
         t0 = pfcw_port_cycles();
         (void)pfcw_pose_paper(c, &cam, &plate, &r);
         t_paper += pfcw_port_cycles() - t0;
-        if (memcmp(&r, want_paper[i], sizeof r) != 0) { bad++; first = first < i ? first : i; }
-    }
-    char buf[128], *p = buf;
-    const char *k[4] = {"PFCW_POSE mismatches=", " first=", " ippe_ticks=", " paper_ticks="};
-    const uint32_t v[4] = {bad, first, t_ippe, t_paper};
-    for (int j = 0; j < 4; j++) {
-        for (const char *q = k[j]; *q; q++) { *p++ = *q; }
-        p = put_u32(p, v[j]);
-    }
-    *p++ = '\n';
-    *p = 0;
-    say(buf);
-    pfcw_port_exit(bad != 0u);
-}
-"""
-
-
-def _c_array(name: str, rows: NDArray[np.int64], ctype: str, width: int) -> str:
-    body = ",\n".join("{" + ",".join(str(int(v)) for v in row) + "}" for row in rows)
-    return f"static const {ctype} {name}[N_CASES][{width}] = {{\n{body}\n}};\n"
+        MISMATCH_IF(memcmp(&r, want_paper[i], sizeof r) != 0);""", report=[("ippe_ticks", "t_ippe"),
+                                                                          ("paper_ticks", "t_paper")])
 
 
 def test_cortex_m4_in_qemu_is_bit_exact(runs: list[Run], tmp_path: Path) -> None:
     """Both solvers built for the Cortex-M4F with the target flags (firmware/Makefile TGT_CFLAGS) and run on
     QEMU's netduinoplus2: byte-identical to the twin on a sample of every camera's cases; the cost per solve
     is printed as QEMU instructions (-icount shift=0: SysTick advances 0.168 per instruction)."""
-    import shutil
-    if shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None:
+    if tools_missing():
         pytest.skip("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
     rows_c, rows_w = [], []
     for r in runs:
@@ -450,30 +414,12 @@ def test_cortex_m4_in_qemu_is_bit_exact(runs: list[Run], tmp_path: Path) -> None
     want_p = np.concatenate([w[1] for w in rows_w])
     as_rows = [np.frombuffer(w.tobytes(), dtype="<i4").reshape(len(w), -1).astype(np.int64) for w in (want_i, want_p)]
     words = pq.RESULT_DTYPE.itemsize // 4
-    inc = (f"#define N_CASES {len(cases)}u\n" + _c_array("cases", cases, "int32_t", 14)
-           + _c_array("want_ippe", as_rows[0], "int32_t", words) + _c_array("want_paper", as_rows[1], "int32_t", words))
-    (tmp_path / "cases.inc").write_text(inc)
-    (tmp_path / "main.c").write_text(QEMU_MAIN)
-    port = FW_DIR / "port" / "stm32f405"
-    mcu = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
-    srcs = [FW_DIR / "src" / f for f in ("fxmath.c", "fxdiv.c", "pose.c")] + [port / "startup.c", port / "port.c"]
-    elf = tmp_path / "pose.elf"
-    build = subprocess.run(["arm-none-eabi-gcc", *mcu, "-mgeneral-regs-only", "-O2", "-std=c11",
-                            "-ffunction-sections", "-fdata-sections", "-ffreestanding", "-Wall", "-Wextra", "-Werror",
-                            f"-I{FW_DIR / 'include'}", f"-I{port}", f"-I{tmp_path}", *map(str, srcs),
-                            str(tmp_path / "main.c"), "-nostartfiles", "--specs=nano.specs", "--specs=nosys.specs",
-                            "-Wl,--gc-sections", f"-T{port / 'stm32f405.ld'}", "-Wl,--no-warn-rwx-segments",
-                            "-o", str(elf)], capture_output=True, text=True, check=False)
-    assert build.returncode == 0, build.stderr[-3000:]
-    run = subprocess.run(["qemu-system-arm", "-M", "netduinoplus2", "-display", "none", "-monitor", "none",
-                          "-serial", "null", "-kernel", str(elf), "-semihosting-config", "enable=on,target=native",
-                          "-icount", "shift=0"], capture_output=True, text=True, check=False, timeout=300)
-    out = run.stdout + run.stderr  # QEMU writes semihosting output to stderr
-    line = next((ln[ln.index("PFCW_POSE"):] for ln in out.splitlines() if "PFCW_POSE" in ln), "")
-    assert line, f"no report from the firmware (exit {run.returncode}): {run.stdout[-500:]} {run.stderr[-500:]}"
-    fields = dict(kv.split("=") for kv in line.split()[1:])
+    inc = (f"#define N_CASES {len(cases)}u\n" + c_array("cases", cases, "int32_t", 14)
+           + c_array("want_ippe", as_rows[0], "int32_t", words) + c_array("want_paper", as_rows[1], "int32_t", words))
+    fields, code = run_case_table(tmp_path, tag="PFCW_POSE", main=QEMU_MAIN, cases=inc,
+                                  sources=("fxmath.c", "fxdiv.c", "pose.c"), std="c11")
     n = len(cases)
     print(f"\nCortex-M4F on QEMU: {n} cases x 2 solvers, mismatches {fields['mismatches']}; per solve about "
           f"{int(fields['ippe_ticks']) / 0.168 / n:,.0f} instructions (IPPE), "
           f"{int(fields['paper_ticks']) / 0.168 / n:,.0f} (paper)")
-    assert fields["mismatches"] == "0" and run.returncode == 0, f"first differing case {fields['first']}"
+    assert fields["mismatches"] == "0" and code == 0, f"first differing case {fields['first']}"

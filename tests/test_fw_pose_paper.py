@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_fw_pose import CRAFTED_STATUS, Run, first_difference, make_runs
+from test_fw_pose import CRAFTED_STATUS, Run, check_c_equals_twin, make_runs
 
 from golden.fixed import pose_q as pq
 from golden.pose.common import PoseStatus
@@ -36,14 +36,7 @@ def _pct(a: np.ndarray) -> str:
 
 
 def test_paper_c_equals_twin_bit_for_bit(runs: list[Run]) -> None:
-    total = 0
-    for r in runs:
-        diff = first_difference(r.c_out, r.twin.records())
-        assert diff is None, f"{r.camera.name}: {diff}"
-        total += r.c_out.shape[0]
-    n_bench = sum(r.n_bench for r in runs)
-    print(f"\npaper: C == twin byte for byte on {total} quads ({n_bench} bench, {total - n_bench} wild or degenerate)")
-    assert n_bench >= 100_000
+    check_c_equals_twin(runs, "paper")
 
 
 def test_paper_statuses(runs: list[Run]) -> None:

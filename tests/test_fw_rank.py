@@ -26,9 +26,6 @@ Speed: the twin is vectorised where exact (labelling by cv2, renumbered); each c
 from __future__ import annotations
 
 import ctypes
-import os
-import subprocess
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,7 +37,8 @@ from golden.formats import TABLE
 from golden.locate.pipeline import locate_stages
 from golden.plate import charrow as gc
 from golden.plate.rank import RankParams, _grey, _grown
-from sim.fw.host import build, library
+from sim.fw.harness import case_main, px_case_table, run_case_table, run_san_script, tools_missing
+from sim.fw.host import library
 from sim.vectors import default_suite
 
 I32 = ctypes.c_int32
@@ -315,16 +313,7 @@ print("ok")
 def test_sanitizer_build_is_clean() -> None:
     """ASan + UBSan build (firmware/Makefile host-san) on random images, isolated dots and a bar grid, in a child
     process (the sanitizer runtime must be preloaded); C == twin there too."""
-    lib = build("host-san")
-    rt = [subprocess.run(["gcc", f"-print-file-name={n}"], capture_output=True, text=True, check=True).stdout.strip()
-          for n in ("libasan.so", "libubsan.so")]
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    env = {**os.environ, "LD_PRELOAD": " ".join(rt), "ASAN_OPTIONS": "detect_leaks=0",
-           "UBSAN_OPTIONS": "halt_on_error=1:print_stacktrace=1"}
-    r = subprocess.run([sys.executable, "-c", SAN_SCRIPT.format(root=root, lib=str(lib))], capture_output=True,
-                       text=True, env=env, cwd=root, check=False, timeout=300)
-    assert r.returncode == 0 and r.stdout.strip().endswith("ok"), r.stdout[-2000:] + r.stderr[-4000:]
-    assert "runtime error" not in r.stderr, r.stderr[-4000:]
+    run_san_script(SAN_SCRIPT)
 
 
 # ---------------------------------------------------------------- terms, decision, selection (rank.c, rank_q.py)
@@ -669,33 +658,8 @@ def test_frame_plates_c_equal_twin_and_follow_dsp_side(lib_score: ScoreRunner, s
     assert lib.pfcw_rank_plates(buf, 0, 0, order) == -1
 
 
-QEMU_MAIN = r"""
-#include <stdint.h>
-#include <string.h>
-#include "pfcw_rank.h"
-#include "port.h"
-#include "cases.inc"
-static pfcw_rank_work_t work; /* static storage, as on the DSP */
-static void say(const char *s)
-{
-    register uint32_t r0 __asm("r0") = 0x04u; /* SYS_WRITE0 */
-    register const char *r1 __asm("r1") = s;
-    __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-}
-static char *put_u32(char *p, uint32_t v)
-{
-    char tmp[10];
-    int n = 0;
-    do { tmp[n++] = (char)('0' + v % 10u); v /= 10u; } while (v != 0u);
-    while (n > 0) { *p++ = tmp[--n]; }
-    return p;
-}
-int main(void)
-{
-    pfcw_port_clock_init();
-    pfcw_systick_init();
-    uint32_t bad = 0, first = N_CASES, ticks = 0, worst = 0;
-    for (uint32_t i = 0; i < N_CASES; i++) {
+QEMU_MAIN = case_main("pfcw_rank.h", tag="PFCW_RANK", decls="uint32_t ticks = 0, worst = 0;", statics="""
+static pfcw_rank_work_t work; /* static storage, as on the DSP */""", body="""
         const case_t *c = &cases[i];
         static pfcw_rank_score_t r;
         uint32_t t0 = pfcw_port_cycles();
@@ -704,21 +668,7 @@ int main(void)
         uint32_t dt = pfcw_port_cycles() - t0;
         ticks += dt;
         worst = dt > worst ? dt : worst;
-        if (memcmp(&r, c->want, sizeof r) != 0) { bad++; first = first < i ? first : i; }
-    }
-    char buf[128], *p = buf;
-    const char *k[4] = {"PFCW_RANK mismatches=", " first=", " ticks=", " worst="};
-    const uint32_t v[4] = {bad, first, ticks, worst};
-    for (int j = 0; j < 4; j++) {
-        for (const char *q = k[j]; *q; q++) { *p++ = *q; }
-        p = put_u32(p, v[j]);
-    }
-    *p++ = '\n';
-    *p = 0;
-    say(buf);
-    pfcw_port_exit(bad != 0u);
-}
-"""
+        MISMATCH_IF(memcmp(&r, c->want, sizeof r) != 0);""", report=[("ticks", "ticks"), ("worst", "worst")])
 
 
 def test_cortex_m4_in_qemu_is_bit_exact(suite_frames: list[Frame], twin_scores: list[list[object]],
@@ -726,12 +676,11 @@ def test_cortex_m4_in_qemu_is_bit_exact(suite_frames: list[Frame], twin_scores: 
     """pfcw_rank_score built for the Cortex-M4F (target flags, work area in static RAM) on QEMU's netduinoplus2,
     fed the link's window (the candidate's corner ROI): byte-identical to the twin on suite candidates (plates
     and others); the cost is printed as QEMU instructions (-icount shift=0: 0.168 SysTick per instruction)."""
-    import shutil
     from pathlib import Path
 
     from golden.fixed import corners_q as cq
     from golden.fixed import rank_q as rq
-    if shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None:
+    if tools_missing():
         pytest.skip("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
     tmp = Path(str(tmp_path))
     plates, others = [], []
@@ -743,46 +692,21 @@ def test_cortex_m4_in_qemu_is_bit_exact(suite_frames: list[Frame], twin_scores: 
                 continue
             (plates if tw.plate else others).append((fr.rgb, b, a, rect))  # type: ignore[attr-defined]
     picked = plates[::max(1, len(plates) // 8)][:8] + others[::max(1, len(others) // 6)][:6]
-    parts, rows = [], []
-    for i, (frame, b, a, rect) in enumerate(picked):
+    table = []
+    for frame, b, a, rect in picked:
         H, W = frame.shape[:2]
-        px = np.ascontiguousarray(frame[rect[1]:rect[3] + 1, rect[0]:rect[2] + 1]).ravel()
-        parts.append(f"static const uint8_t px{i}[{px.size}] = {{{','.join(map(str, px.tolist()))}}};\n")
+        px = np.ascontiguousarray(frame[rect[1]:rect[3] + 1, rect[0]:rect[2] + 1])
         w, h = rect[2] - rect[0] + 1, rect[3] - rect[1] + 1
-        args = [rect[0], rect[1], w, h, 3 * w, W, H, *b, a]
-        want = ",".join(str(v) for v in np.frombuffer(rq.score(frame, b, a, rect).pack(), "<i4").tolist())
-        rows.append(f"{{px{i}, {{{','.join(map(str, args))}}}, {{{want}}}}}")
-    n_words = (rq.SCORE.bytes + cq.RESULT.bytes) // 4
-    inc = ("".join(parts) + f"#define N_CASES {len(picked)}u\n"
-           + f"typedef struct {{ const uint8_t *px; int32_t a[12]; int32_t want[{n_words}]; }} case_t;\n"
-           + "static const case_t cases[N_CASES] = {\n" + ",\n".join(rows) + "\n};\n")
-    (tmp / "cases.inc").write_text(inc)
-    (tmp / "main.c").write_text(QEMU_MAIN)
-    fw = Path(__file__).resolve().parents[1] / "firmware"
-    port = fw / "port" / "stm32f405"
-    mcu = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
-    srcs = [fw / "src" / f for f in ("fxmath.c", "corners.c", "charrow.c", "rank.c")] + [port / "startup.c",
-                                                                                          port / "port.c"]
-    elf = tmp / "rank.elf"
-    built = subprocess.run(["arm-none-eabi-gcc", *mcu, "-mgeneral-regs-only", "-O2", "-std=gnu11",
-                            "-ffunction-sections", "-fdata-sections", "-ffreestanding", "-Wall", "-Wextra", "-Werror",
-                            f"-I{fw / 'include'}", f"-I{port}", f"-I{tmp}", *map(str, srcs),
-                            str(tmp / "main.c"), "-nostartfiles", "--specs=nano.specs", "--specs=nosys.specs",
-                            "-Wl,--gc-sections", f"-T{port / 'stm32f405.ld'}", "-Wl,--no-warn-rwx-segments",
-                            "-o", str(elf)], capture_output=True, text=True, check=False)
-    assert built.returncode == 0, built.stderr[-3000:]
-    run = subprocess.run(["qemu-system-arm", "-M", "netduinoplus2", "-display", "none", "-monitor", "none",
-                          "-serial", "null", "-kernel", str(elf), "-semihosting-config", "enable=on,target=native",
-                          "-icount", "shift=0"], capture_output=True, text=True, check=False, timeout=300)
-    out = run.stdout + run.stderr
-    line = next((ln[ln.index("PFCW_RANK"):] for ln in out.splitlines() if "PFCW_RANK" in ln), "")
-    assert line, f"no report from the firmware (exit {run.returncode}): {run.stdout[-500:]} {run.stderr[-500:]}"
-    fields = dict(kv.split("=") for kv in line.split()[1:])
+        want = np.frombuffer(rq.score(frame, b, a, rect).pack(), "<i4").tolist()
+        table.append((px, [rect[0], rect[1], w, h, 3 * w, W, H, *b, a], want))
+    fields, code = run_case_table(tmp, tag="PFCW_RANK", main=QEMU_MAIN,
+                                  cases=px_case_table(table, 12, (rq.SCORE.bytes + cq.RESULT.bytes) // 4),
+                                  sources=("fxmath.c", "corners.c", "charrow.c", "rank.c"))
     n = len(picked)
     print(f"\nCortex-M4F on QEMU: {n} candidates ({min(8, len(plates))} plates), mismatches {fields['mismatches']}; "
           f"about {int(fields['ticks']) / 0.168 / n:,.0f} instructions per candidate on average, "
           f"{int(fields['worst']) / 0.168:,.0f} at most")
-    assert fields["mismatches"] == "0" and run.returncode == 0, f"first differing case {fields['first']}"
+    assert fields["mismatches"] == "0" and code == 0, f"first differing case {fields['first']}"
 
 
 def test_score_malformed_inputs_give_status_codes(lib_score: ScoreRunner) -> None:

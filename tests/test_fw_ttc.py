@@ -8,9 +8,6 @@ from __future__ import annotations
 
 import ctypes
 import math
-import os
-import subprocess
-import sys
 from functools import cache
 
 import numpy as np
@@ -19,7 +16,8 @@ import pytest
 from golden.fixed import ttc_q as tq
 from golden.formats import TABLE
 from golden.ttc import TtcConfig, TtcStatus, ttc_for_track
-from sim.fw.host import build, library
+from sim.fw.harness import run_san_script
+from sim.fw.host import library
 from sim.fw.streams import GoldenFrame, Stream, builtin_names, record, replay_golden
 
 RES = TABLE.message("ttc_result").bytes
@@ -217,18 +215,7 @@ print("ok")
 def test_sanitizer_build_is_clean_on_random_tracks() -> None:
     """ASan + UBSan build (firmware/Makefile host-san) on the random cases, in a child process (the sanitizer
     runtime must be preloaded)."""
-    lib = build("host-san")
-    asan = subprocess.run(["gcc", "-print-file-name=libasan.so"], capture_output=True, text=True,
-                          check=True).stdout.strip()
-    ubsan = subprocess.run(["gcc", "-print-file-name=libubsan.so"], capture_output=True, text=True,
-                           check=True).stdout.strip()
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    env = {**os.environ, "LD_PRELOAD": f"{asan} {ubsan}", "ASAN_OPTIONS": "detect_leaks=0",
-           "UBSAN_OPTIONS": "halt_on_error=1:print_stacktrace=1"}
-    r = subprocess.run([sys.executable, "-c", SAN_SCRIPT.format(root=root, lib=str(lib))], capture_output=True,
-                       text=True, env=env, cwd=root, check=False, timeout=300)
-    assert r.returncode == 0 and r.stdout.strip().endswith("ok"), r.stdout[-2000:] + r.stderr[-4000:]
-    assert "runtime error" not in r.stderr, r.stderr[-4000:]
+    run_san_script(SAN_SCRIPT)
 
 
 def test_twin_reference_points() -> None:

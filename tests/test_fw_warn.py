@@ -10,9 +10,6 @@ Streams: sim/fw/streams.py (one trial per built-in scenario, truth detection eng
 from __future__ import annotations
 
 import ctypes
-import os
-import subprocess
-import sys
 from dataclasses import replace
 from functools import cache
 from typing import Any
@@ -25,7 +22,8 @@ from golden.fixed import warn_q as wq
 from golden.formats import TABLE
 from golden.warn import Metric, Reason, WarnConfig, WarnLevel
 from golden.warn.config import IsoParams, MazdaParams
-from sim.fw.host import build, library
+from sim.fw.harness import declare, run_san_script
+from sim.fw.host import library
 from sim.fw.streams import GoldenFrame, Stream, builtin_names, record, replay_golden
 
 OUT = TABLE.message("warn_output").bytes
@@ -41,10 +39,7 @@ def _bind(lib: ctypes.CDLL) -> ctypes.CDLL:
         "pfcw_warn_select_threat": ([VP, ctypes.c_uint32, VP, VP, VP], ctypes.c_int),
         "pfcw_warn_confident_metrics": ([ctypes.c_int32, ctypes.c_int32, VP, VP, VP, VP, VP], ctypes.c_int),
         "pfcw_warn_config_ok": ([VP], ctypes.c_int)}
-    for name, (args, res) in sig.items():
-        f = getattr(lib, name)
-        f.argtypes, f.restype = args, res
-    return lib
+    return declare(lib, sig)
 
 
 @pytest.fixture(scope="module")
@@ -431,19 +426,7 @@ print("ok")
 
 
 def test_sanitizer_build_is_clean_on_random_sequences() -> None:
-    lib = build("host-san")
-
-    def rt(name: str) -> str:
-        return subprocess.run(["gcc", f"-print-file-name={name}"], capture_output=True, text=True,
-                              check=True).stdout.strip()
-
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    env = {**os.environ, "LD_PRELOAD": f"{rt('libasan.so')} {rt('libubsan.so')}", "ASAN_OPTIONS": "detect_leaks=0",
-           "UBSAN_OPTIONS": "halt_on_error=1:print_stacktrace=1"}
-    r = subprocess.run([sys.executable, "-c", SAN_SCRIPT.format(root=root, lib=str(lib))], capture_output=True,
-                       text=True, env=env, cwd=root, check=False, timeout=300)
-    assert r.returncode == 0 and r.stdout.strip().endswith("ok"), r.stdout[-2000:] + r.stderr[-4000:]
-    assert "runtime error" not in r.stderr, r.stderr[-4000:]
+    run_san_script(SAN_SCRIPT)
 
 
 def test_config_converter_keeps_golden_numbers() -> None:
