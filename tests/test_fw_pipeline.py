@@ -2,11 +2,12 @@
 towards a stopped car 32 m ahead, 2.5 s, a 640x480 camera without distortion) rendered and located by golden,
 its link byte stream (RECORDS, the ROIs pfcw_corners_roi cuts, OWN_MOTION, FRAME_END) through the twin
 (golden/fixed/app_q.py) and the host build: the HMI bytes are identical frame by frame, and so are the
-FRAME_ACKs, the counters and the warn stage's level and TTC every frame. Against golden's float pipeline on
+FRAME_ACKs, the counters and the warn stage's level and TTC every frame. Rank selects the plates (at most
+APP_MAX_PLATES a frame) and only those become measurements. Against golden's float pipeline on
 the same frames (sim.scenarios.runner, golden engine) the warning onsets are the same levels within a frame
 or two, with the figures printed (python -m sim.fw.pipeline prints them too). Plate types come from classify
 (use_classify = 1); the config's plate (use_classify = 0) is bit-exact too. Also: the configuration is
-checked whole (same status in C and twin), an unconfigured app runs corners only, WARN_INJECT replaces the
+checked whole (same status in C and twin), an unconfigured app runs rank and corners only, WARN_INJECT replaces the
 warn stage's output (test mode) and a time jump shows as a refused tracker update."""
 
 from __future__ import annotations
@@ -43,6 +44,8 @@ def test_scenario_hmi_bytes_c_equal_twin(figures: dict[str, Any]) -> None:
     c = f["counters"]
     assert c["frames"] == f["frames"] >= 70 and c["corners_ok"] > 0 and c["poses_ok"] > 0
     assert c["stage_failures"] == 0 and c["rois_rejected"] == 0 and c["no_warn"] == 0
+    # rank: only selected plates reach pose (non-plate blobs with a plate-like quad no longer do)
+    assert 0 < c["poses_ok"] <= c["plates"] <= A.MAX_PLATES * c["frames"] and c["poses_ok"] <= c["corners_ok"]
 
 
 def test_scenario_onsets_match_golden_float(figures: dict[str, Any]) -> None:
@@ -141,7 +144,7 @@ def test_hostile_pixels_under_asan_ubsan_equal_twin(rec: pipeline.Recording, tmp
     import subprocess
     import sys
 
-    bad = pipeline.corrupt_pixels(pipeline.corners_ok_only(rec, 40), 5)
+    bad = pipeline.corrupt_pixels(pipeline.plate_candidates_only(rec, 40), 5)
     chunks, times = pipeline.link_frames(bad), [f.time_ms for f in bad.frames]
     cfg = _config(rec)
     want = pipeline.run_twin(chunks, times, cfg)
@@ -161,3 +164,4 @@ def test_hostile_pixels_under_asan_ubsan_equal_twin(rec: pipeline.Recording, tmp
 
 def test_pipeline_figures_are_finite(figures: dict[str, Any]) -> None:
     assert figures["max_ttc_diff_s"] is not None and math.isfinite(figures["max_ttc_diff_s"])
+    assert figures["max_ttc_diff_s"] <= 0.1  # 0.053 s with rank integrated (0.29 s before: non-plate measurements)

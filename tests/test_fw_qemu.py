@@ -122,7 +122,7 @@ def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
 
 def test_qemu_scenario_pipeline_equals_twin() -> None:
     spec = pipeline.short_spec()
-    r = pipeline.corners_ok_only(pipeline.record(spec), 24)
+    r = pipeline.plate_candidates_only(pipeline.record(spec), 24)
     chunks = pipeline.link_frames(r)
     times = [f.time_ms for f in r.frames]
     cfg = pipeline.spec_config(spec)

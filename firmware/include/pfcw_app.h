@@ -1,9 +1,10 @@
 /* The DSP's per-frame main loop, portable (docs/dsp-link.md): link bytes in -> messages -> the pipeline, one
  * call per stage in pfcw_app_process_frame -> HMI frames out (USART2) and FRAME_ACK replies (USART1).
- * Which stages are integrated is APP_STAGES_INTEGRATED (also in READY.stages): corners (on each ROI as it
- * arrives, and classify with them when the config says so), pose (IPPE), track, ttc, warn, hmi. Not integrated:
- * rank (no single entry point in pfcw_rank.h yet: every record with an ROI whose corners are OK is a
- * candidate, in record order).
+ * Which stages are integrated is APP_STAGES_INTEGRATED (also in READY.stages): all of them. Rank and corners
+ * run on each ROI as it arrives (pfcw_rank_score, which fits the corners itself; then classify of the
+ * candidates the plate decision accepts, when the config says so, while the pixels are in the link buffer); at
+ * FRAME_END pfcw_rank_plates selects the frame's plates (golden.detect.dsp_side: selection, IoU merge, at most
+ * APP_MAX_PLATES) and pose (IPPE), track, ttc, warn run on those only, in the selected order; then hmi.
  * The pipeline past corners needs pfcw_app_configure (camera intrinsics, plate, tracker and warning
  * parameters); the link has no configuration message, so the port or the host calls it. Camera health: the
  * record stream carries no pixels, so frame_received = 1 at every FRAME_END, frame_frozen = 0 (frozen frames
@@ -24,6 +25,7 @@
 #include "pfcw_hmi.h"
 #include "pfcw_link.h"
 #include "pfcw_pose.h"
+#include "pfcw_rank.h"
 #include "pfcw_track.h"
 #include "pfcw_ttc.h"
 #include "pfcw_warn.h"
@@ -56,7 +58,8 @@ typedef struct pfcw_app_counters {
     uint32_t poses_ok;    /* candidates whose pose solve was OK (measurements) */
     uint32_t meas_dropped; /* measurements beyond TRACK_MAX_MEASUREMENTS */
     uint32_t stage_failures; /* track or warn calls that returned a failure status */
-    uint32_t classify_ok;    /* ROIs with OK corners whose plate type was found (use_classify) */
+    uint32_t classify_ok;    /* plate candidates whose plate type was found (use_classify) */
+    uint32_t plates;         /* plates selected by rank (pfcw_rank_plates), over all frames */
 } pfcw_app_counters_t;
 
 /* Everything the pipeline past corners needs. use_classify = 1: each candidate's plate type from
@@ -73,13 +76,18 @@ typedef struct pfcw_app_config {
     pfcw_warn_config_t warn;   /* warning parameters, with the TTC ones (warn_config) */
 } pfcw_app_config_t;
 
-/* One ROI's corners, found when the ROI arrived (its pixels live only in the link buffer). */
+/* One ROI's candidate, scored when the ROI arrived (its pixels live only in the link buffer); its rank score
+ * (with the kept corner result) is in pfcw_app_t.score at the same index. */
 typedef struct pfcw_app_cand {
     uint32_t record;     /* index in the frame's RECORDS */
-    int32_t status;      /* pfcw_corners_status_t */
-    int32_t corners[8];  /* corners_coord Q16 frame px, TL, TR, BR, BL */
     int32_t plate;       /* pfcw_plates_key_t from classify, -1 = none (not run or not found) */
 } pfcw_app_cand_t;
+
+/* What the app keeps of a record: its box (frame px, inclusive) and pixel count. */
+typedef struct pfcw_app_record {
+    uint16_t x0, y0, x1, y1;
+    uint32_t area;
+} pfcw_app_record_t;
 
 typedef struct pfcw_app {
     pfcw_link_rx_t rx;
@@ -94,15 +102,18 @@ typedef struct pfcw_app {
     uint8_t rois_taken;
     uint16_t frame_status; /* app_frame bits so far */
     pfcw_frame_header_t hdr;
-    pfcw_record_t records[PFCW_MAX_RECORDS];
+    pfcw_app_record_t records[PFCW_MAX_RECORDS];
     uint8_t roi_seen[(PFCW_MAX_RECORDS + 7u) / 8u];
     pfcw_link_warn_inject_t warn;
-    pfcw_app_cand_t cand[PFCW_LINK_MAX_ROIS]; /* rois_taken of them, in arrival order */
+    /* rois_taken candidates, in record order (ties in rank's selection go to the lower record, as golden's) */
+    pfcw_app_cand_t cand[PFCW_LINK_MAX_ROIS];
+    pfcw_rank_score_t score[PFCW_LINK_MAX_ROIS];
+    int32_t plates[PFCW_LINK_MAX_ROIS]; /* n_plates indices into cand / score, in rank's order */
+    int32_t n_plates;
     /* the pipeline's memory and work space (kept across frames) */
     uint8_t configured;
     pfcw_app_config_t cfg;
-    pfcw_corners_work_t corners_work;
-    pfcw_corners_result_t corners_res;
+    pfcw_rank_work_t work; /* the one work area: rank's character search and corner fits (a union) */
     pfcw_classify_result_t classify_res;
     pfcw_tracker_t tracker;
     pfcw_track_state_t tracks[PFCW_TRACK_MAX_TRACKS];

@@ -725,16 +725,18 @@ typedef enum pfcw_stream_status {
 /* s32, unit m/s^2: own acceleration */
 #define PFCW_Q_WARN_ACCEL_FRAC_BITS UINT32_C(16)
 #define PFCW_Q_WARN_ACCEL_ONE UINT32_C(65536)
-/* firmware version in READY (2: the DSP pipeline integrated) */
-#define PFCW_APP_FW_VERSION UINT32_C(2)
+/* firmware version in READY (2: the DSP pipeline integrated; 3: rank integrated) */
+#define PFCW_APP_FW_VERSION UINT32_C(3)
 /* no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame */
 #define PFCW_APP_WATCHDOG_MS UINT32_C(1000)
 /* a longer frame time step is a time jump, not time passing (it would have tripped the watchdog): the HMI time line does not follow it */
 #define PFCW_APP_MAX_FRAME_STEP_MS UINT32_C(1000)
 /* replies (READY, FRAME_ACK) the TX buffer holds until the port drains it; more are dropped and counted */
 #define PFCW_APP_TX_FRAMES UINT32_C(4)
-/* app_stage bits integrated in this build (all but rank) */
-#define PFCW_APP_STAGES_INTEGRATED UINT32_C(253)
+/* app_stage bits integrated in this build (all) */
+#define PFCW_APP_STAGES_INTEGRATED UINT32_C(255)
+/* plates per frame rank selects for pose and tracking (golden.detect.dsp_side max_plates) */
+#define PFCW_APP_MAX_PLATES UINT32_C(4)
 /* sample grid: points along the plate (golden GRID[0]) ... */
 #define PFCW_CLASSIFY_GRID_U UINT32_C(24)
 /* ... and across it (GRID[1]) */
@@ -2743,9 +2745,9 @@ typedef enum pfcw_stream_status {
 /* the DSP pipeline's stages, one call each in pfcw_app_process_frame; bit i of READY.stages says stage i is integrated */
 typedef enum pfcw_app_stage {
     PFCW_APP_STAGE_RECORDS = 0, /* record stream decode and checks (link.c): integrated */
-    PFCW_APP_STAGE_RANK = 1, /* candidate ranking (not integrated: every record with an ROI is a candidate, in record order) */
-    PFCW_APP_STAGE_CORNERS = 2, /* corners per ROI (corners.c, run when the ROI arrives): integrated */
-    PFCW_APP_STAGE_POSE = 3, /* plate type (classify.c, when the config says use_classify; else the config's plate) and pose (pose.c IPPE): integrated */
+    PFCW_APP_STAGE_RANK = 1, /* candidate ranking (rank.c: pfcw_rank_score per ROI on arrival, pfcw_rank_plates at FRAME_END, golden.detect.dsp_side): integrated */
+    PFCW_APP_STAGE_CORNERS = 2, /* corners per ROI (corners.c, run by pfcw_rank_score when the ROI arrives): integrated */
+    PFCW_APP_STAGE_POSE = 3, /* plate type (classify.c, when the config says use_classify; else the config's plate) and pose (pose.c IPPE) of the plates rank selected: integrated */
     PFCW_APP_STAGE_TRACK = 4, /* tracking (track.c): integrated */
     PFCW_APP_STAGE_TTC = 5, /* time to collision of the threat (ttc.c): integrated */
     PFCW_APP_STAGE_WARN = 6, /* threat selection and warning state machine (warn.c): integrated; WARN_INJECT overrides it (test mode) */
@@ -2764,7 +2766,7 @@ typedef enum pfcw_app_frame {
     PFCW_APP_FRAME_WATCHDOG_RECOVERED = 64, /* first frame after a watchdog fault */
     PFCW_APP_FRAME_NOT_CONFIGURED = 128, /* no app configuration (pfcw_app_configure): corners ran, pose/track/warn did not */
     PFCW_APP_FRAME_STAGE_FAILED = 256, /* a stage returned a failure status (track or warn time not increasing after a time jump, table full, ...): its output this frame is empty */
-    PFCW_APP_FRAME_MEAS_DROPPED = 512, /* more plate measurements than TRACK_MAX_MEASUREMENTS: the later records' were dropped */
+    PFCW_APP_FRAME_MEAS_DROPPED = 512, /* more plate measurements than TRACK_MAX_MEASUREMENTS: the lower-ranked plates' were dropped */
     PFCW_APP_FRAME_INJECTED = 1024, /* the warning output of this frame is the host's WARN_INJECT (test mode), not the warn stage's */
 } pfcw_app_frame_t;
 
@@ -2792,10 +2794,10 @@ typedef enum pfcw_app_config_status {
 /* what FRAME_ACK.cycles counts: the build's PFCW_APP_BENCH_STAGE (-D, default total); sim/fw/bench.py builds one target per value */
 typedef enum pfcw_app_cycles {
     PFCW_APP_CYCLES_TOTAL = 0, /* everything in pfcw_app_rx and the frame's processing (the default) */
-    PFCW_APP_CYCLES_CORNERS = 1, /* pfcw_corners_extract over the frame's ROIs */
+    PFCW_APP_CYCLES_CORNERS = 1, /* pfcw_rank_score over the frame's ROIs (character row and corner fits) and pfcw_rank_plates */
     PFCW_APP_CYCLES_POSE = 2, /* the pose stage over the frame's candidates (IPPE, width, cand_from_pose) */
     PFCW_APP_CYCLES_TRACK_WARN = 3, /* pfcw_track_update, threat selection, TTC and the warning tick */
-    PFCW_APP_CYCLES_CLASSIFY = 4, /* pfcw_classify_plate over the frame's ROIs with OK corners */
+    PFCW_APP_CYCLES_CLASSIFY = 4, /* pfcw_classify_plate over the frame's plate candidates (rank's plate decision) */
 } pfcw_app_cycles_t;
 
 /* outcome of pfcw_classify_plate (golden.plate.classify.PlateClassifyError split by cause) */

@@ -114,6 +114,7 @@ static void reset_frame(pfcw_app_t *a)
     a->have_records = 0;
     a->have_warn = 0;
     a->rois_taken = 0;
+    a->n_plates = 0;
     a->frame_status = PFCW_APP_FRAME_OK;
     memset(a->roi_seen, 0, sizeof(a->roi_seen));
 }
@@ -160,15 +161,23 @@ static void stage_records(pfcw_app_t *a, uint32_t frame_number)
     }
 }
 
-/* rank (not integrated; no pfcw_rank.h yet): every record whose ROI came and gave corners is a candidate, in
- * record order (pose below walks the records in order) */
+/* rank (integrated): each ROI's candidate was scored on arrival (on_roi); here the frame's plates are selected
+ * as golden.detect.dsp_side does (rank_candidates' selection of up to RANK_RANK_FACTOR x APP_MAX_PLATES, the IoU
+ * merge, at most APP_MAX_PLATES), in rank's order. The candidates are in record order, so ties go to the lower
+ * record as in golden. */
 static void stage_rank(pfcw_app_t *a)
 {
-    (void)a;
+    a->n_plates = 0;
+    if (!a->have_records || a->rois_taken == 0) {
+        return;
+    }
+    int32_t n = pfcw_rank_plates(a->score, (int32_t)a->rois_taken, (int32_t)PFCW_APP_MAX_PLATES, a->plates);
+    a->n_plates = n > 0 ? n : 0; /* -1 cannot happen: rois_taken <= LINK_MAX_ROIS, APP_MAX_PLATES >= 1 */
+    a->count.plates += (uint32_t)a->n_plates;
 }
 
-/* corners (integrated): each ROI was searched on arrival (on_roi); here the records left without one are
- * counted */
+/* corners (integrated, inside rank): each ROI's corners were fitted by pfcw_rank_score on arrival (on_roi); here
+ * the records left without an ROI are counted */
 static void stage_corners(pfcw_app_t *a)
 {
     if (a->have_records && a->hdr.record_count > a->rois_taken) {
@@ -219,8 +228,9 @@ static int32_t width_q16(const int32_t c[8], pfcw_fx_flags_t *fl)
     return pfcw_sat32(pfcw_rshift_round((int64_t)edge_q16(c, 0, 1) + edge_q16(c, 3, 2), 1), fl);
 }
 
-/* pose (integrated): IPPE on every candidate's corners, record order, corners_coord Q16 -> pose_px Q8 by a
- * rounding shift; the plate size of the config (no classify stage). A solve that is OK gives one measurement:
+/* pose (integrated): IPPE on the corners of each plate rank selected, in rank's order (a plate without fitted
+ * corners has no pose, as in golden), corners_coord Q16 -> pose_px Q8 by a rounding shift; the plate size of
+ * the classified type (or the config's). A solve that is OK gives one measurement:
  * the better candidate, and the second where it is OK in front of the camera (golden measurements_from_poses:
  * a finite error and T_z > 0). Returns the measurement count. */
 static uint32_t stage_pose(pfcw_app_t *a)
@@ -229,16 +239,13 @@ static uint32_t stage_pose(pfcw_app_t *a)
     if (!a->have_records) {
         return 0;
     }
-    for (uint32_t k = 0; k < a->hdr.record_count; k++) {
-        const pfcw_app_cand_t *cd = 0;
-        for (uint32_t i = 0; i < a->rois_taken; i++) {
-            if (a->cand[i].record == k) {
-                cd = &a->cand[i];
-            }
-        }
-        if (cd == 0 || cd->status != (int32_t)PFCW_CORNERS_STATUS_OK) {
+    for (int32_t j = 0; j < a->n_plates; j++) {
+        const pfcw_app_cand_t *cd = &a->cand[a->plates[j]];
+        const pfcw_rank_score_t *sc = &a->score[a->plates[j]];
+        if (!sc->fitted || sc->corners.status != (int32_t)PFCW_CORNERS_STATUS_OK) {
             continue;
         }
+        const int32_t *corners = sc->corners.corners;
         pfcw_pose_plate_t plate = a->cfg.plate;
         uint32_t key = a->cfg.plate_key;
         if (a->cfg.use_classify) { /* no type, no size: dropped, as golden drops a plate without a size */
@@ -249,7 +256,7 @@ static uint32_t stage_pose(pfcw_app_t *a)
         }
         int32_t q8[8];
         for (int i = 0; i < 8; i++) { /* |c| < 2^31 Q16 -> Q8: 8 bits fewer, always fits */
-            q8[i] = (int32_t)pfcw_rshift_round(cd->corners[i],
+            q8[i] = (int32_t)pfcw_rshift_round(corners[i],
                                                (int)(PFCW_Q_CORNERS_COORD_FRAC_BITS - PFCW_Q_POSE_PX_FRAC_BITS));
         }
         pfcw_pose_result_t pr;
@@ -266,7 +273,7 @@ static uint32_t stage_pose(pfcw_app_t *a)
         memset(m, 0, sizeof(*m));
         m->key = key;
         pfcw_fx_flags_t wfl = 0;
-        m->width_px = width_q16(cd->corners, &wfl);
+        m->width_px = width_q16(corners, &wfl);
         m->n_cand = 0;
         for (uint32_t c = 0; c < 2; c++) {
             const pfcw_pose_cand_t *pc = &pr.cand[c];
@@ -415,9 +422,11 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
     stage_records(a, frame_number);
     stage_time(a, time_ms);
     int64_t t_us = (int64_t)a->frame_t * 1000; /* < 2^63: frame_t is ms since the first frame */
-    stage_rank(a);
-    stage_corners(a);
     uint32_t c0 = now_cycles(a);
+    stage_rank(a);
+    a->stage_cycles[PFCW_APP_CYCLES_CORNERS] += now_cycles(a) - c0;
+    stage_corners(a);
+    c0 = now_cycles(a);
     if (a->configured) {
         uint32_t n = stage_pose(a);
         uint32_t c1 = now_cycles(a);
@@ -464,7 +473,14 @@ static void on_records(pfcw_app_t *a, const uint8_t *p)
     begin_frame(a);
     pfcw_link_records_header(p, &a->hdr);
     for (uint32_t i = 0; i < a->hdr.record_count; i++) { /* <= MAX_RECORDS: the stream checks passed */
-        pfcw_link_records_record(p, i, &a->records[i]);
+        pfcw_record_t r;
+        pfcw_link_records_record(p, i, &r);
+        pfcw_app_record_t *d = &a->records[i];
+        d->x0 = r.x0;
+        d->y0 = r.y0;
+        d->x1 = r.x1;
+        d->y1 = r.y1;
+        d->area = r.area;
     }
     a->have_records = 1;
     a->count.records_ok++;
@@ -486,7 +502,7 @@ static void on_roi(pfcw_app_t *a, const uint8_t *p)
         a->frame_status |= PFCW_APP_FRAME_ROI_REJECTED;
         return;
     }
-    const pfcw_record_t *r = &a->records[k];
+    const pfcw_app_record_t *r = &a->records[k];
     uint32_t x1 = (uint32_t)roi.x0 + roi.w - 1u;
     uint32_t y1 = (uint32_t)roi.y0 + roi.h - 1u;
     if (x1 >= a->hdr.width || y1 >= a->hdr.height || roi.x0 > r->x0 || roi.y0 > r->y0 || x1 < r->x1 || y1 < r->y1) {
@@ -495,26 +511,36 @@ static void on_roi(pfcw_app_t *a, const uint8_t *p)
         return;
     }
     a->roi_seen[k / 8u] = (uint8_t)(a->roi_seen[k / 8u] | (1u << (k % 8u)));
-    /* corners (integrated): the ROI is searched now, while its pixels are in the link buffer */
-    pfcw_app_cand_t *cd = &a->cand[a->rois_taken];
+    /* rank and corners (integrated): the candidate is scored now, while its pixels are in the link buffer; the
+     * candidates are kept in record order */
+    uint32_t pos = a->rois_taken;
+    while (pos > 0 && a->cand[pos - 1u].record > k) {
+        a->cand[pos] = a->cand[pos - 1u];
+        a->score[pos] = a->score[pos - 1u];
+        pos--;
+    }
+    pfcw_app_cand_t *cd = &a->cand[pos];
+    pfcw_rank_score_t *sc = &a->score[pos];
     cd->record = k;
+    cd->plate = -1;
+    const uint8_t *px = p + PFCW_MSG_LINK_ROI_BYTES;
+    int32_t pixel_count = r->area > (uint32_t)INT32_MAX ? INT32_MAX : (int32_t)r->area;
     uint32_t c0 = now_cycles(a);
-    pfcw_corners_status_t cs = pfcw_corners_extract(
-        p + PFCW_MSG_LINK_ROI_BYTES, roi.x0, roi.y0, roi.w, roi.h, (int32_t)(3u * roi.w), (int32_t)r->x0,
-        (int32_t)r->y0, (int32_t)r->x1, (int32_t)r->y1, (int32_t)a->hdr.width, (int32_t)a->hdr.height,
-        &a->corners_work, &a->corners_res);
+    pfcw_rank_status_t rs = pfcw_rank_score(px, roi.x0, roi.y0, roi.w, roi.h, (int32_t)(3u * roi.w),
+                                            (int32_t)a->hdr.width, (int32_t)a->hdr.height, (int32_t)r->x0,
+                                            (int32_t)r->y0, (int32_t)r->x1, (int32_t)r->y1, pixel_count, &a->work, sc);
     uint32_t c1 = now_cycles(a);
     a->stage_cycles[PFCW_APP_CYCLES_CORNERS] += c1 - c0;
-    cd->status = (int32_t)cs;
-    memcpy(cd->corners, a->corners_res.corners, sizeof(cd->corners));
-    cd->plate = -1;
-    if (cs == PFCW_CORNERS_STATUS_OK) {
+    if (sc->fitted && sc->corners.status == (int32_t)PFCW_CORNERS_STATUS_OK) {
         a->count.corners_ok++;
-        /* classify: the type of the fitted quad, with the camera (true aspect), while the pixels are here */
-        if (a->configured && a->cfg.use_classify &&
-            pfcw_classify_plate(p + PFCW_MSG_LINK_ROI_BYTES, roi.x0, roi.y0, roi.w, roi.h, (int32_t)(3u * roi.w),
-                                cd->corners, 0, a->cfg.region, &a->cfg.cam, &a->classify_res) ==
-                PFCW_CLASSIFY_STATUS_OK) {
+    }
+    /* classify: the type of each candidate rank may select (the plate decision), while the pixels are here: on
+     * the fitted quad with the camera (true aspect), else on the plate box (golden dsp_side) */
+    if (rs == PFCW_RANK_STATUS_OK && sc->plate && a->configured && a->cfg.use_classify) {
+        int fit_ok = sc->fitted && sc->corners.status == (int32_t)PFCW_CORNERS_STATUS_OK;
+        if (pfcw_classify_plate(px, roi.x0, roi.y0, roi.w, roi.h, (int32_t)(3u * roi.w),
+                                fit_ok ? sc->corners.corners : 0, fit_ok ? 0 : sc->box, a->cfg.region, &a->cfg.cam,
+                                &a->classify_res) == PFCW_CLASSIFY_STATUS_OK) {
             cd->plate = a->classify_res.plate;
             a->count.classify_ok++;
         }

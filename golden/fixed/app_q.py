@@ -1,10 +1,12 @@
 """The DSP's per-frame main loop, the bit-true twin of firmware/src/app.c (same names without pfcw_app_).
 
-Link bytes in (golden/fixed/link_q.py) -> messages -> the pipeline. Each ROI is searched for corners when it
-arrives (corners_q.extract; its pixels live only in the link buffer). At each FRAME_END, one call per stage:
-records, time, rank (not integrated: no rank module yet, so every record with an ROI whose corners are OK is a
-candidate, in record order), pose (pose_q.ippe; corners Q16 -> pose_px Q8 by a rounding shift; the plate size
-and key of the app config: no classify module yet), track (track_q.update), ttc and warn (warn_q.select_threat,
+Link bytes in (golden/fixed/link_q.py) -> messages -> the pipeline. Each ROI's candidate is scored when it
+arrives (rank_q.score, which fits the corners itself; its pixels live only in the link buffer), and the
+candidates the plate decision accepts are classified then (classify_q, with use_classify). At each FRAME_END,
+one call per stage: records, time, rank (rank_q.plates over the frame's candidates in record order: golden's
+dsp_side selection, IoU merge and APP_MAX_PLATES), pose of the selected plates in rank's order (pose_q.ippe;
+corners Q16 -> pose_px Q8 by a rounding shift; the classified type's size, or the config's plate and key),
+track (track_q.update), ttc and warn (warn_q.select_threat,
 ttc_q.for_track, warn_q.update; own motion from the last OWN_MOTION, camera health frame_received = 1,
 frame_frozen = 0, plausible = 1: the record stream has no pixels to compare), hmi (hmi_q). The stages past
 corners run only once configure() took an AppConfig (the link has no configuration message). WARN_INJECT is a
@@ -28,6 +30,7 @@ from golden.fixed import corners_q as CQ
 from golden.fixed import hmi_q as H
 from golden.fixed import link_q as L
 from golden.fixed import pose_q as PQ
+from golden.fixed import rank_q as RQ
 from golden.fixed import track_q as KQ
 from golden.fixed import ttc_q as TQ
 from golden.fixed import warn_q as WQ
@@ -61,12 +64,13 @@ _ST = TABLE.enum("app_selftest")
 WATCHDOG_MS = TABLE.const("APP_WATCHDOG_MS")
 MAX_FRAME_STEP_MS = TABLE.const("APP_MAX_FRAME_STEP_MS")
 MAX_ROIS = TABLE.const("LINK_MAX_ROIS")
+MAX_PLATES = TABLE.const("APP_MAX_PLATES")
 # the C sizes its TX buffer for APP_TX_FRAMES worst-case (fully escaped) FRAME_ACKs
 TX_BYTES = TABLE.const("APP_TX_FRAMES") * (2 * (L.HEADER.bytes + L.FRAME_ACK.bytes + L.CRC_BYTES) + 2)
 COUNTERS = ("frames", "records_ok", "records_bad", "frames_unterminated", "number_mismatch", "rois_ok",
             "rois_rejected", "rois_dropped", "rois_missing", "own_motion", "no_warn", "time_jumps",
             "watchdog_trips", "hmi_dropped", "tx_dropped", "corners_ok", "poses_ok", "meas_dropped",
-            "stage_failures", "classify_ok")
+            "stage_failures", "classify_ok", "plates")
 
 
 @dataclass
@@ -107,12 +111,16 @@ class AppConfig:
 
 @dataclass
 class Cand:
-    """pfcw_app_cand_t: one ROI's corners."""
+    """pfcw_app_cand_t with its pfcw_rank_score_t: one ROI's candidate."""
 
     record: int
-    status: int
-    corners: list[int]
+    score: RQ.ScoreQ
     plate: int = -1  # plates_key from classify, -1 = none
+
+    @property
+    def fit_ok(self) -> bool:
+        """The score kept an OK corner fit."""
+        return self.score.corners is not None and self.score.fitted == 1 and self.score.corners.status == CQ.OK
 
 
 @dataclass
@@ -143,7 +151,8 @@ class App:
     selftest: int = 0
     stopped: bool = False
     count: dict[str, int] = field(default_factory=lambda: dict.fromkeys(COUNTERS, 0))
-    cand: list[Cand] = field(default_factory=list)
+    cand: list[Cand] = field(default_factory=list)  # in record order
+    plates: list[int] = field(default_factory=list)  # indices into cand, rank's order
     cfg: AppConfig | None = None
     tracker: KQ.TrackerQ = field(default_factory=KQ.TrackerQ)
     tracks: list[TQ.TrackStateQ] = field(default_factory=list)
@@ -171,6 +180,7 @@ def _reset_frame(a: App) -> None:
     a.frame_status = F_OK
     a.roi_seen = set()
     a.cand = []
+    a.plates = []
 
 
 def init(a: App, profile: int) -> None:
@@ -193,11 +203,17 @@ def _stage_records(a: App, frame_number: int) -> None:
 
 
 def _stage_rank(a: App) -> None:
-    """Not integrated (no rank module yet): the candidates are the records with OK corners, in record order."""
+    """The frame's plates as golden.detect.dsp_side selects them (rank_q.plates over the candidates, which are in
+    record order: ties go to the lower record)."""
+    a.plates = []
+    if not a.have_records or not a.cand:
+        return
+    a.plates = RQ.plates([c.score for c in a.cand], MAX_PLATES)
+    a.count["plates"] += len(a.plates)
 
 
 def _stage_corners(a: App) -> None:
-    """Integrated: ROIs were searched on arrival; the records left without one are counted."""
+    """Integrated (inside rank): corners were fitted on arrival; the records left without an ROI are counted."""
     if a.have_records and a.hdr["record_count"] > a.rois_taken:
         a.count["rois_missing"] += a.hdr["record_count"] - a.rois_taken
 
@@ -228,23 +244,26 @@ def width_q16(c: list[int], fl: FxFlags) -> int:
 
 
 def _stage_pose(a: App) -> list[KQ.MeasQ]:
-    """IPPE on every candidate's corners in record order; an OK solve gives one measurement (the second
-    candidate where it is OK and in front, as golden measurements_from_poses)."""
+    """IPPE on the corners of each selected plate in rank's order (no fitted corners: no pose, as golden); an OK
+    solve gives one measurement (the second candidate where it is OK and in front, as golden
+    measurements_from_poses)."""
     assert a.cfg is not None
     out: list[KQ.MeasQ] = []
     if not a.have_records:
         return out
-    for k in range(a.hdr["record_count"]):
-        cd = next((c for c in reversed(a.cand) if c.record == k), None)
-        if cd is None or cd.status != CQ.OK:
+    for j in a.plates:
+        cd = a.cand[j]
+        if not cd.fit_ok:
             continue
+        assert cd.score.corners is not None
+        corners = list(cd.score.corners.corners)
         plate, key = a.cfg.plate, a.cfg.plate_key
         if a.cfg.use_classify:  # no type, no size: dropped (golden drops a plate without a size)
             if cd.plate < 0:
                 continue
             p = KL.plates_q()[cd.plate]
             plate, key = (p.width, p.height), cd.plate + 1  # 0 is the tracker's unknown key
-        q8 = np.array([rshift_round(v, SH_POSE_PX) for v in cd.corners], dtype=np.int64).reshape(4, 2)
+        q8 = np.array([rshift_round(v, SH_POSE_PX) for v in corners], dtype=np.int64).reshape(4, 2)
         pr = PQ.ippe(q8, a.cfg.cam, plate)
         if int(pr.status[0]) != PQ.OK:
             continue
@@ -260,7 +279,7 @@ def _stage_pose(a: App) -> list[KQ.MeasQ]:
             R = [[int(pr.R[0, c, i, j]) for j in range(3)] for i in range(3)]
             cands.append(KQ.cand_from_pose(R, [int(v) for v in pr.T[0, c]], int(pr.err[0, c]), a.cfg.track,
                                            FxFlags()))
-        width = width_q16(cd.corners, FxFlags())
+        width = width_q16(corners, FxFlags())
         if cands and width > 0:  # a measurement the tracker would refuse (with the whole frame) is not made
             out.append(KQ.MeasQ(key, width, cands))
     return out
@@ -394,20 +413,27 @@ def _on_roi(a: App, p: bytes) -> None:
         a.frame_status |= F_ROI_REJECTED
         return
     a.roi_seen.add(k)
-    # corners: searched now, while the pixels are in the link buffer
+    # rank and corners: scored now, while the pixels are in the link buffer (the score reads only the ROI)
+    W, H = a.hdr["width"], a.hdr["height"]
     rgb = np.frombuffer(p, dtype=np.uint8, count=3 * roi["w"] * roi["h"], offset=L.ROI.bytes)
-    res = CQ.extract(rgb.reshape(roi["h"], roi["w"], 3), roi["x0"], roi["y0"], (r["x0"], r["y0"], r["x1"], r["y1"]),
-                     a.hdr["width"], a.hdr["height"])
-    cd = Cand(k, res.status, list(res.corners))
-    a.cand.append(cd)
-    if res.status == CQ.OK:
+    roi_px = rgb.reshape(roi["h"], roi["w"], 3)
+    frame = np.zeros((H, W, 3), np.uint8)
+    frame[roi["y0"]:y1 + 1, roi["x0"]:x1 + 1] = roi_px
+    sc = RQ.score(frame, (r["x0"], r["y0"], r["x1"], r["y1"]), min(r["area"], 0x7FFFFFFF),
+                  (roi["x0"], roi["y0"], x1, y1))
+    cd = Cand(k, sc)
+    a.cand.insert(sum(c.record < k for c in a.cand), cd)  # record order
+    if cd.fit_ok:
         a.count["corners_ok"] += 1
-        if a.cfg is not None and a.cfg.use_classify:  # the quad's type, with the camera, while the pixels are here
-            cl = KL.classify_plate(rgb.reshape(roi["h"], roi["w"], 3), roi["x0"], roi["y0"], cd.corners, None,
-                                   a.cfg.region, a.cfg.cam)
-            if cl.status == KL.OK:
-                cd.plate = cl.plate
-                a.count["classify_ok"] += 1
+    # classify: the candidates rank may select (the plate decision), on the fitted quad with the camera, else on
+    # the plate box (golden dsp_side)
+    if sc.status == RQ.RS_OK and sc.plate and a.cfg is not None and a.cfg.use_classify:
+        corners = list(sc.corners.corners) if cd.fit_ok and sc.corners is not None else None
+        box = None if corners is not None else (sc.box_x0, sc.box_y0, sc.box_x1, sc.box_y1)
+        cl = KL.classify_plate(roi_px, roi["x0"], roi["y0"], corners, box, a.cfg.region, a.cfg.cam)
+        if cl.status == KL.OK:
+            cd.plate = cl.plate
+            a.count["classify_ok"] += 1
     a.rois_taken += 1
     a.count["rois_ok"] += 1
 

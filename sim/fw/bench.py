@@ -8,9 +8,12 @@ and flash wait states). FRAME_ACK.cycles counts what the build's PFCW_APP_BENCH_
 corners, classify, pose, track_warn), so the bench builds five targets (build/fw/bench/<stage>/), each configured at
 boot with the short scenario's preset (sim/fw/pipeline.py), and runs the same link stream through each:
 
-- the short scenario's first 24 frames (its preliminary and collision onsets), only the ROIs whose corners
-  are found (one real candidate a frame): warms the tracker up to a confirmed, warned track;
-- then 6 frames of 4 candidates: the plate's record and ROI of the scenario frame, four times.
+- the short scenario's first 24 frames (its preliminary and collision onsets), only the ROIs rank can select
+  (sim/fw/pipeline.py plate_candidates_only: one real candidate a frame): warms the tracker up to a confirmed,
+  warned track;
+- then 6 frames of 4 candidates: the plate's record and ROI of the scenario frame, four times (rank scores and
+  classifies all four; its IoU merge keeps one plate, so pose runs once a frame: the pose row per candidate
+  is then a quarter of one solve).
 
 Rows: corners, classify and pose (IPPE, width, cand_from_pose) per candidate, track + TTC + warn per frame,
 the whole frame (link parsing of every byte included) for 1 and for 4 candidates; medians.
@@ -59,7 +62,7 @@ def four_candidates(f: pipeline.FrameIn) -> pipeline.FrameIn:
 def bench_recording() -> tuple[pipeline.Recording, Any]:
     spec = pipeline.short_spec()
     full = pipeline.record(spec)
-    r = pipeline.corners_ok_only(full, N_WARM + N_FOUR)
+    r = pipeline.plate_candidates_only(full, N_WARM + N_FOUR)
     frames = r.frames[:N_WARM]
     for f in r.frames[N_WARM:]:
         if f.rois:
@@ -103,7 +106,7 @@ def run() -> dict[str, Any]:
     def per_cand(name: str) -> float:
         return float(np.median([cycles[name][k] / TICKS_PER_INSN / n_cand[k] for k in one + four]))
 
-    rows = [("corner extraction, per candidate", per_cand("corners")),
+    rows = [("rank score (character row, corner fits) + plates, per candidate", per_cand("corners")),
             ("plate type (classify), per candidate", per_cand("classify")),
             ("pose solve (IPPE + measurement), per candidate", per_cand("pose")),
             ("track + TTC + warn, per frame (1 candidate)", med("track_warn", one)),

@@ -14,11 +14,11 @@ time (local clock = frame time, so the watchdog never trips); `compare(spec)` do
 figures (python -m sim.fw.pipeline [--json OUT]).
 
 What the firmware does differently from golden's engine, by design or for now (the onset differences come from
-these): no rank stage (every record with OK corners is a candidate, so a non-plate blob with a plate-like quad
-becomes a measurement; golden ranks and keeps plates only), classify on the fitted corners with the camera
-(golden's DSP side classifies too; the config's plate is the fallback mode use_classify = 0, golden's
-plate_prior), no undistortion (the short scenario's camera has none), frame times on a 1 ms grid, fixed point
-everywhere.
+these): rank scores only the records that got an ROI (at most LINK_MAX_ROIS a frame, none over
+LINK_ROI_MAX_PIXELS; golden ranks every record) from the ROI's pixels alone, without golden's small-box retry
+with a wider corner margin (rank_q.score); classify on the fitted corners with the camera as golden's DSP side
+(the config's plate is the fallback mode use_classify = 0, golden's plate_prior); no undistortion (the short
+scenario's camera has none), frame times on a 1 ms grid, fixed point everywhere.
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ from golden.camera import PRESETS, Camera
 from golden.fixed import app_q as A
 from golden.fixed import corners_q as CQ
 from golden.fixed import link_q as L
+from golden.fixed import rank_q as RQ
 from golden.formats import TABLE
 from golden.locate import records as rec
 
@@ -141,10 +142,10 @@ def record(spec: Any, trial: int = 0) -> Recording:
     return Recording(spec, frames, plate_size(spec))
 
 
-def corners_ok_only(r: Recording, n_frames: int | None = None) -> Recording:
-    """The first n_frames with only the ROIs whose corners the twin finds (corners_q.extract OK): the same
-    candidates reach the pose stage, so the pipeline's output is unchanged, with far fewer link bytes (the QEMU
-    UART is slow)."""
+def plate_candidates_only(r: Recording, n_frames: int | None = None) -> Recording:
+    """The first n_frames with only the ROIs the twin's rank can select (rank_q.score OK with the plate decision
+    1): rank's selection and merge look at those only, so the pipeline's output is unchanged, with far fewer link
+    bytes (the QEMU UART is slow); the counters of the dropped ROIs differ."""
     out = []
     for f in r.frames[:n_frames]:
         hdr = rec.unpack(f.records)
@@ -152,8 +153,11 @@ def corners_ok_only(r: Recording, n_frames: int | None = None) -> Recording:
         keep = []
         for k, x0, y0, w, h, px in f.rois:
             b = hdr.records[k]
-            res = CQ.extract(np.frombuffer(px, np.uint8).reshape(h, w, 3), x0, y0, (b.x0, b.y0, b.x1, b.y1), W, H)
-            if res.status == CQ.OK:
+            frame = np.zeros((H, W, 3), np.uint8)
+            frame[y0:y0 + h, x0:x0 + w] = np.frombuffer(px, np.uint8).reshape(h, w, 3)
+            s = RQ.score(frame, (b.x0, b.y0, b.x1, b.y1), min(int(b.area), 0x7FFFFFFF),
+                         (x0, y0, x0 + w - 1, y0 + h - 1))
+            if s.status == RQ.RS_OK and s.plate:
                 keep.append((k, x0, y0, w, h, px))
         out.append(replace(f, rois=keep))
     return replace(r, frames=out)

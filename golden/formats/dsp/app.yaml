@@ -4,9 +4,9 @@ enums:
     meaning: "the DSP pipeline's stages, one call each in pfcw_app_process_frame; bit i of READY.stages says stage i is integrated"
     values:
       - {name: records, value: 0, meaning: "record stream decode and checks (link.c): integrated"}
-      - {name: rank, value: 1, meaning: "candidate ranking (not integrated: every record with an ROI is a candidate, in record order)"}
-      - {name: corners, value: 2, meaning: "corners per ROI (corners.c, run when the ROI arrives): integrated"}
-      - {name: pose, value: 3, meaning: "plate type (classify.c, when the config says use_classify; else the config's plate) and pose (pose.c IPPE): integrated"}
+      - {name: rank, value: 1, meaning: "candidate ranking (rank.c: pfcw_rank_score per ROI on arrival, pfcw_rank_plates at FRAME_END, golden.detect.dsp_side): integrated"}
+      - {name: corners, value: 2, meaning: "corners per ROI (corners.c, run by pfcw_rank_score when the ROI arrives): integrated"}
+      - {name: pose, value: 3, meaning: "plate type (classify.c, when the config says use_classify; else the config's plate) and pose (pose.c IPPE) of the plates rank selected: integrated"}
       - {name: track, value: 4, meaning: "tracking (track.c): integrated"}
       - {name: ttc, value: 5, meaning: "time to collision of the threat (ttc.c): integrated"}
       - {name: warn, value: 6, meaning: "threat selection and warning state machine (warn.c): integrated; WARN_INJECT overrides it (test mode)"}
@@ -24,7 +24,7 @@ enums:
       - {name: watchdog_recovered, value: 64, meaning: "first frame after a watchdog fault"}
       - {name: not_configured, value: 128, meaning: "no app configuration (pfcw_app_configure): corners ran, pose/track/warn did not"}
       - {name: stage_failed, value: 256, meaning: "a stage returned a failure status (track or warn time not increasing after a time jump, table full, ...): its output this frame is empty"}
-      - {name: meas_dropped, value: 512, meaning: "more plate measurements than TRACK_MAX_MEASUREMENTS: the later records' were dropped"}
+      - {name: meas_dropped, value: 512, meaning: "more plate measurements than TRACK_MAX_MEASUREMENTS: the lower-ranked plates' were dropped"}
       - {name: injected, value: 1024, meaning: "the warning output of this frame is the host's WARN_INJECT (test mode), not the warn stage's"}
   - name: app_selftest
     meaning: "boot self-test failures (READY.selftest, semihosting exit code)"
@@ -49,13 +49,14 @@ enums:
     meaning: "what FRAME_ACK.cycles counts: the build's PFCW_APP_BENCH_STAGE (-D, default total); sim/fw/bench.py builds one target per value"
     values:
       - {name: total, value: 0, meaning: "everything in pfcw_app_rx and the frame's processing (the default)"}
-      - {name: corners, value: 1, meaning: "pfcw_corners_extract over the frame's ROIs"}
+      - {name: corners, value: 1, meaning: "pfcw_rank_score over the frame's ROIs (character row and corner fits) and pfcw_rank_plates"}
       - {name: pose, value: 2, meaning: "the pose stage over the frame's candidates (IPPE, width, cand_from_pose)"}
       - {name: track_warn, value: 3, meaning: "pfcw_track_update, threat selection, TTC and the warning tick"}
-      - {name: classify, value: 4, meaning: "pfcw_classify_plate over the frame's ROIs with OK corners"}
+      - {name: classify, value: 4, meaning: "pfcw_classify_plate over the frame's plate candidates (rank's plate decision)"}
 dsp_constants:
-  - {name: APP_FW_VERSION, value: 2, meaning: "firmware version in READY (2: the DSP pipeline integrated)"}
+  - {name: APP_FW_VERSION, value: 3, meaning: "firmware version in READY (2: the DSP pipeline integrated; 3: rank integrated)"}
   - {name: APP_WATCHDOG_MS, value: 1000, meaning: "no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame"}
   - {name: APP_MAX_FRAME_STEP_MS, value: 1000, meaning: "a longer frame time step is a time jump, not time passing (it would have tripped the watchdog): the HMI time line does not follow it"}
   - {name: APP_TX_FRAMES, value: 4, meaning: "replies (READY, FRAME_ACK) the TX buffer holds until the port drains it; more are dropped and counted"}
-  - {name: APP_STAGES_INTEGRATED, value: 0xFD, meaning: "app_stage bits integrated in this build (all but rank)"}
+  - {name: APP_STAGES_INTEGRATED, value: 0xFF, meaning: "app_stage bits integrated in this build (all)"}
+  - {name: APP_MAX_PLATES, value: 4, meaning: "plates per frame rank selects for pose and tracking (golden.detect.dsp_side max_plates)"}
