@@ -60,7 +60,7 @@ wire [YW-1:0] qy;
 wire [RAW-1:0] qi;
 wire q_inside, q_first;
 wire [XW+3:0] lag_d = 4'd7 * width + {{(XW-4){1'b0}}, 8'd128};
-pl_pos #(.XW(XW), .YW(YW), .IW(RAW), .LW(XW+4)) pos_inst (
+pl_pos #(.XW(XW), .YW(YW), .IW(RAW), .LW(XW+4), .REG(1)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag(lag_d), .in_first(col_first),
     .x(qx), .y(qy), .idx(qi), .active(), .inimg(q_inside), .first(q_first)

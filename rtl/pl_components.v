@@ -153,7 +153,7 @@ always @(posedge clk) begin
 end
 
 // ---------------------------------------------------------------- run FIFO
-reg [RRW-1:0] fifo_mem [0:(1<<FAW)-1];
+(* ram_style = "distributed" *) reg [RRW-1:0] fifo_mem [0:(1<<FAW)-1];
 reg [FAW:0]   fifo_wp = 0, fifo_rp = 0;
 wire [FAW:0]  fifo_count = fifo_wp - fifo_rp;
 wire          fifo_empty = (fifo_count == 0);
@@ -178,7 +178,8 @@ reg [ACW-1:0] acc_mem [0:LABELS-1];
 localparam S_IDLE = 5'd0, S_ROW = 5'd1, S_SCAN = 5'd2, S_SCAN2 = 5'd3, S_FIND = 5'd4, S_FIND2 = 5'd5,
            S_JOIN = 5'd6, S_M1 = 5'd7, S_M2 = 5'd8, S_ASSIGN = 5'd9, S_ADD = 5'd10, S_WRITE = 5'd11,
            S_C1 = 5'd12, S_C2 = 5'd13, S_HDR = 5'd14, S_HDRW = 5'd15, S_E1 = 5'd16, S_E2 = 5'd17,
-           S_E3 = 5'd18, S_TRL = 5'd19, S_END = 5'd20;
+           S_E3 = 5'd18, S_TRL = 5'd19, S_END = 5'd20, S_CW1 = 5'd21, S_CW2 = 5'd22, S_EW1 = 5'd23,
+           S_EW2 = 5'd24;
 reg [4:0] state = S_IDLE;
 
 reg        bank = 1'b0;
@@ -265,10 +266,19 @@ wire [ACW-1:0] run_add = {poison_flag, run_acc[ACW-2:A_TOP+11], 11'd0, run_acc[A
 // does the accumulator pass the size filters
 wire [12:0] f_w = acc_q[A_X1 +: 12] - acc_q[A_X0 +: 12] + 1'b1;
 wire [12:0] f_h = acc_q[A_Y1 +: 12] - acc_q[A_Y0 +: 12] + 1'b1;
-wire [20:0] f_asp = cfg_min_aspect * f_h;
-wire f_pass = (acc_q[A_AREA +: 32] >= {8'd0, cfg_min_area}) && (cfg_min_w <= f_w) && (f_w <= cfg_max_w)
-           && (cfg_min_h <= f_h) && (f_h <= cfg_max_h) && ({4'd0, f_w, 4'd0} >= f_asp);
-wire f_root = (par_q == l) && !acc_q[A_POI];
+// the size filter in two registered steps (block RAM output -> widths -> products and compares)
+reg [12:0] fq_w = 13'd0, fq_h = 13'd0;
+reg fq_area = 1'b0, fq_root = 1'b0, f_pass = 1'b0, f_root = 1'b0;
+wire [20:0] fq_asp = cfg_min_aspect * fq_h;
+always @(posedge clk) begin
+    fq_w <= f_w;
+    fq_h <= f_h;
+    fq_area <= (acc_q[A_AREA +: 32] >= {8'd0, cfg_min_area});
+    fq_root <= (par_q == l) && !acc_q[A_POI];
+    f_pass <= fq_area && (cfg_min_w <= fq_w) && (fq_w <= cfg_max_w) && (cfg_min_h <= fq_h) && (fq_h <= cfg_max_h)
+           && ({4'd0, fq_w, 4'd0} >= fq_asp);
+    f_root <= fq_root;
+end
 
 // header and record byte vectors (little-endian, byte 0 in bits 7:0)
 wire [15:0] flags = ((passed_count > {8'd0, rec_count}) ? PL_FLAG_RECORD_OVERFLOW[15:0] : 16'd0)
@@ -317,6 +327,47 @@ always @(*) begin
 end
 
 wire new_row = !cur_y_ok || (r_y != cur_y);
+
+// one registered read port each for the label tables (block RAM): address and enable by state
+reg [LBW-1:0] par_ra, acc_ra;
+reg par_re, acc_re;
+always @(*) begin
+    par_ra = l;
+    par_re = 1'b0;
+    acc_ra = l;
+    acc_re = 1'b0;
+    case (state)
+        S_FIND: begin
+            par_ra = fl;
+            par_re = 1'b1;
+        end
+        S_JOIN: begin
+            acc_ra = (fl < cur) ? cur : fl;
+            acc_re = !cur_none && (fl != cur);
+        end
+        S_M1: begin
+            acc_ra = mlo;
+            acc_re = 1'b1;
+        end
+        S_ASSIGN: begin
+            acc_ra = cur;
+            acc_re = !cur_none;
+        end
+        S_C1: begin
+            par_re = (l != next_label);
+            acc_re = (l != next_label);
+        end
+        S_E1: begin
+            par_re = !(l == next_label || emitted == rec_count);
+            acc_re = !(l == next_label || emitted == rec_count);
+        end
+        default: ;
+    endcase
+end
+always @(posedge clk) begin
+    if (par_re) par_q <= parent_mem[par_ra];
+    if (acc_re) acc_q <= acc_mem[acc_ra];
+end
 
 always @(posedge clk) begin
     done <= 1'b0;
@@ -375,7 +426,6 @@ always @(posedge clk) begin
             end
         end
         S_FIND: begin
-            par_q <= parent_mem[fl];
             state <= S_FIND2;
         end
         S_FIND2: begin
@@ -398,13 +448,11 @@ always @(posedge clk) begin
             end else begin
                 mlo <= (fl < cur) ? fl : cur;
                 mhi <= (fl < cur) ? cur : fl;
-                acc_q <= acc_mem[(fl < cur) ? cur : fl];
                 state <= S_M1;
             end
         end
         S_M1: begin
             tmp <= acc_q;
-            acc_q <= acc_mem[mlo];
             state <= S_M2;
         end
         S_M2: begin
@@ -431,7 +479,6 @@ always @(posedge clk) begin
                 end
                 state <= S_WRITE;
             end else begin
-                acc_q <= acc_mem[cur];
                 state <= S_ADD;
             end
         end
@@ -455,11 +502,11 @@ always @(posedge clk) begin
             if (l == next_label) begin
                 state <= S_HDR;
             end else begin
-                par_q <= parent_mem[l];
-                acc_q <= acc_mem[l];
-                state <= S_C2;
+                state <= S_CW1;
             end
         end
+        S_CW1: state <= S_CW2;
+        S_CW2: state <= S_C2;
         S_C2: begin
             if (f_root) begin
                 comp_count <= comp_count + 1'b1;
@@ -492,11 +539,11 @@ always @(posedge clk) begin
             if (l == next_label || emitted == rec_count) begin
                 state <= S_TRL;
             end else begin
-                par_q <= parent_mem[l];
-                acc_q <= acc_mem[l];
-                state <= S_E2;
+                state <= S_EW1;
             end
         end
+        S_EW1: state <= S_EW2;
+        S_EW2: state <= S_E2;
         S_E2: begin
             if (f_root && f_pass) begin
                 blk_valid <= 1'b1;

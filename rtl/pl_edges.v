@@ -4,7 +4,8 @@
 // Two grey line buffers (MAX_WIDTH x 8 bit, one read and one write port each) give a 3-pixel column per input
 // pixel; a 3-column shift register of those columns is the window. The output for position p is computed
 // when the input is at raster position p + W + 1 (row below, column right; the right neighbour of the last
-// column is the first pixel of the row after next, which the border rule makes irrelevant).
+// column is the first pixel of the row after next, which the border rule makes irrelevant); the Sobel then
+// works on the window registered one step later.
 `resetall
 `timescale 1ns / 1ps
 `default_nettype none
@@ -38,6 +39,9 @@ reg [XW-1:0] x1_reg = 0;   // column of one step ago: the line buffers' write ad
 // window columns: c1 = one step older than the current column, c2 = two steps older
 reg [7:0] c1_t = 8'd0, c1_m = 8'd0, c1_b = 8'd0;
 reg [7:0] c2_t = 8'd0, c2_m = 8'd0, c2_b = 8'd0;
+// c3 = three steps older: the Sobel runs on the window one step later (c1 .. c3), all registers, so the
+// line-buffer read (and its forwarding mux) is not followed by the Sobel in the same clock
+reg [7:0] c3_t = 8'd0, c3_m = 8'd0, c3_b = 8'd0;
 
 // current column (raster position of the input one step ago): top row y-2, middle y-1, bottom y
 wire [7:0] c0_t, c0_m;
@@ -57,24 +61,26 @@ always @(posedge clk) begin
         x1_reg <= in_x;
         c1_t <= c0_t; c1_m <= c0_m; c1_b <= c0_b;
         c2_t <= c1_t; c2_m <= c1_m; c2_b <= c1_b;
+        c3_t <= c2_t; c3_m <= c2_m; c3_b <= c2_b;
     end
 end
 
-// Sobel-x over the window: right column c0, left column c2
-wire signed [11:0] sx = ($signed({4'd0, c0_t}) - $signed({4'd0, c2_t}))
-                      + (($signed({4'd0, c0_m}) - $signed({4'd0, c2_m})) <<< 1)
-                      + ($signed({4'd0, c0_b}) - $signed({4'd0, c2_b}));
+// Sobel-x over the registered window: right column c1, left column c3
+wire signed [11:0] sx = ($signed({4'd0, c1_t}) - $signed({4'd0, c3_t}))
+                      + (($signed({4'd0, c1_m}) - $signed({4'd0, c3_m})) <<< 1)
+                      + ($signed({4'd0, c1_b}) - $signed({4'd0, c3_b}));
 wire [11:0] mag = sx[11] ? -sx : sx;
 wire [11:0] mag_sh = mag >> PL_EDGE_SHIFT;
 wire [7:0] edge_val = (mag_sh > 12'd255) ? 8'd255 : mag_sh[7:0];
 
-// position being computed: lag W + 2 steps behind the input (W + 1 of window, 1 of line-buffer read)
+// position being computed: lag W + 3 steps behind the input (W + 1 of window, 1 of line-buffer read, 1 of
+// the registered window)
 wire [XW-1:0] cx;
 wire [YW-1:0] cy;
 wire c_inside, c_first;
-pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+1)) pos_inst (
+pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+1), .REG(1)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
-    .lag({1'b0, width} + {{(XW-1){1'b0}}, 2'd2}), .in_first(in_first),
+    .lag({1'b0, width} + {{(XW-1){1'b0}}, 2'd3}), .in_first(in_first),
     .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first)
 );
 

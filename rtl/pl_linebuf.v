@@ -19,17 +19,26 @@ module pl_linebuf #(
     input  wire [XW-1:0] rd_x,
     input  wire [XW-1:0] wr_x,
     input  wire [DW-1:0] wr_data,
-    output reg  [DW-1:0] q = {DW{1'b0}}
+    output wire [DW-1:0] q
 );
 
 reg [DW-1:0] mem [0:DEPTH-1];
+// a plain registered read (yosys maps only that to block RAM; a mux in front of the read register makes the
+// read asynchronous), the forwarding decision and the forwarded word registered beside it
+reg [DW-1:0] mem_q = {DW{1'b0}};
+reg [DW-1:0] fwd_q = {DW{1'b0}};
+reg          fwd = 1'b0;
 
 always @(posedge clk) begin
     if (ce) begin
-        q <= (rd_x == wr_x) ? wr_data : mem[rd_x[AW-1:0]];
+        mem_q <= mem[rd_x[AW-1:0]];
+        fwd   <= (rd_x == wr_x);
+        fwd_q <= wr_data;
         mem[wr_x[AW-1:0]] <= wr_data;
     end
 end
+
+assign q = fwd ? fwd_q : mem_q;
 
 endmodule
 

@@ -190,8 +190,11 @@ pl_linebuf #(.DW(4), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
 wire [XW-1:0] cx;
 wire [YW-1:0] cy;
 wire c_inside, c_first;
-wire [XW+3:0] lag = cfg_ar * width + {{XW{1'b0}}, cfg_ac} + 1'b1;
-pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+4)) pos_inst (
+// registered: width and the configuration are set before the frame's clear, and the lag is first used at
+// in_first, steps later
+reg [XW+3:0] lag = 0;
+always @(posedge clk) lag <= cfg_ar * width + {{XW{1'b0}}, cfg_ac} + 1'b1;
+pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+4), .REG(1)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag(lag), .in_first(in_first),
     .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first)

@@ -99,6 +99,7 @@ localparam integer XW = 13;
 localparam integer YW = 16;
 localparam integer AW = (clog2(MW) < 1) ? 1 : clog2(MW);
 localparam integer RAW = clog2(7 * MW + 129);
+localparam integer CAW = (clog2(MW / 2 + 1) < 1) ? 1 : clog2(MW / 2 + 1);  // run-list index bits
 localparam integer LABELS = PL_LABELS_MAX;
 localparam integer LBW = clog2(LABELS + 1);
 
@@ -285,16 +286,24 @@ assign err_flags = err_flags_reg;
 assign err_frames = err_aborts_reg;
 
 // ---------------------------------------------------------------- pixel pipeline
-wire in_inside = pix_ok;
-wire in_first = pix_ok && at_origin;
-wire [23:0] in_rgb = pix_ok ? s_axis_tdata : 24'd0;
+// stage 0: the accepted pixel and its position, registered (keeps the AXI handshake and the frame control
+// out of the first stages' logic)
+wire [23:0] in_rgb;
+wire [XW-1:0] in_px;
+wire [YW-1:0] in_py;
+wire in_inside, in_first;
+pl_stage_reg #(.DW(24), .XW(XW), .YW(YW)) in_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(pix_ok ? s_axis_tdata : 24'd0),
+    .in_x(px), .in_y(py), .in_inside(pix_ok), .in_first(pix_ok && at_origin),
+    .out_val(in_rgb), .out_x(in_px), .out_y(in_py), .out_inside(in_inside), .out_first(in_first)
+);
 
 wire [7:0] g_grey;
 wire [XW-1:0] g_x;
 wire [YW-1:0] g_y;
 wire g_in, g_first;
 pl_grey #(.XW(XW), .YW(YW)) grey_inst (
-    .clk(clk), .clr(clr), .ce(ce), .in_rgb(in_rgb), .in_x(px), .in_y(py), .in_inside(in_inside), .in_first(in_first),
+    .clk(clk), .clr(clr), .ce(ce), .in_rgb(in_rgb), .in_x(in_px), .in_y(in_py), .in_inside(in_inside), .in_first(in_first),
     .out_grey(g_grey), .out_x(g_x), .out_y(g_y), .out_inside(g_in), .out_first(g_first)
 );
 
@@ -303,7 +312,7 @@ wire c_plate, c_in, c_first;
 wire [XW-1:0] c_x;
 wire [YW-1:0] c_y;
 pl_colour #(.XW(XW), .YW(YW)) colour_inst (
-    .clk(clk), .clr(clr), .ce(ce), .in_rgb(in_rgb), .in_x(px), .in_y(py), .in_inside(in_inside), .in_first(in_first),
+    .clk(clk), .clr(clr), .ce(ce), .in_rgb(in_rgb), .in_x(in_px), .in_y(in_py), .in_inside(in_inside), .in_first(in_first),
     .cfg_colour_enable(cfg_colour_enable), .cfg_blue_min(cfg_blue_min), .cfg_blue_dom(cfg_blue_dom),
     .cfg_yellow_min(cfg_yellow_min), .cfg_yellow_dom(cfg_yellow_dom), .cfg_green_min(cfg_green_min),
     .cfg_green_dom(cfg_green_dom), .cfg_white_min(cfg_white_min), .cfg_white_spread(cfg_white_spread),
@@ -373,7 +382,7 @@ assign cand_last_step = ce && a_last;
 wire blk_valid, blk_ready, blk_trailer;
 wire [575:0] blk_data;
 wire [6:0] blk_len;
-pl_components #(.XW(XW), .YW(YW), .AW(AW), .LABELS(LABELS), .LBW(LBW), .FAW(FIFO_AW)) comp_inst (
+pl_components #(.XW(XW), .YW(YW), .AW(CAW), .LABELS(LABELS), .LBW(LBW), .FAW(FIFO_AW)) comp_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .in_cand(a_cand), .in_edge(a_edge), .in_ebin(a_ebin), .in_trans(a_trans), .in_colours(a_col),
     .in_plate(a_plate), .in_x(a_x), .in_y(a_y), .in_inside(a_in), .in_last(a_last), .in_ready(comp_ready),

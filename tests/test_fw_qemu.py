@@ -128,7 +128,8 @@ def test_qemu_scenario_pipeline_equals_twin() -> None:
     cfg = pipeline.spec_config(spec)
     want = pipeline.run_twin(chunks, times, cfg)
     assert [lv for _, lv in pipeline.onsets(want.levels)] == [1, 2]  # the stream reaches both onsets
-    elf = pipeline.build_preset_target(cfg)
+    # the host paces the frames here, not a camera: no watchdog trip when a loaded host is slow
+    elf = pipeline.build_preset_target(cfg, extra="-DPFCW_APP_TEST_WATCHDOG_MS=600000")
     with qemu.QemuFirmware(elf, build=False) as q:
         ready = q.wait_ready()
         assert ready["selftest"] == 0 and ready["stages"] == A.STAGES

@@ -13,6 +13,15 @@
 #include "pfcw_app_preset.h"
 #endif
 
+/* A test build fed over QEMU's slow emulated UART by a loaded host may see more than the table's watchdog
+ * time between two frames that a camera would deliver 33 ms apart; such a build raises the limit so that a
+ * byte-for-byte comparison with the twin (which runs on frame times only) is not at the host's mercy. */
+#ifdef PFCW_APP_TEST_WATCHDOG_MS
+#define APP_WATCHDOG_MS ((uint32_t)(PFCW_APP_TEST_WATCHDOG_MS))
+#else
+#define APP_WATCHDOG_MS PFCW_APP_WATCHDOG_MS
+#endif
+
 /* What FRAME_ACK.cycles reports (app_cycles): the total unless a bench build says a stage */
 #ifndef PFCW_APP_BENCH_STAGE
 #define PFCW_APP_BENCH_STAGE PFCW_APP_CYCLES_TOTAL
@@ -614,7 +623,7 @@ pfcw_app_event_t pfcw_app_tick(pfcw_app_t *a, uint32_t now_ms)
         return PFCW_APP_EVENT_NONE;
     }
     uint32_t quiet = now_ms - a->last_frame_local;
-    if (!a->watchdog_fault && quiet < PFCW_APP_WATCHDOG_MS) {
+    if (!a->watchdog_fault && quiet < APP_WATCHDOG_MS) {
         return PFCW_APP_EVENT_NONE;
     }
     /* the HMI time line goes on at the local clock's pace from the last frame */
