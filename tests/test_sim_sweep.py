@@ -398,8 +398,13 @@ def test_report_tables_heat_maps_and_failing_list(swept: tuple[Path, dict[str, A
         assert f["why"] and f["why"][0].startswith("collision_warning_by_ttc_s: measured")
         assert f"`{f['replay']}`" in md
         assert Path(f["spec"]).is_file()
-    pq = pytest.importorskip("pyarrow.parquet")
-    assert pq.read_table(out / "trials.parquet").num_rows == 4
+    # Parquet is the optional extra (pyarrow): with it the table is written too, without it only the CSV
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        assert not (out / "trials.parquet").exists()
+    else:
+        assert pq.read_table(out / "trials.parquet").num_rows == 4
 
 
 def test_the_replay_command_reproduces_a_failing_trial(swept: tuple[Path, dict[str, Any]]) -> None:
