@@ -535,7 +535,7 @@ def test_cortex_m4_in_qemu_is_bit_exact(render_cases: list[Case], suite_cases: l
     candidates (ROIs cut as the link would send them); the cost is printed as QEMU instructions (-icount
     shift=0: SysTick advances 0.168 per instruction at 168 MHz)."""
     if tools_missing():
-        pytest.skip("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
+        pytest.fail("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
     fits = [k for k in render_cases + suite_cases[::25] if k.twin.status != cq.TOO_LARGE]
     picked = [k for k in fits if k.twin.status == cq.OK][:10] + [k for k in fits if k.twin.status != cq.OK][:6]
     table = []

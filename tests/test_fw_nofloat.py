@@ -11,14 +11,12 @@ import shutil
 import subprocess
 from pathlib import Path
 
-import pytest
-
 from sim.fw.qemu import make_target
 
 REPO = Path(__file__).resolve().parents[1]
 OBJ = REPO / "build" / "fw" / "stm32f405" / "obj"
 
-pytestmark = pytest.mark.skipif(shutil.which("arm-none-eabi-gcc") is None, reason="arm-none-eabi-gcc missing")
+assert shutil.which("arm-none-eabi-gcc"), "arm-none-eabi-gcc missing: run make setup (tools/bootstrap.sh installs it)"
 
 _FUNC = re.compile(r"^[0-9a-f]+ <([^>]+)>:$")
 _INSN = re.compile(r"^\s+[0-9a-f]+:\s+(?:[0-9a-f]{4}\s?){1,2}\s+(\S+)")

@@ -400,7 +400,7 @@ def test_cortex_m4_in_qemu_is_bit_exact(runs: list[Run], tmp_path: Path) -> None
     QEMU's netduinoplus2: byte-identical to the twin on a sample of every camera's cases; the cost per solve
     is printed as QEMU instructions (-icount shift=0: SysTick advances 0.168 per instruction)."""
     if tools_missing():
-        pytest.skip("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
+        pytest.fail("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
     rows_c, rows_w = [], []
     for r in runs:
         idx = np.r_[0:r.n_bench:144, r.n_bench:r.n_bench + 300, r.corners.shape[0] - len(r.crafted):r.corners.shape[0]]

@@ -15,7 +15,6 @@ from __future__ import annotations
 import time
 
 import numpy as np
-import pytest
 
 from golden.fixed import app_q as A
 from golden.fixed import link_q as L
@@ -23,7 +22,7 @@ from golden.hmi import protocol
 from golden.hmi.stream import FrameDecoder
 from sim.fw import linkgen, pipeline, qemu
 
-pytestmark = pytest.mark.skipif(bool(qemu.tools_missing()), reason=f"missing {qemu.tools_missing()}")
+assert not qemu.tools_missing(), f"missing {qemu.tools_missing()}: run make setup (tools/bootstrap.sh installs them)"
 
 
 def twin_run(chunks: list[bytes]) -> tuple[bytes, list[tuple[int, int, dict[str, int]] | None]]:

@@ -681,7 +681,7 @@ def test_cortex_m4_in_qemu_is_bit_exact(suite_frames: list[Frame], twin_scores: 
     from golden.fixed import corners_q as cq
     from golden.fixed import rank_q as rq
     if tools_missing():
-        pytest.skip("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
+        pytest.fail("qemu-system-arm or arm-none-eabi-gcc missing (make setup installs them)")
     tmp = Path(str(tmp_path))
     plates, others = [], []
     for fr, tws in zip(suite_frames, twin_scores, strict=True):

@@ -72,7 +72,7 @@ def test_splitter_resynchronises() -> None:
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_rtl_board(sim: str) -> None:
     if sim == "icarus" and not shutil.which("iverilog"):
-        pytest.skip("iverilog not installed")
+        pytest.fail("iverilog not installed")
     from sim.rtl.engine import verilator_env
 
     os.environ.update(verilator_env())

@@ -68,7 +68,7 @@ def test_bench_uses_the_sim_pattern() -> None:
 def test_fusesoc_parses_the_core() -> None:
     exe = _fusesoc()
     if exe is None:
-        pytest.skip("fusesoc not installed (it is in the dev extra)")
+        pytest.fail("fusesoc not installed (it is in the dev extra)")
     res = subprocess.run([*exe, "--cores-root", str(RTL), "core-info", VLNV], capture_output=True, text=True,
                          cwd=REPO, timeout=120)
     assert res.returncode == 0, res.stdout + res.stderr
@@ -80,7 +80,7 @@ def test_fusesoc_parses_the_core() -> None:
 def test_fusesoc_sim_target(tmp_path: Path) -> None:
     exe = _fusesoc()
     if exe is None or not shutil.which("iverilog"):
-        pytest.skip("fusesoc or iverilog not installed")
+        pytest.fail("fusesoc or iverilog not installed")
     res = subprocess.run([*exe, "--cores-root", str(RTL), "run", "--build-root", str(tmp_path), "--target", "sim",
                           VLNV], capture_output=True, text=True, cwd=REPO, timeout=300)
     assert res.returncode == 0, (res.stdout + res.stderr)[-4000:]
@@ -100,7 +100,7 @@ def test_fusesoc_sim_target(tmp_path: Path) -> None:
 def test_fusesoc_lint_target(tmp_path: Path) -> None:
     exe = _fusesoc()
     if exe is None:
-        pytest.skip("fusesoc not installed")
+        pytest.fail("fusesoc not installed")
     from sim.rtl.engine import verilator_env
 
     res = subprocess.run([*exe, "--cores-root", str(RTL), "run", "--build-root", str(tmp_path), "--target", "lint",

@@ -5,7 +5,6 @@ with -Wall and says nothing. Every file declares `default_nettype none`."""
 from __future__ import annotations
 
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -49,7 +48,6 @@ def test_the_stage_bench_wrapper_lints_clean_too() -> None:
     assert _lint_warnings(str(WRAPPER), "--top-module", "pl_stages_tb") == []
 
 
-@pytest.mark.skipif(not shutil.which("iverilog"), reason="iverilog not installed")
 @pytest.mark.parametrize("path", SOURCES, ids=lambda p: p.name)
 def test_icarus_compiles_each_file_as_verilog_2005(path: Path, tmp_path: Path) -> None:
     # -y: the file's own submodules come from rtl/, so each file is elaborated with what it instantiates

@@ -19,7 +19,7 @@ BENCHES = ["grey", "colour", "edges", "binarise", "morph", "candidate", "compone
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_rtl_modules(sim: str) -> None:
     if sim == "icarus" and not shutil.which("iverilog"):
-        pytest.skip("iverilog not installed")
+        pytest.fail("iverilog not installed")
     passed = run_benches(sim, "pl_stages_tb", [f"sim.rtl.tb_{b}" for b in BENCHES], "stages",
                          extra_sources=[WRAPPER])
     assert {p.split(".")[2] for p in passed} == {f"tb_{b}" for b in BENCHES}

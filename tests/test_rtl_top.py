@@ -17,7 +17,7 @@ pytestmark = pytest.mark.slow
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_rtl_top(sim: str) -> None:
     if sim == "icarus" and not shutil.which("iverilog"):
-        pytest.skip("iverilog not installed")
+        pytest.fail("iverilog not installed")
     passed = run_benches(sim, "pl_top_axil", ["sim.rtl.tb_top", "sim.rtl.tb_axil"], "top",
                          parameters={"MAX_WIDTH": 64, "MAX_HEIGHT": 128})
     assert {p.split(".")[2] for p in passed} == {"tb_top", "tb_axil"}
