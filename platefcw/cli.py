@@ -24,6 +24,7 @@ COMMANDS = {
     "bench": "platefcw.cmd_bench",
     "synth": "platefcw.cmd_synth",
     "demo": "platefcw.cmd_demo",
+    "cosim": "platefcw.cmd_cosim",
 }
 
 DESCRIPTION = """\
@@ -45,6 +46,7 @@ examples:
   platefcw scenario lvs --report build/scenarios --trials 1
   platefcw sweep fmvss127 --out build/sweeps/fmvss127 --workers 2
   platefcw demo --out build/demo
+  platefcw cosim lvs --fpga rtl --dsp qemu --report build/cosim
 run `platefcw <command> --help` for each command's options.
 """
 

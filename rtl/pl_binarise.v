@@ -66,7 +66,14 @@ reg [24:0] den_reg = 25'd0;
 reg [2:0]  div_bit = 3'd0;   // the quotient bit the next divide step decides, 7 down to 0
 reg        div_busy = 1'b0;
 
-wire last = in_inside && (in_x == width - 1'b1) && (in_y == {{(YW-XW){1'b0}}, height} - 1'b1);
+// width - 1 and height - 1 registered (set before the frame's clear, used from its first pixel on)
+reg [XW-1:0] wm1 = 0;
+reg [YW-1:0] hm1 = 0;
+always @(posedge clk) begin
+    wm1 <= width - 1'b1;
+    hm1 <= {{(YW-XW){1'b0}}, height} - 1'b1;
+end
+wire last = in_inside && (in_x == wm1) && (in_y == hm1);
 wire [31:0] sum_next = sum_reg + {24'd0, in_inside ? in_edge : 8'd0};
 wire [31:0] den_sh = {7'd0, den_reg} << div_bit;
 

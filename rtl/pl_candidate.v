@@ -58,14 +58,15 @@ module pl_candidate #(
 wire [XW-1:0] qx;
 wire [YW-1:0] qy;
 wire [RAW-1:0] qi;
-wire q_inside, q_first;
+wire [XW-1:0] q_xr;
+wire q_inside, q_first, q_last_row;
 wire [XW+3:0] lag_d = 4'd7 * width + {{(XW-4){1'b0}}, 8'd128};
 pl_pos #(.XW(XW), .YW(YW), .IW(RAW), .LW(XW+4), .REG(1)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag(lag_d), .in_first(col_first),
-    .x(qx), .y(qy), .idx(qi), .active(), .inimg(q_inside), .first(q_first)
+    .x(qx), .y(qy), .idx(qi), .active(), .inimg(q_inside), .first(q_first), .xr(q_xr), .last_row(q_last_row)
 );
-wire q_last = q_inside && (qx == width - 1'b1) && (qy == {{(YW-XW){1'b0}}, height} - 1'b1);
+wire q_last = q_inside && (q_xr == 0) && q_last_row;
 
 // each stream into its ring at its own raster index, all read back at q (registered with q's position)
 wire [3:0] r_col;

@@ -33,31 +33,34 @@ module pl_colour #(
     output wire          out_first
 );
 
-function [7:0] max2(input [7:0] a, input [7:0] b);
-    max2 = (a > b) ? a : b;
-endfunction
-
-function [7:0] min2(input [7:0] a, input [7:0] b);
-    min2 = (a < b) ? a : b;
-endfunction
-
-// saturating a - b
-function [7:0] subs(input [7:0] a, input [7:0] b);
-    subs = (a > b) ? a - b : 8'd0;
-endfunction
-
 wire [7:0] r = in_rgb[7:0];
 wire [7:0] g = in_rgb[15:8];
 wire [7:0] b = in_rgb[23:16];
-wire [7:0] max_rg = max2(r, g);
-wire [7:0] min_rg = min2(r, g);
-wire [7:0] lo = min2(min_rg, b);
-wire [7:0] hi = max2(max_rg, b);
 
-wire blue   = (b >= cfg_blue_min) && (subs(b, max_rg) >= cfg_blue_dom);
-wire yellow = (min_rg >= cfg_yellow_min) && (subs(min_rg, b) >= cfg_yellow_dom);
-wire green  = (g >= cfg_green_min) && (subs(g, max2(r, b)) >= cfg_green_dom);
-wire white  = (lo >= cfg_white_min) && ((hi - lo) <= cfg_white_spread);
+// golden's tests use max / min of the channels and saturating differences (docs/locate-stages.md 2); each is
+// rewritten as compares of one channel against another plus a threshold, all side by side, so the class
+// bits are one add and one compare deep instead of a chain of max, min, subtract and compare:
+//   sat(a - max(x, y)) >= d  <=>  d = 0 or (a >= x + d and a >= y + d)
+//   min(x, y) >= m           <=>  x >= m and y >= m
+//   max - min <= s           <=>  every channel <= every other channel + s
+// (9-bit sums: no wrap)
+function ge_plus(input [7:0] a, input [7:0] x, input [7:0] d);  // a >= x + d
+    ge_plus = ({1'b0, a} >= ({1'b0, x} + {1'b0, d}));
+endfunction
+function le_plus(input [7:0] a, input [7:0] x, input [7:0] d);  // a <= x + d
+    le_plus = ({1'b0, a} <= ({1'b0, x} + {1'b0, d}));
+endfunction
+
+wire blue   = (b >= cfg_blue_min)
+            && ((cfg_blue_dom == 8'd0) || (ge_plus(b, r, cfg_blue_dom) && ge_plus(b, g, cfg_blue_dom)));
+wire yellow = (r >= cfg_yellow_min) && (g >= cfg_yellow_min)
+            && ((cfg_yellow_dom == 8'd0) || (ge_plus(r, b, cfg_yellow_dom) && ge_plus(g, b, cfg_yellow_dom)));
+wire green  = (g >= cfg_green_min)
+            && ((cfg_green_dom == 8'd0) || (ge_plus(g, r, cfg_green_dom) && ge_plus(g, b, cfg_green_dom)));
+wire white  = (r >= cfg_white_min) && (g >= cfg_white_min) && (b >= cfg_white_min)
+            && le_plus(g, r, cfg_white_spread) && le_plus(r, g, cfg_white_spread)
+            && le_plus(b, r, cfg_white_spread) && le_plus(r, b, cfg_white_spread)
+            && le_plus(b, g, cfg_white_spread) && le_plus(g, b, cfg_white_spread);
 wire [3:0] cls = in_inside ? {white, green, yellow, blue} : 4'd0;
 
 pl_stage_reg #(.DW(5), .XW(XW), .YW(YW)) out_reg (

@@ -41,6 +41,7 @@ module pl_components #(
     input  wire          in_inside,
     input  wire          in_last,
     output wire          in_ready,   // a run record can be pushed in this ce step
+    output wire          in_ready_next,  // in_ready of the next clock (for a registered ce)
     // frame values for the header
     input  wire [31:0]   frame_number,
     input  wire [7:0]    thr,
@@ -104,7 +105,10 @@ wire [12:0] n_plate = (cont ? rplate : 13'd0) + in_plate;
 wire [24:0] n_sx    = (cont ? rsx : 25'd0) + in_x;
 wire [24:0] n_sy    = (cont ? rsy : 25'd0) + in_y[11:0];
 wire [11:0] n_a     = cont ? ra_reg : in_x[11:0];
-wire row_end = (in_x == width - 1'b1);
+// width - 1 registered (set before the frame's clear, used from its first pixel on)
+reg [XW-1:0] wm1 = 0;
+always @(posedge clk) wm1 <= width - 1'b1;
+wire row_end = (in_x == wm1);
 
 reg  [RRW-1:0] push_rec;
 reg            push;
@@ -154,19 +158,33 @@ end
 
 // ---------------------------------------------------------------- run FIFO
 (* ram_style = "distributed" *) reg [RRW-1:0] fifo_mem [0:(1<<FAW)-1];
-reg [FAW:0]   fifo_wp = 0, fifo_rp = 0;
-wire [FAW:0]  fifo_count = fifo_wp - fifo_rp;
+reg [FAW-1:0] fifo_wp = 0, fifo_rp = 0;
+// the fill level is a register of its own, so that the next clock's room (in_ready_next) is a few gates
+// after this step's push and pop (the top registers its clock enable from it) instead of two carry chains
+reg [FAW:0]   fifo_count = 0;
 wire          fifo_empty = (fifo_count == 0);
-assign in_ready = (fifo_count < (1 << FAW));
+wire          fifo_pop;
+wire          fifo_push = ce && push;
+assign in_ready = !fifo_count[FAW];
+// fill level after this clock <= 2^FAW - 1 (the clear empties the FIFO)
+localparam [FAW:0] F_FULL = 1 << FAW;
+wire up = fifo_push && !fifo_pop, down = fifo_pop && !fifo_push;
+assign in_ready_next = clr || (fifo_count < F_FULL - 1'b1) || ((fifo_count == F_FULL - 1'b1) && !up)
+                     || ((fifo_count == F_FULL) && down);
 
 reg [RRW-1:0] R = {RRW{1'b0}};
 
 always @(posedge clk) begin
     if (clr) begin
         fifo_wp <= 0;
-    end else if (ce && push) begin
-        fifo_mem[fifo_wp[FAW-1:0]] <= push_rec;
-        fifo_wp <= fifo_wp + 1'b1;
+        fifo_count <= 0;
+    end else begin
+        if (fifo_push) begin
+            fifo_mem[fifo_wp] <= push_rec;
+            fifo_wp <= fifo_wp + 1'b1;
+        end
+        if (up) fifo_count <= fifo_count + 1'b1;
+        else if (down) fifo_count <= fifo_count - 1'b1;
     end
 end
 
@@ -179,7 +197,7 @@ localparam S_IDLE = 5'd0, S_ROW = 5'd1, S_SCAN = 5'd2, S_SCAN2 = 5'd3, S_FIND = 
            S_JOIN = 5'd6, S_M1 = 5'd7, S_M2 = 5'd8, S_ASSIGN = 5'd9, S_ADD = 5'd10, S_WRITE = 5'd11,
            S_C1 = 5'd12, S_C2 = 5'd13, S_HDR = 5'd14, S_HDRW = 5'd15, S_E1 = 5'd16, S_E2 = 5'd17,
            S_E3 = 5'd18, S_TRL = 5'd19, S_END = 5'd20, S_CW1 = 5'd21, S_CW2 = 5'd22, S_EW1 = 5'd23,
-           S_EW2 = 5'd24;
+           S_EW2 = 5'd24, S_SCANW = 5'd25;
 reg [4:0] state = S_IDLE;
 
 reg        bank = 1'b0;
@@ -200,6 +218,16 @@ wire [11:0] r_b = R[R_B +: 12];
 wire [11:0] p_a = runs_q[0 +: 12];
 wire [11:0] p_b = runs_q[12 +: 12];
 wire [LBW-1:0] p_l = runs_q[24 +: LBW];
+// the run above against the current run, registered (S_SCANW): a block-RAM output (runs_q) is slow, so it
+// only goes through the compares in one clock and the scan's decision starts at flip-flops in the next
+reg sc_left = 1'b0, sc_right = 1'b0, sc_poison = 1'b0;
+reg [LBW-1:0] sc_l = 0;
+always @(posedge clk) begin
+    sc_left   <= ({1'b0, p_b} + 1'b1 < {1'b0, r_a});
+    sc_right  <= ({1'b0, p_a} > {1'b0, r_b} + 1'b1);
+    sc_poison <= (p_l == POISON);
+    sc_l      <= p_l;
+end
 
 assign overflow_labels = (top_runs > LABELS);
 
@@ -327,6 +355,7 @@ always @(*) begin
 end
 
 wire new_row = !cur_y_ok || (r_y != cur_y);
+assign fifo_pop = (state == S_IDLE) && !fifo_empty && !clr;
 
 // one registered read port each for the label tables (block RAM): address and enable by state
 reg [LBW-1:0] par_ra, acc_ra;
@@ -374,7 +403,7 @@ always @(posedge clk) begin
     case (state)
         S_IDLE: begin
             if (!fifo_empty) begin
-                R <= fifo_mem[fifo_rp[FAW-1:0]];
+                R <= fifo_mem[fifo_rp];
                 fifo_rp <= fifo_rp + 1'b1;
                 busy <= 1'b1;
                 state <= S_ROW;
@@ -404,24 +433,25 @@ always @(posedge clk) begin
         S_SCAN: begin
             if (k < prev_n) begin
                 runs_q <= runs_mem[{~bank, k[AW-1:0]}];
-                state <= S_SCAN2;
+                state <= S_SCANW;
             end else begin
                 state <= S_ASSIGN;
             end
         end
+        S_SCANW: state <= S_SCAN2;
         S_SCAN2: begin
-            if ({1'b0, p_b} + 1'b1 < {1'b0, r_a}) begin
+            if (sc_left) begin
                 pp <= k + 1'b1;
                 k  <= k + 1'b1;
                 state <= S_SCAN;
-            end else if ({1'b0, p_a} > {1'b0, r_b} + 1'b1) begin
+            end else if (sc_right) begin
                 state <= S_ASSIGN;
-            end else if (p_l == POISON) begin
+            end else if (sc_poison) begin
                 poison_flag <= 1'b1;
                 k <= k + 1'b1;
                 state <= S_SCAN;
             end else begin
-                fl <= p_l;
+                fl <= sc_l;
                 state <= S_FIND;
             end
         end

@@ -77,14 +77,15 @@ wire [7:0] edge_val = (mag_sh > 12'd255) ? 8'd255 : mag_sh[7:0];
 // the registered window)
 wire [XW-1:0] cx;
 wire [YW-1:0] cy;
-wire c_inside, c_first;
+wire [XW-1:0] c_xr;
+wire c_inside, c_first, c_last_row;
 pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+1), .REG(1)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag({1'b0, width} + {{(XW-1){1'b0}}, 2'd3}), .in_first(in_first),
-    .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first)
+    .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first), .xr(c_xr), .last_row(c_last_row)
 );
 
-wire border = (cx == 0) || (cx == width - 1'b1) || (cy == 0) || (cy == {{(YW-XW){1'b0}}, height} - 1'b1);
+wire border = (cx == 0) || (c_xr == 0) || (cy == 0) || c_last_row;
 
 pl_stage_reg #(.DW(8), .XW(XW), .YW(YW)) out_reg (
     .clk(clk), .clr(clr), .ce(ce), .in_val((c_inside && !border) ? edge_val : 8'd0),

@@ -48,7 +48,13 @@ wire row_start = (in_x == 0);
 wire seen = seen_reg && !row_start;
 wire [6:0] zc = row_start ? 7'd0 : zc_reg;
 wire fill = b && seen && (zc != 0) && (zc <= {1'b0, cfg_close_gap});
-wire [63:0] fill_mask = fill ? ((64'd1 << zc) - 64'd1) << 1 : 64'd0;
+// bits 1 .. zc: the gap being closed (a per-bit compare with zc, no 64-bit shift and subtract)
+reg [63:0] fill_mask;
+integer k;
+always @(*) begin
+    fill_mask[0] = 1'b0;
+    for (k = 1; k < 64; k = k + 1) fill_mask[k] = fill && (zc >= k[6:0]);
+end
 wire [63:0] d_next = {d_reg, b} | fill_mask;  // bit k: the pixel k steps back, gaps filled
 
 wire [XW-1:0] cx;
@@ -57,7 +63,7 @@ wire c_inside, c_first;
 pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(7)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag({1'b0, cfg_close_gap}), .in_first(in_first),
-    .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first)
+    .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first), .xr(), .last_row()
 );
 
 always @(posedge clk) begin
@@ -111,11 +117,18 @@ reg [YW-1:0] y1_reg = 0;
 reg       in1_reg = 1'b0, f1_reg = 1'b0;
 reg [3:0] hc_reg = 4'd0;      // columns in a row whose count reaches M (saturates at 15)
 
-wire [2:0] vc_above = (y1_reg == 0) ? 3'd0 : q;
+wire top = (y1_reg == 0);
+wire [2:0] vc_above = top ? 3'd0 : q;
 wire [2:0] vc_new = b1_reg ? ((vc_above == 3'd7) ? vc_above : vc_above + 1'b1) : 3'd0;
-wire vok = (vc_new >= cfg_rows);
 wire [3:0] hc = (x1_reg == 0) ? 4'd0 : hc_reg;
-wire [3:0] hc_new = vok ? ((hc == 4'd15) ? hc : hc + 1'b1) : 4'd0;
+// vc_new >= M and hc_new >= K with the line-buffer word q (a slow block-RAM output) one compare from the
+// result: vc_new >= M <=> M = 0, or a 1 here and (q + 1 >= M, saturating: q >= M - 1; top row: M = 1); the
+// count of the row (hc + 1 >= K) comes from registers alone
+wire [2:0] m_less = cfg_rows - 1'b1;
+wire vok = (cfg_rows == 3'd0) || (b1_reg && (top ? (cfg_rows == 3'd1) : (q >= m_less)));
+wire [3:0] hc_inc = (hc == 4'd15) ? hc : hc + 1'b1;
+wire [3:0] hc_new = vok ? hc_inc : 4'd0;
+wire f_ok = (cfg_cols == 4'd0) || (vok && (hc_inc >= cfg_cols));
 
 pl_linebuf #(.DW(3), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
     .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(vc_new), .q(q)
@@ -136,7 +149,7 @@ always @(posedge clk) begin
 end
 
 pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) out_reg (
-    .clk(clk), .clr(clr), .ce(ce), .in_val(in1_reg && (hc_new >= cfg_cols)),
+    .clk(clk), .clr(clr), .ce(ce), .in_val(in1_reg && f_ok),
     .in_x(x1_reg), .in_y(y1_reg), .in_inside(in1_reg), .in_first(f1_reg),
     .out_val(out_bit), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
 );
@@ -177,9 +190,12 @@ reg [XW-1:0] x1_reg = 0;   // column of one step ago: the line buffer's write ad
 reg [YW-1:0] y1_reg = 0;
 reg [13:0] sr_reg = 14'd0;     // bit j: the column j + 1 steps back is within M rows of a 1
 
-wire [3:0] d_above = (y1_reg == 0) ? 4'd15 : q;
+wire top = (y1_reg == 0);
+wire [3:0] d_above = top ? 4'd15 : q;
 wire [3:0] d_new = b1_reg ? 4'd0 : ((d_above == 4'd15) ? d_above : d_above + 1'b1);
-wire g = (d_new < cfg_rows);
+// d_new < M with the line-buffer word q one compare from the result: a 1 here (0 < M), else not the top row
+// and q + 1 < M (q = 15 saturates: never below M <= 15)
+wire g = b1_reg ? (cfg_rows != 4'd0) : (!top && (q != 4'd15) && ({1'b0, q} + 5'd1 < {1'b0, cfg_rows}));
 wire [14:0] sr_new = {sr_reg, g};
 
 pl_linebuf #(.DW(4), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
@@ -187,7 +203,7 @@ pl_linebuf #(.DW(4), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
 );
 
 // position being computed: a_r rows and a_c columns behind the input, plus the line-buffer read
-wire [XW-1:0] cx;
+wire [XW-1:0] cx, c_xr;
 wire [YW-1:0] cy;
 wire c_inside, c_first;
 // registered: width and the configuration are set before the frame's clear, and the lag is first used at
@@ -197,15 +213,19 @@ always @(posedge clk) lag <= cfg_ar * width + {{XW{1'b0}}, cfg_ac} + 1'b1;
 pl_pos #(.XW(XW), .YW(YW), .IW(2), .LW(XW+4), .REG(1)) pos_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .lag(lag), .in_first(in_first),
-    .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first)
+    .x(cx), .y(cy), .idx(), .active(), .inimg(c_inside), .first(c_first), .xr(c_xr), .last_row()
 );
 
 // bit j of sr_new is column cx + a_c - j of the output's row; it counts when j < K and that column lies
-// inside the row: j <= cx + a_c (not left of column 0) and j + (W - 1 - cx) >= a_c (not right of W - 1)
+// inside the row: j <= cx + a_c (not left of column 0) and j + (W - 1 - cx) >= a_c (not right of W - 1).
+// j and a_c are below 16, so cx and W - 1 - cx (c_xr, a register of pl_pos) saturated at 15 decide the same,
+// with 5-bit sums instead of full-width ones.
+wire [4:0] left_sat = (|cx[XW-1:4]) ? 5'd15 : {1'b0, cx[3:0]};
+wire [4:0] right_sat = (|c_xr[XW-1:4]) ? 5'd15 : {1'b0, c_xr[3:0]};
 wire [31:0] k_cols = {28'd0, cfg_cols};
 wire [31:0] a_cols = {28'd0, cfg_ac};
-wire [31:0] left_room = {{(32-XW){1'b0}}, cx} + a_cols;
-wire [31:0] right_room = {{(32-XW){1'b0}}, width} - 32'd1 - {{(32-XW){1'b0}}, cx};
+wire [31:0] left_room = {27'd0, left_sat} + a_cols;
+wire [31:0] right_room = {27'd0, right_sat};
 reg any;
 integer j;
 always @(*) begin

@@ -7,8 +7,9 @@
 // last row (the flush rows after a frame, which every stage treats as outside the image = 0).
 //
 // REG = 1 (for lag >= 1 only): the outputs come straight from registers, the next step's position computed a
-// step ahead, so the consumers' border and window tests start at a flip-flop. REG = 0 also allows lag = 0
-// (first = in_first in the same step).
+// step ahead, so the consumers' border and window tests start at a flip-flop; so do xr = width - 1 - x (the
+// columns left to the row's end) and last_row = (y = height - 1). REG = 0 also allows lag = 0 (first =
+// in_first in the same step).
 `resetall
 `timescale 1ns / 1ps
 `default_nettype none
@@ -32,7 +33,9 @@ module pl_pos #(
     output wire [IW-1:0] idx,
     output wire          active,    // a position is defined in this step (the stream has started)
     output wire          inimg,
-    output wire          first
+    output wire          first,
+    output wire [XW-1:0] xr,        // width - 1 - x
+    output wire          last_row   // y = height - 1
 );
 
 reg [LW-1:0] cnt_reg = 0;
@@ -53,9 +56,12 @@ wire [YW-1:0] c_y      = fire ? {YW{1'b0}} : y_reg;
 wire [IW-1:0] c_idx    = fire ? {IW{1'b0}} : idx_reg;
 
 // the registered position (REG = 1)
-reg          r_first = 1'b0, r_active = 1'b0, r_inimg = 1'b0;
-wire         r_wrap = (x_reg == width - 1'b1);
+reg          r_first = 1'b0, r_active = 1'b0, r_inimg = 1'b0, r_last_row = 1'b0;
+reg [XW-1:0] r_xr = 0;
+wire         r_wrap = (r_xr == 0);
 wire [YW-1:0] r_ynext = (&y_reg) ? y_reg : y_reg + 1'b1;
+wire [XW-1:0] wm1 = width - 1'b1;
+wire [YW-1:0] hm1 = {{(YW-XW){1'b0}}, height} - 1'b1;
 
 assign first  = REG ? r_first  : fire;
 assign active = REG ? r_active : c_active;
@@ -63,6 +69,8 @@ assign x      = REG ? x_reg    : c_x;
 assign y      = REG ? y_reg    : c_y;
 assign idx    = REG ? idx_reg  : c_idx;
 assign inimg  = REG ? r_inimg  : (c_active && (c_y < {{(YW-XW){1'b0}}, height}));
+assign xr     = REG ? r_xr     : wm1 - c_x;
+assign last_row = REG ? r_last_row : (c_y == hm1);
 
 always @(posedge clk) begin
     if (clr) begin
@@ -88,17 +96,22 @@ always @(posedge clk) begin
             if (fire_next) begin
                 r_active <= 1'b1;
                 r_inimg  <= (height != 0);
+                r_last_row <= (hm1 == 0);
                 x_reg    <= 0;
+                r_xr     <= wm1;
                 y_reg    <= 0;
                 idx_reg  <= 0;
             end else if (r_active) begin
                 idx_reg <= idx_reg + 1'b1;
                 if (r_wrap) begin
                     x_reg   <= 0;
+                    r_xr    <= wm1;
                     y_reg   <= r_ynext;
                     r_inimg <= (r_ynext < {{(YW-XW){1'b0}}, height});
+                    r_last_row <= (r_ynext == hm1);
                 end else begin
                     x_reg <= x_reg + 1'b1;
+                    r_xr  <= r_xr - 1'b1;
                 end
             end
         end else if (c_active) begin

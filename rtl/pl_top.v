@@ -175,26 +175,43 @@ localparam [7:0] E_SIZE   = 8'd1 << PL_ERR_FRAME_SIZE_LSB;
 localparam [7:0] E_ORPHAN = 8'd1 << PL_ERR_ORPHAN_LSB;
 
 // ---------------------------------------------------------------- frame control
+// Two halves. The input side (tstate, px, py) takes the AXI4-Stream beats, checks each against the frame's
+// geometry (flags registered with px / py) and writes the good pixels into a two-entry input buffer; its
+// tready depends on registers and on tuser only. The pipeline side steps every stage on one clock enable
+// ce, itself a register: its next value comes from the next fill level of the input buffer, the next state
+// and the run FIFO's next room, so ce reaches its thousands of loads straight from a flip-flop.
 localparam T_IDLE = 2'd0, T_RUN = 2'd1, T_FLUSH = 2'd2, T_EMIT = 2'd3;
 reg [1:0] tstate = T_IDLE;
 reg [XW-1:0] px = 0;
 reg [YW-1:0] py = 0;
+reg [XW-1:0] wm1 = 0;     // width - 1 and height - 1 of the frame in flight
+reg [YW-1:0] hm1 = 0;
+reg at_origin = 1'b1;     // px = 0 and py = 0
+reg line_end = 1'b0;      // px = width - 1
+reg last_row = 1'b0;      // py = height - 1
 
-wire comp_ready;
+wire comp_ready_next;
 wire cand_last_step;
 wire msg_done;
-wire at_origin = (px == 0) && (py == 0);
 wire sof_mid = (tstate == T_RUN) && s_axis_tvalid && s_axis_tuser && !at_origin;
-wire line_end = (px == width - 1'b1);
-wire frame_end = line_end && (py == {{(YW-XW){1'b0}}, height} - 1'b1);
+wire frame_end = line_end && last_row;
+
+// the input buffer: two entries, room registered (a push never needs this clock's pop)
+reg [23:0] ib_mem0 = 24'd0, ib_mem1 = 24'd0;
+reg ib_wp = 1'b0, ib_rp = 1'b0;
+reg [1:0] ib_fill = 2'd0;
+reg ib_any = 1'b0;        // ib_fill != 0
+reg ib_room = 1'b1;       // ib_fill != 2
+reg ce_reg = 1'b0;
+wire ce = ce_reg;
 
 // idle: a start of frame waits for T_RUN, unless FRAME_SIZE is invalid (that frame is dropped from its SOF on)
 assign s_axis_tready = (tstate == T_IDLE) ? !(s_axis_tuser && size_ok)
-                     : (tstate == T_RUN) ? (comp_ready && !sof_mid) : 1'b0;
+                     : (tstate == T_RUN) ? (ib_room && !sof_mid) : 1'b0;
 wire accept = (tstate == T_RUN) && s_axis_tvalid && s_axis_tready;
 wire bad_line = accept && (s_axis_tlast != line_end);
 wire pix_ok = accept && !bad_line;
-wire ce = pix_ok || ((tstate == T_FLUSH) && comp_ready);
+wire pop = ce && ib_any;
 wire clr = rst || (tstate == T_IDLE);
 wire commit = msg_done;
 
@@ -209,57 +226,103 @@ always @(*) begin
 end
 wire abort = ((tstate == T_IDLE) && s_axis_tvalid && s_axis_tuser && !size_ok) || sof_mid || bad_line;
 
+reg [1:0] tstate_next;
+always @(*) begin
+    tstate_next = tstate;
+    case (tstate)
+        T_IDLE:  if (s_axis_tvalid && s_axis_tuser && size_ok) tstate_next = T_RUN;
+        T_RUN:   if (sof_mid || bad_line) tstate_next = T_IDLE;
+                 else if (pix_ok && frame_end) tstate_next = T_FLUSH;
+        T_FLUSH: if (cand_last_step) tstate_next = T_EMIT;
+        default: if (msg_done) tstate_next = T_IDLE;
+    endcase
+    if (rst) tstate_next = T_IDLE;
+end
+wire [1:0] ib_fill_next = clr ? 2'd0 : ib_fill + {1'b0, pix_ok} - {1'b0, pop};
+// a step in the next clock: a buffered pixel while the frame runs, a pixel or a flush step after its last
+// pixel, and always room in the run FIFO for what the step may push
+wire ce_next = comp_ready_next && (((tstate_next == T_RUN) && (ib_fill_next != 2'd0)) || (tstate_next == T_FLUSH));
+
 always @(posedge clk) begin
+    tstate   <= tstate_next;
+    ce_reg   <= ce_next;
+    ib_fill  <= ib_fill_next;
+    ib_any   <= (ib_fill_next != 2'd0);
+    ib_room  <= (ib_fill_next != 2'd2);
+    if (clr) begin
+        ib_wp <= 1'b0;
+        ib_rp <= 1'b0;
+    end else begin
+        if (pix_ok) begin
+            if (ib_wp) ib_mem1 <= s_axis_tdata;
+            else ib_mem0 <= s_axis_tdata;
+            ib_wp <= !ib_wp;
+        end
+        if (pop) ib_rp <= !ib_rp;
+    end
     case (tstate)
         T_IDLE: begin
             px <= 0;
             py <= 0;
+            at_origin <= 1'b1;
+            line_end <= (fs_w == 13'd1);
+            last_row <= (fs_h == 13'd1);
             if (s_axis_tvalid && !s_axis_tuser) err_flags_reg <= err_flags_reg | E_ORPHAN;
             if (s_axis_tvalid && s_axis_tuser && size_ok) begin
                 fimg   <= img;
                 width  <= fs_w;
                 height <= fs_h;
-                tstate <= T_RUN;
+                wm1    <= fs_w - 1'b1;
+                hm1    <= {{(YW-XW){1'b0}}, fs_h} - 1'b1;
             end
         end
         T_RUN: begin
-            if (sof_mid || bad_line) begin
-                tstate <= T_IDLE;
-            end else if (pix_ok) begin
+            if (pix_ok) begin
+                at_origin <= 1'b0;
                 if (line_end) begin
                     px <= 0;
                     py <= py + 1'b1;
+                    line_end <= (wm1 == 0);
+                    last_row <= (py + 1'b1 == hm1);
                 end else begin
                     px <= px + 1'b1;
-                end
-                if (frame_end) tstate <= T_FLUSH;
-            end
-        end
-        T_FLUSH: begin
-            if (ce) begin
-                if (line_end) begin
-                    px <= 0;
-                    py <= (&py) ? py : py + 1'b1;
-                end else begin
-                    px <= px + 1'b1;
+                    line_end <= (px + 1'b1 == wm1);
                 end
             end
-            if (cand_last_step) tstate <= T_EMIT;
         end
-        default: begin
-            if (msg_done) tstate <= T_IDLE;
-        end
+        default: ;
     endcase
     if (abort) begin
         err_flags_reg  <= (err_flags_reg & E_ORPHAN) | abort_cause;
         err_aborts_reg <= err_aborts_reg + 1'b1;
     end
     if (rst) begin
-        tstate <= T_IDLE;
+        ce_reg <= 1'b0;
         err_flags_reg <= 8'd0;
         err_aborts_reg <= 16'd0;
     end
 end
+
+// the pipeline side: the raster position of each ce step (pixels, then the flush steps past the last row)
+reg [XW-1:0] qx = 0;
+reg [YW-1:0] qy = 0;
+reg q_origin = 1'b1;      // no step yet in this frame
+always @(posedge clk) begin
+    if (clr) begin
+        qx <= 0;
+        qy <= 0;
+        q_origin <= 1'b1;
+    end else if (ce) begin
+        q_origin <= 1'b0;
+        if (qx == wm1) begin
+            qx <= 0;
+            qy <= (&qy) ? qy : qy + 1'b1;  // saturate: only the flush rows get there
+        end else begin
+            qx <= qx + 1'b1;
+        end
+    end
+end
+wire [23:0] ib_head = ib_rp ? ib_mem1 : ib_mem0;
 
 // frame-to-frame state and the status registers
 wire [7:0] thr, mean_edge;
@@ -286,15 +349,14 @@ assign err_flags = err_flags_reg;
 assign err_frames = err_aborts_reg;
 
 // ---------------------------------------------------------------- pixel pipeline
-// stage 0: the accepted pixel and its position, registered (keeps the AXI handshake and the frame control
-// out of the first stages' logic)
+// stage 0: the buffered pixel (or a flush step) and its position, registered
 wire [23:0] in_rgb;
 wire [XW-1:0] in_px;
 wire [YW-1:0] in_py;
 wire in_inside, in_first;
 pl_stage_reg #(.DW(24), .XW(XW), .YW(YW)) in_reg (
-    .clk(clk), .clr(clr), .ce(ce), .in_val(pix_ok ? s_axis_tdata : 24'd0),
-    .in_x(px), .in_y(py), .in_inside(pix_ok), .in_first(pix_ok && at_origin),
+    .clk(clk), .clr(clr), .ce(ce), .in_val(ib_any ? ib_head : 24'd0),
+    .in_x(qx), .in_y(qy), .in_inside(ib_any), .in_first(ib_any && q_origin),
     .out_val(in_rgb), .out_x(in_px), .out_y(in_py), .out_inside(in_inside), .out_first(in_first)
 );
 
@@ -385,7 +447,8 @@ wire [6:0] blk_len;
 pl_components #(.XW(XW), .YW(YW), .AW(CAW), .LABELS(LABELS), .LBW(LBW), .FAW(FIFO_AW)) comp_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height),
     .in_cand(a_cand), .in_edge(a_edge), .in_ebin(a_ebin), .in_trans(a_trans), .in_colours(a_col),
-    .in_plate(a_plate), .in_x(a_x), .in_y(a_y), .in_inside(a_in), .in_last(a_last), .in_ready(comp_ready),
+    .in_plate(a_plate), .in_x(a_x), .in_y(a_y), .in_inside(a_in), .in_last(a_last), .in_ready(),
+    .in_ready_next(comp_ready_next),
     .frame_number(frame_count_reg), .thr(thr), .thr_adaptive(thr_adaptive), .mean_edge(mean_edge),
     .mean_valid(mean_valid), .cfg_colour_gate(cfg_colour_gate),
     .cfg_min_w(cfg_min_w), .cfg_max_w(cfg_max_w), .cfg_min_h(cfg_min_h), .cfg_max_h(cfg_max_h),

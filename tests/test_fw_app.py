@@ -171,7 +171,9 @@ def test_frame_level_checks_are_counted() -> None:
     assert count["time_jumps"] == 1 and count["no_warn"] == 3 and count["rois_missing"] == 2 + 3
     assert link["by_status"][L.BAD_STREAM] == 1  # type: ignore[index]
     acks = [r[2] for r in L.split_replies(tx) if r is not None and r[0] == L.T_FRAME_ACK]
-    st = [a["status"] & ~A.F_NOT_CONFIGURED for a in acks]  # not configured: corners only, warn from the host
+    # not configured: corners only, warn from the host; every message has seq 0, so the link sees gaps (link_bad
+    # and, after APP_FAULT_FRAMES, the link fault: test_link_errors_raise_and_clear_the_link_fault)
+    st = [a["status"] & ~(A.F_NOT_CONFIGURED | A.F_LINK_BAD | A.F_FAULT) for a in acks]
     assert all(a["status"] & A.F_NOT_CONFIGURED for a in acks)
     assert st[0] == A.F_ROI_REJECTED | A.F_INJECTED and st[1] == A.F_NUMBER_MISMATCH | A.F_NO_WARN
     assert st[2] == A.F_NO_RECORDS | A.F_NO_WARN | A.F_TIME_JUMP and st[3] == A.F_NO_RECORDS | A.F_NO_WARN

@@ -142,7 +142,7 @@ def _raw(body: bytes) -> bytes:
     return b"\x00" + L.stuff(body) + b"\x00"
 
 
-def _body(mtype: int, payload: bytes, *, version: int = 1, flags: int = 0, length: int | None = None,
+def _body(mtype: int, payload: bytes, *, version: int = L.VERSION, flags: int = 0, length: int | None = None,
           crc: bool = True) -> bytes:
     head = L.pack(L.HEADER, version=version, type=mtype, seq=0, flags=flags,
                   length=len(payload) if length is None else length)
@@ -158,7 +158,8 @@ def test_each_malformed_kind_has_its_status(c: ctypes.CDLL) -> None:
         "framing: escape then delimiter": (b"\x00\x01\x7d\x00", L.FRAMING),
         "too short": (_raw(b"\x01\x24\x00\x00\x00"), L.TOO_SHORT),
         "bad crc": (_raw(_body(L.T_FRAME_END, fe, crc=False)), L.BAD_CRC),
-        "bad version": (_raw(_body(L.T_FRAME_END, fe, version=2)), L.BAD_VERSION),
+        "bad version": (_raw(_body(L.T_FRAME_END, fe, version=L.VERSION + 1)), L.BAD_VERSION),
+        "the previous version": (_raw(_body(L.T_FRAME_END, fe, version=L.VERSION - 1)), L.BAD_VERSION),
         "length field wrong": (_raw(_body(L.T_FRAME_END, fe, length=9)), L.BAD_LENGTH),
         "size wrong for the type": (_raw(_body(L.T_FRAME_END, fe + b"\x00")), L.BAD_LENGTH),
         "DSP -> host type sent to the DSP": (_raw(_body(L.T_READY, bytes(12))), L.UNKNOWN_TYPE),
@@ -171,6 +172,16 @@ def test_each_malformed_kind_has_its_status(c: ctypes.CDLL) -> None:
         "warn closing without track": (_raw(_body(L.T_WARN_INJECT, L.pack(L.WARN_INJECT, closing_cms=-5))),
                                        L.BAD_VALUE),
         "stop without magic": (_raw(_body(L.T_STOP, L.pack(L.STOP, magic=1))), L.BAD_VALUE),
+        "tick cut": (_raw(_body(L.T_TICK, bytes(3))), L.BAD_LENGTH),
+        "frame end of the old size": (_raw(_body(L.T_FRAME_END, fe[:8])), L.BAD_LENGTH),
+        "video reserved bit": (_raw(_body(L.T_FRAME_END, L.pack(L.FRAME_END, video=4))), L.BAD_VALUE),
+        "aborted without the monitor": (_raw(_body(L.T_FRAME_END, L.pack(L.FRAME_END, video=L.VIDEO_ABORTED))),
+                                        L.BAD_VALUE),
+        "luma without the monitor": (_raw(_body(L.T_FRAME_END, L.pack(L.FRAME_END, mean_luma=9))), L.BAD_VALUE),
+        "signature of an aborted frame": (_raw(_body(L.T_FRAME_END, L.pack(
+            L.FRAME_END, video=L.VIDEO_MONITOR | L.VIDEO_ABORTED, signature=1))), L.BAD_VALUE),
+        "frame end reserved field": (_raw(_body(L.T_FRAME_END, L.pack(L.FRAME_END, video=1, reserved=1))),
+                                     L.BAD_VALUE),
         "roi head cut": (_raw(_body(L.T_ROI, good_roi[:10])), L.BAD_LENGTH),
         "roi pixels missing": (_raw(_body(L.T_ROI, good_roi[:-1])), L.BAD_LENGTH),
         "roi of zero width": (_raw(_body(L.T_ROI, L.pack(L.ROI, w=0, h=5))), L.BAD_VALUE),
@@ -179,6 +190,11 @@ def test_each_malformed_kind_has_its_status(c: ctypes.CDLL) -> None:
                                        L.TOO_LONG),
         "records that fail the stream checks": (_raw(_body(L.T_RECORDS, b"PFCL")), L.BAD_STREAM),
         "good frame end": (_raw(_body(L.T_FRAME_END, fe)), L.OK),
+        "good frame end with its video status": (_raw(_body(L.T_FRAME_END, L.pack(
+            L.FRAME_END, video=L.VIDEO_MONITOR, mean_luma=200, signature=0xDEADBEEF))), L.OK),
+        "good aborted frame end": (_raw(_body(L.T_FRAME_END, L.pack(
+            L.FRAME_END, video=L.VIDEO_MONITOR | L.VIDEO_ABORTED))), L.OK),
+        "good tick": (_raw(_body(L.T_TICK, L.pack(L.TICK, time_ms=0xFFFFFFFF))), L.OK),
         "good roi": (_raw(_body(L.T_ROI, good_roi)), L.OK),
     }
     for name, (wire, want) in cases.items():
@@ -187,7 +203,7 @@ def test_each_malformed_kind_has_its_status(c: ctypes.CDLL) -> None:
 
 
 def test_too_long_is_dropped_whole_and_the_next_frame_is_found(c: ctypes.CDLL) -> None:
-    flood = b"\x00" + b"\x55" * (L.MAX_BODY + 5000) + L.put_frame(L.T_FRAME_END, 9, bytes(8))
+    flood = b"\x00" + b"\x55" * (L.MAX_BODY + 5000) + L.put_frame(L.T_FRAME_END, 9, bytes(L.FRAME_END.bytes))
     events, count = run_both(c, flood)
     assert [e[0] for e in events] == [L.TOO_LONG, L.OK] and events[1][2] == 9
     assert count["by_status"][L.TOO_LONG] == 1 and count["frames_ok"] == 1

@@ -7,11 +7,14 @@
  * APP_MAX_PLATES) and pose (IPPE), track, ttc, warn run on those only, in the selected order; then hmi.
  * The pipeline past corners needs pfcw_app_configure (camera intrinsics, plate, tracker and warning
  * parameters); the link has no configuration message, so the port or the host calls it. Camera health: the
- * record stream carries no pixels, so frame_received = 1 at every FRAME_END, frame_frozen = 0 (frozen frames
- * are not detectable here), measurement_plausible = 1; missing frames are the watchdog's. Own motion: the last
+ * record stream carries no pixels, so frame_received = 1 at every FRAME_END, frame_frozen = FRAME_END's signature
+ * equal to the previous frame's, measurement_plausible = 1; missing frames are the watchdog's. Own motion: the last
  * OWN_MOTION (0 until one came). WARN_INJECT stays as a test mode: it replaces the warn stage's output for its
  * frame. A watchdog raises FAULT NO_CAMERA_FRAMES when no FRAME_END came for APP_WATCHDOG_MS of local time and
- * clears it with the next frame. Corners are assumed undistorted (a camera without lens distortion, or a
+ * clears it with the next frame. Local time is the port's clock until the first TICK, then the latest TICK's
+ * (a time-stepped co-simulation clock). FRAME_END's video status (the FPGA frame monitor) and the link's error
+ * counters give the app faults (video error, camera blocked, link error: APP_FAULT_FRAMES bad frames raise one,
+ * APP_FAULT_CLEAR_FRAMES good ones clear it) and the warn stage's frozen-frame input. Corners are assumed undistorted (a camera without lens distortion, or a
  * rectified image): no undistortion stage.
  * Bit-true twin: golden/fixed/app_q.py (same names without pfcw_app_). */
 #ifndef PFCW_APP_H
@@ -60,6 +63,10 @@ typedef struct pfcw_app_counters {
     uint32_t stage_failures; /* track or warn calls that returned a failure status */
     uint32_t classify_ok;    /* plate candidates whose plate type was found (use_classify) */
     uint32_t plates;         /* plates selected by rank (pfcw_rank_plates), over all frames */
+    uint32_t ticks;          /* TICK messages taken (the co-simulation clock) */
+    uint32_t video_bad;      /* frames the video status flagged (aborted, black, frozen) */
+    uint32_t link_bad;       /* frames with link errors or seq gaps since the previous FRAME_END */
+    uint32_t fault_trips;    /* app faults raised (video error, camera blocked, link error) */
 } pfcw_app_counters_t;
 
 /* Everything the pipeline past corners needs. use_classify = 1: each candidate's plate type from
@@ -128,6 +135,17 @@ typedef struct pfcw_app {
     /* time: HMI time is ms since the first frame, never decreasing */
     uint8_t have_frame;
     uint8_t watchdog_fault;
+    uint8_t have_tick;          /* a TICK came: the local clock is tick_ms from now on, the port's is ignored */
+    uint32_t tick_ms;
+    /* video and link health (pfcw_app.c stage_video, stage_fault) */
+    uint8_t have_sig;           /* prev_sig is the previous frame's signature */
+    uint8_t frozen;             /* this frame repeats the previous one (the warn stage's health input) */
+    uint8_t fault;              /* active app fault: an HMI_REASON_* value, 0 none */
+    uint8_t bad_cause;          /* cause of the current run of bad frames */
+    uint32_t prev_sig;
+    uint32_t bad_run;           /* consecutive frames with bad_cause */
+    uint32_t good_run;          /* consecutive good frames while a fault is active */
+    uint32_t link_mark;         /* link errors + seq gaps at the previous FRAME_END */
     uint32_t last_frame_raw_ms; /* FRAME_END time of the last frame */
     uint32_t last_frame_local;  /* local clock at the last frame */
     uint64_t frame_t;           /* last frame's time on the HMI time line (frame steps added) */
@@ -153,8 +171,10 @@ pfcw_app_event_t pfcw_app_rx(pfcw_app_t *a, const uint8_t *data, uint32_t n, uin
 /* The watchdog and, while it holds a fault, the HMI timers (heartbeats go on). Call it when idle. Returns
  * FRAME when it produced HMI bytes. */
 pfcw_app_event_t pfcw_app_tick(pfcw_app_t *a, uint32_t now_ms);
-/* The pipeline for the frame in progress, run at its FRAME_END: one call per stage (see app.c). */
-void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_ms, uint32_t now_ms);
+/* The pipeline for the frame in progress, run at its FRAME_END: one call per stage (see app.c). video, luma,
+ * sig: FRAME_END's video status (link_video bits; 0, 0, 0: no frame monitor, no video checks). */
+void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_ms, uint32_t now_ms, uint8_t video,
+                            uint8_t luma, uint32_t sig);
 /* Takes the configuration (checked whole first; on failure nothing changes) and resets the tracker and the
  * warning state. Call after pfcw_app_init (which clears it). */
 pfcw_app_config_status_t pfcw_app_configure(pfcw_app_t *a, const pfcw_app_config_t *c);

@@ -35,11 +35,12 @@ typedef struct pfcw_corners_result {
     int32_t fx_flags;    /* pfcw_fx_status_t bits OR-ed over the run */
 } pfcw_corners_result_t;
 
-/* The work area: one int16 plane of the largest ROI (the closed channel), a line buffer for the closing and
+/* The work area: one int16 plane of the largest ROI (the closed channel), line buffers for the closing and the coarse profiles,
  * the level samples being sorted; the ROI pixels are read where they are. Give it static storage. */
 typedef struct pfcw_corners_work {
     int16_t plane[PFCW_CORNERS_MAX_ROI_PIXELS];
-    int16_t line[PFCW_CORNERS_MAX_ROI_W > PFCW_CORNERS_MAX_ROI_H ? PFCW_CORNERS_MAX_ROI_W : PFCW_CORNERS_MAX_ROI_H];
+    /* the closing's two line buffers (halves), one coarse profile (whole) */
+    int16_t line[2 * (PFCW_CORNERS_MAX_ROI_W > PFCW_CORNERS_MAX_ROI_H ? PFCW_CORNERS_MAX_ROI_W : PFCW_CORNERS_MAX_ROI_H)];
     int32_t sort[PFCW_CORNERS_MAX_SAMPLES]; /* channel values in corners_level (Q8) */
     struct {                                           /* the fine passes' scan lines (here, not on the stack) */
         int32_t pos[4][PFCW_CORNERS_MAX_LINES];      /* scan lines per side */

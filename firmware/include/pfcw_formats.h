@@ -725,10 +725,16 @@ typedef enum pfcw_stream_status {
 /* s32, unit m/s^2: own acceleration */
 #define PFCW_Q_WARN_ACCEL_FRAC_BITS UINT32_C(16)
 #define PFCW_Q_WARN_ACCEL_ONE UINT32_C(65536)
-/* firmware version in READY (2: the DSP pipeline integrated; 3: rank integrated) */
-#define PFCW_APP_FW_VERSION UINT32_C(3)
-/* no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame */
-#define PFCW_APP_WATCHDOG_MS UINT32_C(1000)
+/* firmware version in READY (2: the DSP pipeline integrated; 3: rank integrated; 4: TICK clock, video and link faults) */
+#define PFCW_APP_FW_VERSION UINT32_C(4)
+/* no FRAME_END for this long (local clock: TICK or SysTick) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame. 4.5 frame periods at 30 frames/s: the fault reaches the HMI within 200 ms of the first missing frame */
+#define PFCW_APP_WATCHDOG_MS UINT32_C(150)
+/* a frame whose mean luma (FRAME_END.mean_luma) is below this is black (lens covered, sensor dark): camera blocked */
+#define PFCW_APP_BLACK_LUMA UINT32_C(16)
+/* consecutive bad frames (aborted, black, link errors) that raise the app fault (video error, camera blocked, link error) */
+#define PFCW_APP_FAULT_FRAMES UINT32_C(3)
+/* consecutive good frames that clear an app fault */
+#define PFCW_APP_FAULT_CLEAR_FRAMES UINT32_C(3)
 /* a longer frame time step is a time jump, not time passing (it would have tripped the watchdog): the HMI time line does not follow it */
 #define PFCW_APP_MAX_FRAME_STEP_MS UINT32_C(1000)
 /* replies (READY, FRAME_ACK) the TX buffer holds until the port drains it; more are dropped and counted */
@@ -1017,12 +1023,24 @@ typedef enum pfcw_stream_status {
 #define PFCW_HMI_REASON_FROZEN_FRAMES UINT32_C(17)
 /* golden.warn.Reason.IMPLAUSIBLE -> FAULT code 3 */
 #define PFCW_HMI_REASON_IMPLAUSIBLE UINT32_C(18)
+/* app fault (not a warn stage reason): FPGA -> DSP link frames rejected in APP_FAULT_FRAMES frames in a row -> FAULT code 4 LINK_ERROR */
+#define PFCW_HMI_REASON_LINK_ERROR UINT32_C(19)
+/* app fault: APP_FAULT_FRAMES black frames in a row -> FAULT code 5 CAMERA_BLOCKED */
+#define PFCW_HMI_REASON_CAMERA_BLOCKED UINT32_C(20)
+/* app fault: APP_FAULT_FRAMES aborted frames (malformed video lines) in a row -> FAULT code 7 VIDEO_ERROR */
+#define PFCW_HMI_REASON_VIDEO_ERROR UINT32_C(21)
 /* FAULT code */
 #define PFCW_HMI_FAULT_NO_CAMERA_FRAMES UINT32_C(1)
 /* FAULT code */
 #define PFCW_HMI_FAULT_FROZEN_FRAMES UINT32_C(2)
 /* FAULT code */
 #define PFCW_HMI_FAULT_IMPLAUSIBLE UINT32_C(3)
+/* FAULT code */
+#define PFCW_HMI_FAULT_LINK_ERROR UINT32_C(4)
+/* FAULT code */
+#define PFCW_HMI_FAULT_CAMERA_BLOCKED UINT32_C(5)
+/* FAULT code */
+#define PFCW_HMI_FAULT_VIDEO_ERROR UINT32_C(7)
 /* keep distance, AMBER_FLASH, no tone */
 #define PFCW_HMI_ALARM_PAPER_PRELIMINARY UINT32_C(770)
 /* brake, RED_FLASH, no tone */
@@ -1031,8 +1049,8 @@ typedef enum pfcw_stream_status {
 #define PFCW_HMI_ALARM_FMVSS127_PRELIMINARY UINT32_C(514)
 /* no voice, RED_STEADY, FCW_PULSED */
 #define PFCW_HMI_ALARM_FMVSS127_COLLISION UINT32_C(65792)
-/* link protocol version */
-#define PFCW_LINK_VERSION UINT32_C(1)
+/* link protocol version (2: TICK, FRAME_END with the video status) */
+#define PFCW_LINK_VERSION UINT32_C(2)
 /* CRC-32 (zlib) after the payload, low byte first, over header and payload */
 #define PFCW_LINK_CRC_BYTES UINT32_C(4)
 /* largest ROI (w x h) the link buffer takes (below CORNERS_MAX_ROI_PIXELS: RAM beside the corners work area); the sender must not exceed it */
@@ -1795,14 +1813,31 @@ typedef enum pfcw_stream_status {
 /* link_own_motion valid (u16): bit 0 speed, bit 1 yaw rate, bit 2 accel; others reserved; a value not valid is 0 */
 #define PFCW_MSG_LINK_OWN_MOTION_VALID_OFFSET UINT32_C(6)
 #define PFCW_MSG_LINK_OWN_MOTION_VALID_SIZE UINT32_C(2)
-/* message link_frame_end: end of one camera frame: the DSP runs its pipeline */
-#define PFCW_MSG_LINK_FRAME_END_BYTES UINT32_C(8)
+/* message link_frame_end: end of one camera frame: the DSP runs its pipeline; with the FPGA frame monitor's video status (golden/locate/frame_monitor.py) */
+#define PFCW_MSG_LINK_FRAME_END_BYTES UINT32_C(16)
 /* link_frame_end frame_number (u32): as in the frame's RECORDS header */
 #define PFCW_MSG_LINK_FRAME_END_FRAME_NUMBER_OFFSET UINT32_C(0)
 #define PFCW_MSG_LINK_FRAME_END_FRAME_NUMBER_SIZE UINT32_C(4)
 /* link_frame_end time_ms (u32): frame time, ms, modulo 2^32; drives the HMI stream */
 #define PFCW_MSG_LINK_FRAME_END_TIME_MS_OFFSET UINT32_C(4)
 #define PFCW_MSG_LINK_FRAME_END_TIME_MS_SIZE UINT32_C(4)
+/* link_frame_end video (u8): link_video bits; others reserved 0 */
+#define PFCW_MSG_LINK_FRAME_END_VIDEO_OFFSET UINT32_C(8)
+#define PFCW_MSG_LINK_FRAME_END_VIDEO_SIZE UINT32_C(1)
+/* link_frame_end mean_luma (u8): mean grey level of the frame (floor); 0 unless video says monitor and not aborted */
+#define PFCW_MSG_LINK_FRAME_END_MEAN_LUMA_OFFSET UINT32_C(9)
+#define PFCW_MSG_LINK_FRAME_END_MEAN_LUMA_SIZE UINT32_C(1)
+/* link_frame_end reserved (u16): 0 */
+#define PFCW_MSG_LINK_FRAME_END_RESERVED_OFFSET UINT32_C(10)
+#define PFCW_MSG_LINK_FRAME_END_RESERVED_SIZE UINT32_C(2)
+/* link_frame_end signature (u32): CRC-32 (zlib) of the frame's RGB888 bytes, row by row: a frozen camera repeats it; 0 unless video says monitor and not aborted */
+#define PFCW_MSG_LINK_FRAME_END_SIGNATURE_OFFSET UINT32_C(12)
+#define PFCW_MSG_LINK_FRAME_END_SIGNATURE_SIZE UINT32_C(4)
+/* message link_tick: the co-simulation clock source (docs/dsp-link.md TICK): scenario time */
+#define PFCW_MSG_LINK_TICK_BYTES UINT32_C(4)
+/* link_tick time_ms (u32): scenario time, ms, modulo 2^32; the app's local clock from now on (the watchdog and the video faults run on it) */
+#define PFCW_MSG_LINK_TICK_TIME_MS_OFFSET UINT32_C(0)
+#define PFCW_MSG_LINK_TICK_TIME_MS_SIZE UINT32_C(4)
 /* message link_warn_inject: the warning stage's output, sent by the host while that stage is not integrated (docs/dsp-link.md) */
 #define PFCW_MSG_LINK_WARN_INJECT_BYTES UINT32_C(12)
 /* link_warn_inject level (u8): 0 none, 1 preliminary, 2 collision, 3 fault */
@@ -2768,6 +2803,9 @@ typedef enum pfcw_app_frame {
     PFCW_APP_FRAME_STAGE_FAILED = 256, /* a stage returned a failure status (track or warn time not increasing after a time jump, table full, ...): its output this frame is empty */
     PFCW_APP_FRAME_MEAS_DROPPED = 512, /* more plate measurements than TRACK_MAX_MEASUREMENTS: the lower-ranked plates' were dropped */
     PFCW_APP_FRAME_INJECTED = 1024, /* the warning output of this frame is the host's WARN_INJECT (test mode), not the warn stage's */
+    PFCW_APP_FRAME_VIDEO_BAD = 2048, /* FRAME_END's video status flags the frame (aborted, black or frozen): its records give no measurements (the tracks coast) */
+    PFCW_APP_FRAME_LINK_BAD = 4096, /* link frames were rejected or lost (errors or seq gaps) since the previous FRAME_END */
+    PFCW_APP_FRAME_FAULT = 8192, /* an app fault (video error, camera blocked, link error) is active: the HMI shows it in place of the warn stage's output */
 } pfcw_app_frame_t;
 
 /* boot self-test failures (READY.selftest, semihosting exit code) */
@@ -2889,9 +2927,16 @@ typedef enum pfcw_link_type {
     PFCW_LINK_TYPE_FRAME_END = 36, /* host -> DSP: the frame is complete; its time */
     PFCW_LINK_TYPE_WARN_INJECT = 37, /* host -> DSP: the warning stage's output for this frame, while that stage is not integrated */
     PFCW_LINK_TYPE_STOP = 38, /* host -> DSP: end of the run (QEMU: semihosting exit with the self-test result) */
+    PFCW_LINK_TYPE_TICK = 39, /* host -> DSP: the co-simulation clock; from the first TICK on the app's local clock is the latest TICK's time */
     PFCW_LINK_TYPE_READY = 49, /* DSP -> host: the firmware is up and its receiver enabled */
     PFCW_LINK_TYPE_FRAME_ACK = 50, /* DSP -> host: a frame was processed; cycles and counters */
 } pfcw_link_type_t;
+
+/* FRAME_END.video bits: the FPGA frame monitor's verdict on the frame (golden/locate/frame_monitor.py) */
+typedef enum pfcw_link_video {
+    PFCW_LINK_VIDEO_MONITOR = 1, /* the frame monitor ran: mean_luma and signature are valid unless aborted (clear: no video checks, the fields are 0) */
+    PFCW_LINK_VIDEO_ABORTED = 2, /* the locator aborted the frame (a line packet of the wrong length, too many or too few lines: docs/registers.md ERRORS); no RECORDS come for it; needs monitor */
+} pfcw_link_video_t;
 
 /* what the link parser made of the bytes so far (pfcw_link_feed); every error is also counted */
 typedef enum pfcw_link_status {

@@ -103,6 +103,10 @@ void pfcw_link_read_roi(const uint8_t *p, pfcw_link_roi_t *roi);
 void pfcw_link_read_own_motion(const uint8_t *p, pfcw_link_own_motion_t *m);
 void pfcw_link_read_warn_inject(const uint8_t *p, pfcw_link_warn_inject_t *w);
 void pfcw_link_read_frame_end(const uint8_t *p, uint32_t *frame_number, uint32_t *time_ms);
+/* FRAME_END's video status (link_video bits, mean luma, signature: the FPGA frame monitor's). */
+void pfcw_link_read_frame_video(const uint8_t *p, uint8_t *video, uint8_t *mean_luma, uint32_t *signature);
+/* TICK's time (scenario ms). */
+uint32_t pfcw_link_read_tick(const uint8_t *p);
 
 /* One wire frame into out[cap]; *written its length. BAD_LENGTH if n > LINK_MAX_PAYLOAD or it does not fit. */
 pfcw_link_status_t pfcw_link_put_frame(uint8_t *out, uint32_t cap, uint8_t type, uint8_t seq,

@@ -124,6 +124,7 @@ static void reset_frame(pfcw_app_t *a)
     a->have_warn = 0;
     a->rois_taken = 0;
     a->n_plates = 0;
+    a->frozen = 0;
     a->frame_status = PFCW_APP_FRAME_OK;
     memset(a->roi_seen, 0, sizeof(a->roi_seen));
 }
@@ -354,7 +355,7 @@ static void stage_warn(pfcw_app_t *a, int64_t t_us, pfcw_hmi_warn_t *w)
     if (a->configured) {
         pfcw_own_motion_t own;
         own_motion(a, &own);
-        pfcw_camera_health_t health = {1u, 0u, 1u}; /* see pfcw_app.h: no pixels, so no frozen-frame test */
+        pfcw_camera_health_t health = {1u, a->frozen, 1u}; /* see pfcw_app.h: frozen from the signature */
         int32_t idx = -1;
         const pfcw_track_state_t *threat = 0;
         const pfcw_ttc_result_t *ttc = 0;
@@ -421,7 +422,76 @@ static void stage_hmi(pfcw_app_t *a, const pfcw_hmi_warn_t *w)
     hmi_update(a, a->frame_t, w);
 }
 
-void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_ms, uint32_t now_ms)
+/* The local clock: the latest TICK once one came (a time-stepped co-simulation), else the port's. */
+static uint32_t local_ms(const pfcw_app_t *a, uint32_t now_ms)
+{
+    return a->have_tick ? a->tick_ms : now_ms;
+}
+
+/* The frame's video and link health: returns its app fault cause (an HMI_REASON_*, 0 good) and sets the
+ * frozen flag for the warn stage. Aborted and black frames and frames with link errors count towards their app
+ * fault; a frozen frame (signature equal to the previous frame's) is the warn stage's (golden's frozen rule). */
+static uint8_t stage_video(pfcw_app_t *a, uint8_t video, uint8_t luma, uint32_t sig)
+{
+    uint32_t errs = a->rx.count.errors + a->rx.count.seq_gaps;
+    int link_bad = errs != a->link_mark;
+    a->link_mark = errs;
+    uint8_t cause = 0;
+    if (video & PFCW_LINK_VIDEO_ABORTED) {
+        cause = (uint8_t)PFCW_HMI_REASON_VIDEO_ERROR;
+        a->have_sig = 0;
+    } else if (video & PFCW_LINK_VIDEO_MONITOR) {
+        if (luma < PFCW_APP_BLACK_LUMA) {
+            cause = (uint8_t)PFCW_HMI_REASON_CAMERA_BLOCKED;
+        }
+        if (a->have_sig && sig == a->prev_sig) {
+            a->frame_status |= PFCW_APP_FRAME_VIDEO_BAD;
+            a->frozen = 1;
+        }
+        a->have_sig = 1;
+        a->prev_sig = sig;
+    }
+    if (cause) {
+        a->frame_status |= PFCW_APP_FRAME_VIDEO_BAD;
+    }
+    if (link_bad) {
+        a->frame_status |= PFCW_APP_FRAME_LINK_BAD;
+        a->count.link_bad++;
+        cause = cause ? cause : (uint8_t)PFCW_HMI_REASON_LINK_ERROR;
+    }
+    if (a->frame_status & PFCW_APP_FRAME_VIDEO_BAD) {
+        a->count.video_bad++;
+    }
+    return cause;
+}
+
+/* App faults: APP_FAULT_FRAMES frames in a row with the same cause raise it, APP_FAULT_CLEAR_FRAMES good frames
+ * in a row clear it (another bad cause keeps the active one). */
+static void stage_fault(pfcw_app_t *a, uint8_t cause)
+{
+    if (cause) {
+        a->bad_run = cause == a->bad_cause ? a->bad_run + 1u : 1u;
+        a->bad_cause = cause;
+        a->good_run = 0;
+        if (!a->fault && a->bad_run >= PFCW_APP_FAULT_FRAMES) {
+            a->fault = cause;
+            a->count.fault_trips++;
+        }
+    } else {
+        a->bad_run = 0;
+        a->bad_cause = 0;
+        if (a->fault && ++a->good_run >= PFCW_APP_FAULT_CLEAR_FRAMES) {
+            a->fault = 0;
+            a->good_run = 0;
+        }
+    }
+    if (a->fault) {
+        a->frame_status |= PFCW_APP_FRAME_FAULT;
+    }
+}
+
+void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_ms, uint32_t now_ms, uint8_t video,
+                            uint8_t luma, uint32_t sig)
 {
     pfcw_hmi_warn_t w;
     if (a->watchdog_fault) {
@@ -430,6 +500,7 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
     }
     stage_records(a, frame_number);
     stage_time(a, time_ms);
+    stage_fault(a, stage_video(a, video, luma, sig));
     int64_t t_us = (int64_t)a->frame_t * 1000; /* < 2^63: frame_t is ms since the first frame */
     uint32_t c0 = now_cycles(a);
     stage_rank(a);
@@ -437,7 +508,9 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
     stage_corners(a);
     c0 = now_cycles(a);
     if (a->configured) {
-        uint32_t n = stage_pose(a);
+        /* a flagged frame or an active fault: no measurements, the tracks coast (and age out by the tracker's
+         * rules) */
+        uint32_t n = (a->frame_status & (PFCW_APP_FRAME_VIDEO_BAD | PFCW_APP_FRAME_FAULT)) ? 0u : stage_pose(a);
         uint32_t c1 = now_cycles(a);
         a->stage_cycles[PFCW_APP_CYCLES_POSE] += c1 - c0;
         c0 = c1;
@@ -447,8 +520,13 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
     }
     stage_warn(a, t_us, &w);
     a->stage_cycles[PFCW_APP_CYCLES_TRACK_WARN] += now_cycles(a) - c0;
+    if (a->fault) { /* the app fault replaces the warn stage's output: no warning can start during it */
+        memset(&w, 0, sizeof(w));
+        w.level = (uint8_t)PFCW_HMI_LEVEL_FAULT;
+        w.reason = a->fault;
+    }
     stage_hmi(a, &w);
-    a->last_frame_local = now_ms;
+    a->last_frame_local = local_ms(a, now_ms);
     a->count.frames++;
 
     uint32_t c = now_cycles(a);
@@ -581,10 +659,19 @@ static pfcw_app_event_t on_message(pfcw_app_t *a, uint32_t now_ms)
     case PFCW_LINK_TYPE_FRAME_END: {
         uint32_t fn = 0;
         uint32_t t = 0;
+        uint8_t video = 0;
+        uint8_t luma = 0;
+        uint32_t sig = 0;
         pfcw_link_read_frame_end(m->payload, &fn, &t);
-        pfcw_app_process_frame(a, fn, t, now_ms);
+        pfcw_link_read_frame_video(m->payload, &video, &luma, &sig);
+        pfcw_app_process_frame(a, fn, t, now_ms, video, luma, sig);
         return PFCW_APP_EVENT_FRAME;
     }
+    case PFCW_LINK_TYPE_TICK:
+        a->have_tick = 1;
+        a->tick_ms = pfcw_link_read_tick(m->payload);
+        a->count.ticks++;
+        return pfcw_app_tick(a, now_ms); /* the watchdog at the new time: FRAME when it sent HMI bytes */
     case PFCW_LINK_TYPE_STOP:
         a->stopped = 1;
         return PFCW_APP_EVENT_STOP;
@@ -622,7 +709,7 @@ pfcw_app_event_t pfcw_app_tick(pfcw_app_t *a, uint32_t now_ms)
     if (!a->have_frame || a->stopped) {
         return PFCW_APP_EVENT_NONE;
     }
-    uint32_t quiet = now_ms - a->last_frame_local;
+    uint32_t quiet = local_ms(a, now_ms) - a->last_frame_local;
     if (!a->watchdog_fault && quiet < APP_WATCHDOG_MS) {
         return PFCW_APP_EVENT_NONE;
     }

@@ -123,33 +123,50 @@ static int cmp_limbs(const uint32_t *a, const uint32_t *b, int n)
     return 0;
 }
 
+/* bit length of v (0 for 0) */
+static int bits(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
+
 /* Otsu: the first t maximising (mt w0 - n m0)^2 / (w0 w1) over thresholds with both classes non-empty, compared
  * as d1^2 b2 > d2^2 b1 in 192 bits (exact; the float reference's rounding may split exact ties); 0 if none.
  * n < 2^24 (the frame limit): mt w0 < 2^56, so d fits int64. */
 static int32_t otsu(const uint32_t *hist)
 {
-    int64_t n = 0, mt = 0;
+    /* counts below 2^24, level sums below 2^32: uint32; the thresholds with both classes non-empty lie in
+     * [lowest level, highest level) */
+    uint32_t n = 0, mt = 0;
+    int32_t vlo = 256, vhi = -1;
     for (int32_t v = 0; v < 256; v++) {
-        n += hist[v];
-        mt += I64(v) * hist[v];
+        if (hist[v]) {
+            n += hist[v];
+            mt += (uint32_t)v * hist[v];
+            vlo = v < vlo ? v : vlo;
+            vhi = v;
+        }
     }
-    int64_t w0 = 0, m0 = 0;
+    uint32_t w0 = 0, m0 = 0;
     int32_t best_t = 0;
     int have = 0;
     uint64_t best_d = 0, best_b = 1;
-    for (int32_t t = 0; t < 256; t++) {
-        w0 += hist[t];
-        m0 += I64(t) * hist[t];
-        int64_t w1 = n - w0;
-        if (w0 == 0 || w1 == 0) {
+    for (int32_t t = vlo; t < vhi; t++) {
+        /* an empty bin repeats the previous threshold's (d, b), which cannot beat the best strictly */
+        if (hist[t] == 0) {
             continue;
         }
-        int64_t d = mt * w0 - n * m0;
-        uint64_t ad = (uint64_t)(d < 0 ? -d : d), b = (uint64_t)(w0 * w1);
-        uint32_t lhs[6], rhs[6];
-        sq_times(ad, best_b, lhs);
-        sq_times(best_d, b, rhs);
-        if (!have || cmp_limbs(lhs, rhs, 6) > 0) {
+        w0 += hist[t];
+        m0 += (uint32_t)t * hist[t];
+        const uint32_t w1 = n - w0;
+        int64_t d = (int64_t)((uint64_t)mt * w0) - (int64_t)((uint64_t)n * m0);
+        uint64_t ad = (uint64_t)(d < 0 ? -d : d), b = (uint64_t)w0 * w1;
+        int better = !have;
+        if (have && 2 * bits(ad) + bits(best_b) <= 64 && 2 * bits(best_d) + bits(b) <= 64) {
+            better = ad * ad * best_b > best_d * best_d * b; /* both products exact in 64 bits */
+        } else if (have) {
+            uint32_t lhs[6], rhs[6];
+            sq_times(ad, best_b, lhs);
+            sq_times(best_d, b, rhs);
+            better = cmp_limbs(lhs, rhs, 6) > 0;
+        }
+        if (better) {
             have = 1;
             best_t = t;
             best_d = ad;
@@ -288,53 +305,87 @@ static uint16_t find(uint16_t *parent, uint16_t l)
     return r;
 }
 
+/* Adds the pixels x0..x1 of row y to label l's stats (rows only grow). */
+static void add_run(pfcw_charrow_work_t *wk, uint16_t l, int32_t x0, int32_t x1, int32_t y)
+{
+    pfcw_charrow_stat_t *s = &wk->stat[l];
+    s->x0 = (int16_t)(x0 < s->x0 ? x0 : s->x0);
+    s->x1 = (int16_t)(x1 > s->x1 ? x1 : s->x1);
+    s->y1 = (int16_t)y;
+    s->area += x1 - x0 + 1;
+}
+
 /* One-pass 8-connected labelling of (img <= t) == dark over W x H; roots keep the smaller label, so the roots in
  * increasing order are the components in raster order of their first pixel. Returns the provisional label count
- * (or PFCW_RANK_MAX_LABELS + 1 when exceeded); stats end up on the roots. */
+ * (or PFCW_RANK_MAX_LABELS + 1 when exceeded); stats end up on the roots. Row by row in runs of foreground: a
+ * run's pixels are one component, so the run is joined with every upper-row label from one column before it to
+ * one after it. A provisional label is made where the pixel-by-pixel scan makes one, at the run's first pixel
+ * when its upper left, upper and upper right are background: the same label numbers, the same components and
+ * so the same roots (the smallest label of each) and label count. Stats are added per run. */
 static int32_t label(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t t, int dark)
 {
     int32_t n = 0;
-    uint16_t *prev = wk->lab[0], *cur = wk->lab[1];
+    uint16_t *prev = wk->lab[0], *cur = wk->lab[1], *parent = wk->parent;
     for (int32_t x = 0; x < W; x++) {
         prev[x] = 0;
     }
+    /* foreground: v <= t for dark, v > t else; as v <= t1 or v >= t0 on ints */
     for (int32_t y = 0; y < H; y++) {
         const uint8_t *row = wk->img + (size_t)y * (size_t)W;
-        for (int32_t x = 0; x < W; x++) {
-            int fg = (I(row[x]) <= t) == dark;
-            if (!fg) {
-                cur[x] = 0;
-                continue;
-            }
-            uint16_t nb[4] = {x > 0 ? cur[x - 1] : 0, x > 0 ? prev[x - 1] : 0, prev[x], x + 1 < W ? prev[x + 1] : 0};
-            uint16_t m = 0;
-            for (int k = 0; k < 4; k++) {
-                if (nb[k]) {
-                    nb[k] = find(wk->parent, nb[k]);
-                    m = (m == 0 || nb[k] < m) ? nb[k] : m;
+        int32_t x = 0;
+        while (x < W) {
+            if (dark) {
+                while (x < W && I(row[x]) > t) {
+                    cur[x++] = 0;
+                }
+            } else {
+                while (x < W && I(row[x]) <= t) {
+                    cur[x++] = 0;
                 }
             }
-            if (m == 0) {
+            if (x >= W) {
+                break;
+            }
+            const int32_t x0 = x;
+            if (dark) {
+                while (x < W && I(row[x]) <= t) {
+                    x++;
+                }
+            } else {
+                while (x < W && I(row[x]) > t) {
+                    x++;
+                }
+            }
+            const int32_t x1 = x - 1, lo = x0 > 0 ? x0 - 1 : 0, hi = x1 + 1 < W ? x1 + 1 : W - 1;
+            uint16_t m = 0;
+            if (!prev[lo] && !prev[x0] && !prev[x0 + 1 < W ? x0 + 1 : x0]) {
                 if (n >= I(PFCW_RANK_MAX_LABELS)) {
                     return n + 1;
                 }
                 m = (uint16_t)++n;
-                wk->parent[m] = m;
-                pfcw_charrow_stat_t z = {(int16_t)x, (int16_t)y, (int16_t)x, (int16_t)y, 0};
+                parent[m] = m;
+                pfcw_charrow_stat_t z = {(int16_t)x0, (int16_t)y, (int16_t)x0, (int16_t)y, 0};
                 wk->stat[m] = z;
-            } else {
-                for (int k = 0; k < 4; k++) {
-                    if (nb[k] && nb[k] != m) {
-                        wk->parent[nb[k]] = m;
-                    }
+            }
+            uint16_t last = 0;
+            for (int32_t k = lo; k <= hi; k++) {
+                const uint16_t l = prev[k];
+                if (l == 0 || l == last) { /* an upper run carries one label */
+                    continue;
+                }
+                last = l;
+                const uint16_t r = find(parent, l);
+                if (m == 0) {
+                    m = r;
+                } else if (r != m) {
+                    parent[r > m ? r : m] = r > m ? m : r;
+                    m = r > m ? m : r;
                 }
             }
-            cur[x] = m;
-            pfcw_charrow_stat_t *s = &wk->stat[m];
-            s->x0 = (int16_t)(x < s->x0 ? x : s->x0);
-            s->x1 = (int16_t)(x > s->x1 ? x : s->x1);
-            s->y1 = (int16_t)y; /* rows only grow */
-            s->area++;
+            add_run(wk, m, x0, x1, y);
+            for (int32_t k = x0; k <= x1; k++) {
+                cur[k] = m;
+            }
         }
         uint16_t *sw = prev;
         prev = cur;

@@ -58,15 +58,39 @@ static const int32_t CHAR_ORDER[5] = {PFCW_CLASSIFY_PIXEL_BLUE, PFCW_CLASSIFY_PI
 
 /* ---------------------------------------------------------------- integer helpers */
 
-/* num / den rounded half to even (numpy's rint), den > 0: C's truncating quotient moved to the floor first. */
-static int64_t round_half_even(int64_t num, int64_t den) {
-    int64_t q = num / den, r = num % den;
-    if (r < 0) {
-        q -= 1;
-        r += den;
+/* (a + d i) / den rounded half to even (numpy's rint) for i = 0, 1, ...: the floor quotient and remainder carried along, one division
+ * for the start and one for the step instead of one per point (exact; den > 0) */
+typedef struct {
+    int64_t q, r, dq, dr, den;
+} stepper_t;
+
+static void step_init(stepper_t *s, int64_t a, int64_t d, int64_t den) {
+    s->den = den;
+    s->q = a / den;
+    s->r = a % den;
+    if (s->r < 0) {
+        s->q -= 1;
+        s->r += den;
     }
-    if (2 * r > den || (2 * r == den && q % 2 != 0)) q += 1;
-    return q;
+    s->dq = d / den;
+    s->dr = d % den;
+    if (s->dr < 0) {
+        s->dq -= 1;
+        s->dr += den;
+    }
+}
+
+static int64_t step_value(const stepper_t *s) {
+    return s->q + (2 * s->r > s->den || (2 * s->r == s->den && s->q % 2 != 0));
+}
+
+static void step_next(stepper_t *s) {
+    s->q += s->dq;
+    s->r += s->dr;
+    if (s->r >= s->den) {
+        s->r -= s->den;
+        s->q += 1;
+    }
 }
 
 static int bit_length(uint64_t v) {
@@ -305,27 +329,32 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
     int32_t counts[N_CLASSES] = {0};
     int64_t sums[N_CLASSES][3] = {{0}};
     int32_t n = 0;
+    const int64_t a0 = (int64_t)PFCW_CLASSIFY_U_LO_PM * (GRID_U - 1);
+    const int64_t da = (int64_t)PFCW_CLASSIFY_U_HI_PM - (int64_t)PFCW_CLASSIFY_U_LO_PM; /* aa = a0 + da i */
     for (int32_t j = 0; j < GRID_V; j++) {
         int64_t bb = (int64_t)PFCW_CLASSIFY_V_LO_PM * (GRID_V - 1) +
                      ((int64_t)PFCW_CLASSIFY_V_HI_PM - (int64_t)PFCW_CLASSIFY_V_LO_PM) * j;
-        for (int32_t i = 0; i < GRID_U; i++) {
-            int64_t aa = (int64_t)PFCW_CLASSIFY_U_LO_PM * (GRID_U - 1) +
-                         ((int64_t)PFCW_CLASSIFY_U_HI_PM - (int64_t)PFCW_CLASSIFY_U_LO_PM) * i;
-            int64_t x, y;
-            if (corners != NULL) {
-                const int64_t w[4] = {(DU - aa) * (DV - bb), aa * (DV - bb), aa * bb, (DU - aa) * bb};
-                const int64_t den = (DU * DV) << Q_POS;
-                int64_t nx = 0, ny = 0;
-                for (int k = 0; k < 4; k++) {
-                    nx += w[k] * corners[2 * k];
-                    ny += w[k] * corners[2 * k + 1];
-                }
-                x = round_half_even(nx, den);
-                y = round_half_even(ny, den);
-            } else {
-                x = round_half_even((int64_t)box[0] * DU + aa * ((int64_t)box[2] - box[0]), DU);
-                y = round_half_even((int64_t)box[1] * DV + bb * ((int64_t)box[3] - box[1]), DV);
+        /* x and y are linear in aa along a grid row: numerator(aa) = n0 + aa n1 */
+        stepper_t sx, sy;
+        if (corners != NULL) {
+            /* weights (DU - aa)(DV - bb), aa (DV - bb), aa bb, (DU - aa) bb */
+            int64_t nx0 = 0, ny0 = 0, nx1 = 0, ny1 = 0;
+            const int64_t w0[4] = {DU * (DV - bb), 0, 0, DU * bb}, w1[4] = {-(DV - bb), DV - bb, bb, -bb};
+            for (int k = 0; k < 4; k++) {
+                nx0 += w0[k] * corners[2 * k];
+                ny0 += w0[k] * corners[2 * k + 1];
+                nx1 += w1[k] * corners[2 * k];
+                ny1 += w1[k] * corners[2 * k + 1];
             }
+            const int64_t den = (DU * DV) << Q_POS;
+            step_init(&sx, nx0 + a0 * nx1, da * nx1, den);
+            step_init(&sy, ny0 + a0 * ny1, da * ny1, den);
+        } else {
+            step_init(&sx, (int64_t)box[0] * DU + a0 * ((int64_t)box[2] - box[0]), da * ((int64_t)box[2] - box[0]), DU);
+            step_init(&sy, (int64_t)box[1] * DV + bb * ((int64_t)box[3] - box[1]), 0, DV);
+        }
+        for (int32_t i = 0; i < GRID_U; i++, step_next(&sx), step_next(&sy)) {
+            const int64_t x = step_value(&sx), y = step_value(&sy);
             if (x < roi_x0 || x >= (int64_t)roi_x0 + roi_w || y < roi_y0 || y >= (int64_t)roi_y0 + roi_h) continue;
             const uint8_t *px = rgb + (size_t)(y - roi_y0) * (size_t)stride + 3 * (size_t)(x - roi_x0);
             int32_t cls = pixel_class(px[0], px[1], px[2]);

@@ -147,20 +147,60 @@ static int unit(int64_t vx, int64_t vy, pfcw_fx_flags_t *fl, int64_t *ux, int64_
     }
 DEFINE_HEAPSORT(sort_i32, int32_t)
 
-/* twice the median of sorted values (the sum of the two middle ones for an even count): exact */
-static int64_t median2_sorted(const int32_t *s, int n)
+/* The k-th smallest (0-based) of v[lo..hi) into v[k], the values before it <= it <= those after it (in place:
+ * quickselect, Hoare partition about the median of three; the order statistic does not depend on how). */
+static int32_t select_i32(int32_t *v, int lo, int hi, int k)
 {
-    return n % 2 ? 2 * (int64_t)s[n / 2] : (int64_t)s[n / 2 - 1] + s[n / 2];
+    hi--;
+    while (hi > lo) {
+        const int32_t a = v[lo], b = v[lo + (hi - lo) / 2], c = v[hi];
+        const int32_t pivot = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
+        int i = lo, j = hi;
+        while (i <= j) {
+            while (v[i] < pivot) {
+                i++;
+            }
+            while (v[j] > pivot) {
+                j--;
+            }
+            if (i <= j) {
+                const int32_t t = v[i];
+                v[i++] = v[j];
+                v[j--] = t;
+            }
+        }
+        if (k <= j) {
+            hi = j;
+        } else if (k >= i) {
+            lo = i;
+        } else {
+            break; /* j < k < i: v[k] equals the pivot */
+        }
+    }
+    return v[k];
 }
 
+/* twice the median of v[0..n) (the sum of the two middle ones for an even count): exact; leaves v partitioned
+ * about n / 2 */
+static int64_t median2_select(int32_t *v, int n)
+{
+    const int64_t hi = select_i32(v, 0, n, n / 2);
+    if (n % 2) {
+        return 2 * hi;
+    }
+    int32_t lo = v[0];
+    for (int i = 1; i < n / 2; i++) {
+        lo = v[i] > lo ? v[i] : lo;
+    }
+    return lo + hi;
+}
 
-/* twice the median of up to MAX_LINES values (copied, sorted) */
+/* twice the median of up to MAX_LINES values (copied) */
 static int64_t median2(const int32_t *v, int n)
 {
     int32_t s[PFCW_CORNERS_MAX_LINES];
     memcpy(s, v, (size_t)n * sizeof s[0]);
-    sort_i32(s, n);
-    return median2_sorted(s, n);
+    return median2_select(s, n);
 }
 
 /* a x + b y + c of a Q12 point in Q16: Q42 products (|a x| < 2^30 x 2^23) rounded by a shift */
@@ -210,10 +250,9 @@ typedef struct {
 } roi_t;
 
 /* GREY, BLUE_YELLOW, GREEN times 4 (Q2, exact): R + 2G + B, 4B - 2R - 2G, 4G - 2R - 2B */
-static int32_t base_value(const roi_t *r, int64_t row, int64_t col, int ch)
+static int32_t base_px(const uint8_t *p, int ch)
 {
-    const uint8_t *p = r->rgb + row * r->stride + 3 * col;
-    int32_t R = p[0], G = p[1], B = p[2];
+    const int32_t R = p[0], G = p[1], B = p[2];
     if (ch == GREY) {
         return R + 2 * G + B;
     }
@@ -221,6 +260,12 @@ static int32_t base_value(const roi_t *r, int64_t row, int64_t col, int ch)
         return 4 * B - 2 * R - 2 * G;
     }
     return 4 * G - 2 * R - 2 * B;
+}
+
+/* ROI coordinates and offsets are far inside int32 (CORNERS_MAX_ROI_W x _H) */
+static int32_t base_value(const roi_t *r, int32_t row, int32_t col, int ch)
+{
+    return base_px(r->rgb + (int32_t)r->stride * row + 3 * col, ch);
 }
 
 typedef struct {
@@ -257,7 +302,7 @@ static int64_t set_count(const sampleset_t *s)
 }
 
 /* value of a candidate channel in Q8 at one ROI pixel (|.| <= 256 x 1530 < 2^19 for |k| <= 5) */
-static int32_t cand_value(const roi_t *r, int64_t y, int64_t x, int ch, int64_t k)
+static int32_t cand_value(const roi_t *r, int32_t y, int32_t x, int ch, int64_t k)
 {
     if (ch == FLAT_BY || ch == FLAT_GREEN) {
         return flat_value(base_value(r, y, x, GREY), base_value(r, y, x, ch == FLAT_BY ? BLUE_YELLOW : GREEN), k);
@@ -267,15 +312,18 @@ static int32_t cand_value(const roi_t *r, int64_t y, int64_t x, int ch, int64_t 
 
 #define FOR_SET(s, y, x)                                                                                    \
     for (int ri_ = 0; ri_ < (s)->nrect; ri_++)                                                              \
-        for (int64_t y = (s)->rect[ri_][0]; y < (s)->rect[ri_][1]; y += (s)->step)                         \
-            for (int64_t x = (s)->rect[ri_][2]; x < (s)->rect[ri_][3]; x += (s)->step)
+        for (int32_t y = (int32_t)(s)->rect[ri_][0]; y < (int32_t)(s)->rect[ri_][1]; y += (int32_t)(s)->step)   \
+            for (int32_t x = (int32_t)(s)->rect[ri_][2]; x < (int32_t)(s)->rect[ri_][3]; x += (int32_t)(s)->step)
 
-/* the set's values of a channel into buf (the samples are read from the ROI, not stored), sorted */
-static int fill_sorted(const roi_t *r, const sampleset_t *s, int ch, int64_t k, int32_t *buf)
+/* the set's values of a channel into buf (the samples are read from the ROI, not stored); their count */
+static int fill(const roi_t *r, const sampleset_t *s, int ch, int64_t k, int32_t *buf)
 {
     int n = 0;
-    FOR_SET(s, y, x) { buf[n++] = cand_value(r, y, x, ch, k); }
-    sort_i32(buf, n);
+    if (ch == FLAT_BY || ch == FLAT_GREEN) {
+        FOR_SET(s, y, x) { buf[n++] = cand_value(r, y, x, ch, k); }
+    } else {
+        FOR_SET(s, y, x) { buf[n++] = base_value(r, y, x, ch) * (1 << (Q_LEVEL - 2)); }
+    }
     return n;
 }
 
@@ -340,12 +388,15 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t 
     for (int c = 0; c < nc; c++) {
         const int ch = cand_ch[c];
         const int64_t k = cand_k[c];
-        const int64_t p = pfcw_rshift_round(median2_sorted(buf, fill_sorted(r, &in, ch, k, buf)), 1);
-        const int64_t q = pfcw_rshift_round(median2_sorted(buf, fill_sorted(r, &ring, ch, k, buf)), 1);
+        const int64_t p = pfcw_rshift_round(median2_select(buf, fill(r, &in, ch, k, buf)), 1);
+        const int64_t q = pfcw_rshift_round(median2_select(buf, fill(r, &ring, ch, k, buf)), 1);
         const int64_t cst = iabs64(p - q);
         const int sign = p >= q ? 1 : -1;
-        /* the kq-th smallest of sign x ring (buf holds the ring, sorted) */
-        const int64_t worst = sign > 0 ? buf[kq] : -(int64_t)buf[m - 1 - kq];
+        /* the kq-th smallest of sign x ring (buf holds the ring, partitioned about m / 2) */
+        const int at = sign > 0 ? (int)kq : (int)(m - 1 - kq), mid = (int)(m / 2);
+        const int32_t kth = at == mid ? buf[mid] : at > mid ? select_i32(buf, mid + 1, (int)m, at)
+                                                             : select_i32(buf, 0, mid, at);
+        const int64_t worst = sign > 0 ? kth : -(int64_t)kth;
         int64_t n_far = n;
         if (cst > 0) {
             n_far = 0;
@@ -364,65 +415,121 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t 
     return nc;
 }
 
-/* sign x channel over the ROI into plane, rounded half to even to integer levels (as np.rint) */
+/* sign x channel over the ROI into plane, rounded half to even to integer levels (as np.rint); the base
+ * channels in int32 (|4 x level| <= 2040), the FLAT mix in int64 (Q26) */
 static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
 {
     const int flat = cc->channel == FLAT_BY || cc->channel == FLAT_GREEN;
     const int col = cc->channel == FLAT_BY ? BLUE_YELLOW : GREEN;
-    const int s = flat ? Q_MIX + 2 : 2;
-    const int64_t half = (int64_t)1 << (s - 1);
-    for (int64_t y = 0; y < r->h; y++) {
-        for (int64_t x = 0; x < r->w; x++) {
-            int64_t v;
-            if (flat) {
-                v = cc->sign * (shl(base_value(r, y, x, GREY), Q_MIX) + cc->mix * base_value(r, y, x, col));
-            } else {
-                v = cc->sign * (int64_t)base_value(r, y, x, cc->channel);
+    const int32_t h = (int32_t)r->h, w = (int32_t)r->w, sign = cc->sign;
+    for (int32_t y = 0; y < h; y++) {
+        const uint8_t *p = r->rgb + (int32_t)r->stride * y;
+        int16_t *o = plane + y * w;
+        if (flat) {
+            const int s = Q_MIX + 2;
+            const int64_t half = (int64_t)1 << (s - 1);
+            for (int32_t x = 0; x < w; x++) {
+                const int64_t v = sign * (shl(base_px(p + 3 * x, GREY), Q_MIX) + cc->mix * base_px(p + 3 * x, col));
+                int64_t q = v >> s;
+                const int64_t rem = v - shl(q, s);
+                if (rem > half || (rem == half && (q & 1) != 0)) {
+                    q++;
+                }
+                o[x] = (int16_t)q;
             }
-            int64_t q = v >> s;
-            int64_t rem = v - shl(q, s);
-            if (rem > half || (rem == half && (q & 1) != 0)) {
-                q++;
+        } else {
+            const int ch = cc->channel;
+            for (int32_t x = 0; x < w; x++) {
+                const int32_t v = sign * base_px(p + 3 * x, ch);
+                int32_t q = v >> 2;
+                const int32_t rem = v & 3;
+                q += rem > 2 || (rem == 2 && (q & 1) != 0);
+                o[x] = (int16_t)q;
             }
-            plane[y * r->w + x] = (int16_t)q;
         }
     }
 }
 
 /* ---------------------------------------------------------------- closing (morph.py) */
 
-/* max (min) over k samples centred on each one along the rows (or the columns) of img, in place through a
- * line buffer, the border value repeated */
-static void running(int16_t *img, int16_t *line, int64_t h, int64_t w, int64_t k, int along_rows, int take_max)
+#define EXT(a, b) (take_max ? ((a) > (b) ? (a) : (b)) : ((a) < (b) ? (a) : (b)))
+
+/* max (min) over the k samples (k odd) centred on each one along the rows (or the columns) of img, the border
+ * value repeated, i.e. over the window clipped to the line. Small k directly; larger k by van Herk / Gil-Werman:
+ * in blocks of k samples the extremes from each block's start (g) and to its end (e); a window of k samples
+ * (or a clipped one, which starts a block or ends the line) is one of them or spans two blocks: about three
+ * comparisons a sample for any k. g and e: line buffers of max(w, h) samples. */
+static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, int32_t k, int along_rows,
+                    int take_max)
 {
-    const int64_t rad = k / 2;
-    const int64_t n = along_rows ? w : h, lines = along_rows ? h : w;
-    const int64_t step = along_rows ? 1 : w, lstep = along_rows ? w : 1;
-    for (int64_t l = 0; l < lines; l++) {
+    const int32_t rad = k / 2;
+    const int32_t n = along_rows ? w : h, lines = along_rows ? h : w;
+    const int32_t step = along_rows ? 1 : w, lstep = along_rows ? w : 1;
+    for (int32_t l = 0; l < lines; l++) {
         int16_t *v = img + l * lstep;
-        for (int64_t i = 0; i < n; i++) {
-            line[i] = v[i * step];
-        }
-        for (int64_t i = 0; i < n; i++) {
-            int16_t best = line[imax64(0, i - rad)];
-            for (int64_t j = i - rad; j <= i + (k - 1 - rad); j++) {
-                const int16_t x = line[imin64(n - 1, imax64(0, j))];
-                if (take_max ? x > best : x < best) {
-                    best = x;
+        if (k <= 5 || n <= k) {
+            for (int32_t i = 0; i < n; i++) {
+                g[i] = v[i * step];
+            }
+            for (int32_t i = 0; i < n; i++) {
+                const int32_t lo = i - rad > 0 ? i - rad : 0, hi = i + rad < n - 1 ? i + rad : n - 1;
+                int16_t best = g[lo];
+                if (k == 3 && hi - lo == 2) { /* the common case, unrolled */
+                    best = EXT(best, g[lo + 1]);
+                    best = EXT(best, g[hi]);
+                } else {
+                    for (int32_t j = lo + 1; j <= hi; j++) {
+                        best = EXT(best, g[j]);
+                    }
                 }
+                v[i * step] = best;
+            }
+            continue;
+        }
+        for (int32_t b0 = 0; b0 < n; b0 += k) {
+            const int32_t b1 = b0 + k < n ? b0 + k : n;
+            g[b0] = v[b0 * step];
+            for (int32_t i = b0 + 1; i < b1; i++) {
+                g[i] = EXT(g[i - 1], v[i * step]);
+            }
+            e[b1 - 1] = v[(b1 - 1) * step];
+            for (int32_t i = b1 - 2; i >= b0; i--) {
+                e[i] = EXT(e[i + 1], v[i * step]);
+            }
+        }
+        /* window [lo, hi] of sample i; lo_off, hi_off: their places in their blocks (hi - lo < k: one block
+         * iff hi_off >= lo_off) */
+        int32_t lo = 0, hi = rad, lo_off = 0, hi_off = rad;
+        for (int32_t i = 0; i < n; i++) {
+            int16_t best;
+            if (hi_off >= lo_off) {
+                best = lo_off == 0 ? g[hi] : e[lo];
+            } else {
+                best = EXT(e[lo], g[hi]);
             }
             v[i * step] = best;
+            if (i + 1 - rad > 0) {
+                lo++;
+                lo_off = lo_off + 1 == k ? 0 : lo_off + 1;
+            }
+            if (hi < n - 1) {
+                hi++;
+                hi_off = hi_off + 1 == k ? 0 : hi_off + 1;
+            }
         }
     }
 }
+#undef EXT
 
 /* grey closing of the plane with a k x k square: row max, column max, row min, column min */
 static void close_plane(pfcw_corners_work_t *wk, int64_t h, int64_t w, int64_t k)
 {
-    running(wk->plane, wk->line, h, w, k, 1, 1);
-    running(wk->plane, wk->line, h, w, k, 0, 1);
-    running(wk->plane, wk->line, h, w, k, 1, 0);
-    running(wk->plane, wk->line, h, w, k, 0, 0);
+    const int32_t hh = (int32_t)h, ww = (int32_t)w, kk = (int32_t)k;
+    int16_t *g = wk->line, *e = wk->line + sizeof wk->line / sizeof wk->line[0] / 2;
+    running(wk->plane, g, e, hh, ww, kk, 1, 1);
+    running(wk->plane, g, e, hh, ww, kk, 0, 1);
+    running(wk->plane, g, e, hh, ww, kk, 1, 0);
+    running(wk->plane, g, e, hh, ww, kk, 0, 0);
 }
 
 /* max(3, 2 round(0.5 (frac bh - 1)) + 1), round half to even on the exact rational */
@@ -688,62 +795,66 @@ typedef struct {
     const int16_t *img; /* the closed channel, or NULL: |2B - R - G| read from the ROI pixels (step 4b) */
     const roi_t *rgb;
     int64_t h, w;
+    int16_t *prof; /* one fine-pass profile (the work area's line buffer: max(w, h) samples at least) */
 } plane_t;
 
-static int32_t at(const plane_t *p, int64_t y, int64_t x)
+static int32_t plane_at(const plane_t *p, int32_t y, int32_t x)
 {
     if (p->img == NULL) {
-        const uint8_t *px = p->rgb->rgb + y * p->rgb->stride + 3 * x;
+        const uint8_t *px = p->rgb->rgb + (int32_t)p->rgb->stride * y + 3 * x;
         const int32_t v = 2 * (int32_t)px[2] - px[0] - px[1];
         return v < 0 ? -v : v;
     }
-    return p->img[y * p->w + x];
+    return p->img[y * (int32_t)p->w + x];
 }
 
-/* sample k of the profile along column (vertical) or row `fixed` from index start by step, clipped */
+/* sample k of the profile along column (vertical) or row `fixed` from index start by step, clipped (ROI
+ * coordinates and profile indices are far inside int32) */
+static int32_t clip32(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
+
 static int32_t sample(const plane_t *p, int vertical, int64_t fixed, int64_t start, int64_t step, int64_t k)
 {
-    int64_t i = start + step * k;
-    if (vertical) {
-        return at(p, imin64(p->h - 1, imax64(0, i)), fixed);
-    }
-    return at(p, fixed, imin64(p->w - 1, imax64(0, i)));
+    const int32_t n = (int32_t)(vertical ? p->h : p->w);
+    int32_t i = (int32_t)start + (int32_t)step * (int32_t)k;
+    i = i < 0 ? 0 : i > n - 1 ? n - 1 : i;
+    return vertical ? plane_at(p, i, (int32_t)fixed) : plane_at(p, (int32_t)fixed, i);
 }
 
 typedef struct {
     int64_t scale, contrast, surround; /* scale px; levels Q8 */
 } coarse_levels_t;
 
-/* Innermost strong split e in [scale, hi] of one profile (see the twin's box_step): R(e) = S_in - S_out
- * (scale x the float's difference of means, exact), a local maximum, >= BOX_REL of the largest, outer box
- * like surround; returns whether it was found and reaches the minimum response, and e. */
-static int box_step(const plane_t *pl, int vertical, int64_t fixed, int64_t start, int64_t step, int64_t hi,
-                    const coarse_levels_t *lv, int64_t *e_out)
+/* Innermost strong split e in [scale, hi] of one profile pr[0 .. hi + scale) (see the twin's box_step): R(e) =
+ * S_in - S_out (scale x the float's difference of means, exact), a local maximum, >= BOX_REL of the largest,
+ * outer box like surround; returns whether it was found and reaches the minimum response, and e. Box sums of
+ * int16 levels over scale <= 2^11 samples fit int32. */
+static int box_step(const int16_t *pr, int64_t hi, const coarse_levels_t *lv, int64_t *e_out)
 {
-#define P(k) ((int64_t)sample(pl, vertical, fixed, start, step, (k)))
-    const int64_t scale = lv->scale, ne = hi - scale + 1;
+    const int32_t scale = (int32_t)lv->scale, ne = (int32_t)hi - scale + 1;
+    const int64_t out_max = scale * (1000 * lv->surround + K(SURROUND_FRAC_PM) * lv->contrast);
     /* two passes over the sliding box sums (no buffer): the largest response, then the decisions */
-    int64_t rmax = INT64_MIN, best = -1, best_r = 0;
+    int32_t rmax = INT32_MIN, best = -1, best_r = 0;
     for (int pass = 0; pass < 2; pass++) {
-        int64_t s_out = 0, s_in = 0;
-        for (int64_t k = 0; k < scale; k++) {
-            s_out += P(k);
-            s_in += P(scale + k);
+        int32_t s_out = 0, s_in = 0;
+        for (int32_t k = 0; k < scale; k++) {
+            s_out += pr[k];
+            s_in += pr[scale + k];
         }
-        int64_t prev = 0, cur = s_in - s_out, out_cur = s_out;
-        for (int64_t i = 0; i < ne; i++) {
-            const int64_t e = scale + i;
-            int64_t next = 0, out_next = 0;
+        int32_t prev = 0, cur = s_in - s_out, out_cur = s_out;
+        for (int32_t i = 0; i < ne; i++) {
+            const int32_t e = scale + i;
+            int32_t next = 0, out_next = 0;
             if (i + 1 < ne) { /* slide both boxes by one sample */
-                s_out += P(e) - P(e - scale);
-                s_in += P(e + scale) - P(e);
+                s_out += pr[e] - pr[e - scale];
+                s_in += pr[e + scale] - pr[e];
                 next = s_in - s_out;
                 out_next = s_out;
             }
             if (pass == 0) {
-                rmax = imax64(rmax, cur);
-            } else if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next)) && 1000 * cur >= K(BOX_REL_PM) * rmax
-                       && (1000 << Q_LEVEL) * out_cur <= scale * (1000 * lv->surround + K(SURROUND_FRAC_PM) * lv->contrast)) {
+                rmax = cur > rmax ? cur : rmax;
+            } else if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next))
+                       && 1000 * (int64_t)cur >= K(BOX_REL_PM) * rmax
+                       && ((int64_t)1000 << Q_LEVEL) * out_cur <= out_max) {
                 best = i;
                 best_r = cur;
             }
@@ -752,25 +863,33 @@ static int box_step(const plane_t *pl, int vertical, int64_t fixed, int64_t star
             out_cur = out_next;
         }
     }
-#undef P
     if (best < 0) {
         return 0;
     }
     *e_out = scale + best;
-    return (1000 << Q_LEVEL) * best_r >= K(MIN_BOX_STEP_PM) * scale * lv->contrast;
+    return ((int64_t)1000 << Q_LEVEL) * best_r >= K(MIN_BOX_STEP_PM) * scale * lv->contrast;
 }
 
-/* scan lines from index outer to inner: those with a strong split and its coordinate (Q12, on the half pixel) */
-static int coarse_splits(const plane_t *pl, const int32_t *lines, int nl, int64_t outer, int64_t inner, int vertical,
-                         const coarse_levels_t *lv, int32_t *fixed, int32_t *coord)
+/* scan lines from index outer to inner: those with a strong split and its coordinate (Q12, on the half pixel).
+ * Each profile is read once into pr (2 max(w, h) samples: hi + scale <= 1.4 max(w, h)). */
+static int coarse_splits(const plane_t *pl, int16_t *pr, const int32_t *lines, int nl, int64_t outer, int64_t inner,
+                         int vertical, const coarse_levels_t *lv, int32_t *fixed, int32_t *coord)
 {
     const int64_t step = inner >= outer ? 1 : -1;
     const int64_t start = outer - step * lv->scale;
     const int64_t hi = lv->scale + iabs64(inner - outer);
+    const int32_t len = (int32_t)(hi + lv->scale), n_px = (int32_t)(vertical ? pl->h : pl->w);
+    const int32_t stride = vertical ? (int32_t)pl->w : 1;
     int n = 0;
     for (int i = 0; i < nl; i++) {
+        const int16_t *src = pl->img + (vertical ? lines[i] : lines[i] * (int32_t)pl->w);
+        for (int32_t k = 0; k < len; k++) {
+            int32_t j = (int32_t)start + (int32_t)step * k;
+            j = j < 0 ? 0 : j > n_px - 1 ? n_px - 1 : j;
+            pr[k] = src[j * stride];
+        }
         int64_t e;
-        if (box_step(pl, vertical, lines[i], start, step, hi, lv, &e)) {
+        if (box_step(pr, hi, lv, &e)) {
             fixed[n] = (int32_t)shl(lines[i], Q_PX);
             coord[n++] = (int32_t)(shl(start, Q_PX) + step * (shl(e, Q_PX) - ONE_PX / 2));
         }
@@ -779,7 +898,7 @@ static int coarse_splits(const plane_t *pl, const int32_t *lines, int nl, int64_
 }
 
 /* coarse top, right, bottom, left (ROI coordinates); 0 means NO_EDGES */
-static int coarse_outline(const plane_t *pl, const int64_t box[4], const coarse_levels_t *lv,
+static int coarse_outline(const plane_t *pl, int16_t *pr, const int64_t box[4], const coarse_levels_t *lv,
                           pfcw_fx_flags_t *fl, line_t lines[4])
 {
     const int64_t h = pl->h, w = pl->w;
@@ -799,7 +918,7 @@ static int coarse_outline(const plane_t *pl, const int64_t box[4], const coarse_
     int32_t fa[PFCW_CORNERS_MAX_LINES], fb[PFCW_CORNERS_MAX_LINES];
     fit_t fit;
     for (int k = 0; k < 2; k++) { /* top, bottom */
-        int n = coarse_splits(pl, cols, ncols, k == 0 ? 0 : h - 1, yc, 1, lv, fa, fb);
+        int n = coarse_splits(pl, pr, cols, ncols, k == 0 ? 0 : h - 1, yc, 1, lv, fa, fb);
         if (!fit_line_trimmed(fa, fb, n, it, minp, NULL, 0, fl, &fit)
             || iabs64(fit.line.b) < K(COARSE_MIN_NORMAL_Q30)) {
             return 0;
@@ -825,7 +944,7 @@ static int coarse_outline(const plane_t *pl, const int64_t box[4], const coarse_
     /* tol = max(1 px, 0.1 |yb - yt|): corners_coord has corners_dist's 16 bits */
     int64_t tol = imax64((int64_t)1 << Q_DIST, pfcw_div_round(iabs64(yb - yt) * K(COARSE_TOL_PM), 1000, fl));
     for (int k = 0; k < 2; k++) {
-        int n = coarse_splits(pl, rows[k], nrows[k], k == 0 ? 0 : w - 1, xc, 0, lv, fa, fb);
+        int n = coarse_splits(pl, pr, rows[k], nrows[k], k == 0 ? 0 : w - 1, xc, 0, lv, fa, fb);
         /* fa: the rows (fixed, y), fb: the split columns (x) */
         line_t st;
         const line_t *stp = NULL;
@@ -854,8 +973,21 @@ static int refine_step(const plane_t *pl, int vertical, int64_t fixed, int64_t s
                        int64_t expected, int64_t radius, int64_t min_pm_c, int64_t level_x2, pfcw_fx_flags_t *fl,
                        int64_t *at)
 {
-#define P(k) ((int64_t)sample(pl, vertical, fixed, start, step, (k)))
     const int64_t lo = imax64(2, ceil_pos(expected - radius)), hi = imin64(n - 3, floor_pos(expected + radius));
+    if (lo > hi) {
+        return 0;
+    }
+    /* the profile read once: the ROI samples j in [jlo, jhi] that the clipped indices start + step k reach */
+    const int32_t n_px = (int32_t)(vertical ? pl->h : pl->w), s0 = (int32_t)start, st = (int32_t)step;
+    int32_t ja = s0, jb = s0 + st * (int32_t)(n - 1);
+    ja = ja < 0 ? 0 : ja > n_px - 1 ? n_px - 1 : ja;
+    jb = jb < 0 ? 0 : jb > n_px - 1 ? n_px - 1 : jb;
+    const int32_t jlo = ja < jb ? ja : jb, jhi = ja < jb ? jb : ja;
+    int16_t *pr = pl->prof;
+    for (int32_t j = jlo; j <= jhi; j++) {
+        pr[j - jlo] = (int16_t)(vertical ? plane_at(pl, j, (int32_t)fixed) : plane_at(pl, (int32_t)fixed, j));
+    }
+#define P(k) ((int64_t)pr[clip32(s0 + st * (int32_t)(k), jlo, jhi) - jlo])
     int64_t top = INT64_MIN;
     int any = 0;
     for (int pass = 0; pass < 2; pass++) { /* pass 0: the strongest candidate; pass 1: the first strong one */
@@ -1084,7 +1216,7 @@ static void flat_pass(const roi_t *r, pfcw_corners_work_t *wk, const chan_t *fla
     }
     channel_plane(r, flat, wk->plane);
     close_plane(wk, r->h, r->w, closing);
-    const plane_t pl = {wk->plane, r, r->h, r->w};
+    const plane_t pl = {wk->plane, r, r->h, r->w, wk->line};
     const int64_t band = K(FLAT_BAND_Q16);
     const int64_t contrast = flat->plate_level - flat->surround_level;
     int32_t(*pos)[PFCW_CORNERS_MAX_LINES] = wk->scan.pos;
@@ -1205,10 +1337,10 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
     const int64_t closing = closing_size(bh);
     channel_plane(r, cc, wk->plane);
     close_plane(wk, r->h, r->w, closing);
-    const plane_t pl = {wk->plane, r, r->h, r->w};
+    const plane_t pl = {wk->plane, r, r->h, r->w, wk->line};
     const coarse_levels_t lv = {imax64(2, round_half_even(K(BOX_FRAC_PM) * bh, 1000)), contrast, cc->surround_level};
     line_t lines[4];
-    if (!coarse_outline(&pl, g->box, &lv, fl, lines)) {
+    if (!coarse_outline(&pl, wk->line, g->box, &lv, fl, lines)) {
         res->status = PFCW_CORNERS_STATUS_NO_EDGES;
         return;
     }
@@ -1257,7 +1389,7 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
     /* 4b. a coloured strip along a side of a white plate (the EU band) belongs to the plate */
     if (cc->channel == GREY && make_quad(lines, fl, quad)) {
         side_lengths(quad, ln);
-        const plane_t col = {NULL, r, r->h, r->w};
+        const plane_t col = {NULL, r, r->h, r->w, wk->line};
         for (int k = 0; k < 2; k++) {
             const int side = k == 0 ? LEFT : RIGHT;
             int32_t *rows = wk->scan.pos[side];

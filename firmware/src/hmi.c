@@ -230,6 +230,12 @@ static uint8_t fault_of_reason(uint8_t reason)
         return (uint8_t)PFCW_HMI_FAULT_FROZEN_FRAMES;
     case PFCW_HMI_REASON_IMPLAUSIBLE:
         return (uint8_t)PFCW_HMI_FAULT_IMPLAUSIBLE;
+    case PFCW_HMI_REASON_LINK_ERROR:
+        return (uint8_t)PFCW_HMI_FAULT_LINK_ERROR;
+    case PFCW_HMI_REASON_CAMERA_BLOCKED:
+        return (uint8_t)PFCW_HMI_FAULT_CAMERA_BLOCKED;
+    case PFCW_HMI_REASON_VIDEO_ERROR:
+        return (uint8_t)PFCW_HMI_FAULT_VIDEO_ERROR;
     default:
         return 0; /* a FAULT level for another reason has no FAULT code: golden sends level NONE only */
     }

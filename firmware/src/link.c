@@ -234,6 +234,18 @@ void pfcw_link_read_frame_end(const uint8_t *p, uint32_t *frame_number, uint32_t
     *time_ms = get_u32(p + PFCW_MSG_LINK_FRAME_END_TIME_MS_OFFSET);
 }
 
+void pfcw_link_read_frame_video(const uint8_t *p, uint8_t *video, uint8_t *mean_luma, uint32_t *signature)
+{
+    *video = p[PFCW_MSG_LINK_FRAME_END_VIDEO_OFFSET];
+    *mean_luma = p[PFCW_MSG_LINK_FRAME_END_MEAN_LUMA_OFFSET];
+    *signature = get_u32(p + PFCW_MSG_LINK_FRAME_END_SIGNATURE_OFFSET);
+}
+
+uint32_t pfcw_link_read_tick(const uint8_t *p)
+{
+    return get_u32(p + PFCW_MSG_LINK_TICK_TIME_MS_OFFSET);
+}
+
 static uint32_t fixed_size(uint8_t type)
 {
     switch (type) {
@@ -245,6 +257,8 @@ static uint32_t fixed_size(uint8_t type)
         return PFCW_MSG_LINK_WARN_INJECT_BYTES;
     case PFCW_LINK_TYPE_STOP:
         return PFCW_MSG_LINK_STOP_BYTES;
+    case PFCW_LINK_TYPE_TICK:
+        return PFCW_MSG_LINK_TICK_BYTES;
     default:
         return 0;
     }
@@ -287,6 +301,22 @@ static pfcw_link_status_t check_warn_inject(const uint8_t *p)
     if (w.level > PFCW_HMI_LEVEL_FAULT || (w.valid & ~WARN_VALID_MASK) ||
         p[PFCW_MSG_LINK_WARN_INJECT_RESERVED_OFFSET] != 0 || (!(w.valid & 1u) && w.ttc_ms) ||
         (!(w.valid & 2u) && w.range_cm) || (w.track_id == 0 && w.closing_cms != 0)) {
+        return PFCW_LINK_STATUS_BAD_VALUE;
+    }
+    return PFCW_LINK_STATUS_OK;
+}
+
+static pfcw_link_status_t check_frame_end(const uint8_t *p)
+{
+    uint8_t v = 0;
+    uint8_t luma = 0;
+    uint32_t sig = 0;
+    pfcw_link_read_frame_video(p, &v, &luma, &sig);
+    const uint32_t known = (uint32_t)PFCW_LINK_VIDEO_MONITOR | (uint32_t)PFCW_LINK_VIDEO_ABORTED;
+    /* one encoding per message: the monitor's fields are 0 when it did not run or the frame was aborted */
+    int measured = v == (uint8_t)PFCW_LINK_VIDEO_MONITOR;
+    if ((v & ~known) || ((v & PFCW_LINK_VIDEO_ABORTED) && !(v & PFCW_LINK_VIDEO_MONITOR)) ||
+        get_u16(p + PFCW_MSG_LINK_FRAME_END_RESERVED_OFFSET) != 0 || (!measured && (luma || sig))) {
         return PFCW_LINK_STATUS_BAD_VALUE;
     }
     return PFCW_LINK_STATUS_OK;
@@ -337,6 +367,8 @@ pfcw_link_status_t pfcw_link_decode_body(const uint8_t *body, uint32_t n, pfcw_l
         return check_own_motion(msg->payload);
     case PFCW_LINK_TYPE_WARN_INJECT:
         return check_warn_inject(msg->payload);
+    case PFCW_LINK_TYPE_FRAME_END:
+        return check_frame_end(msg->payload);
     case PFCW_LINK_TYPE_STOP:
         return get_u32(msg->payload) == PFCW_LINK_STOP_MAGIC ? PFCW_LINK_STATUS_OK : PFCW_LINK_STATUS_BAD_VALUE;
     default:

@@ -45,6 +45,7 @@ F_NO_WARN, F_HMI_OVERFLOW = _F.value("no_warn"), _F.value("hmi_overflow")
 F_WATCHDOG_RECOVERED = _F.value("watchdog_recovered")
 F_NOT_CONFIGURED, F_STAGE_FAILED = _F.value("not_configured"), _F.value("stage_failed")
 F_MEAS_DROPPED, F_INJECTED = _F.value("meas_dropped"), _F.value("injected")
+F_VIDEO_BAD, F_LINK_BAD, F_FAULT = _F.value("video_bad"), _F.value("link_bad"), _F.value("fault")
 _CS = TABLE.enum("app_config_status")
 CFG_OK, CFG_NULL_ARG, CFG_BAD_CAMERA = _CS.value("ok"), _CS.value("null_arg"), _CS.value("bad_camera")
 CFG_BAD_PLATE, CFG_BAD_TRACK, CFG_BAD_WARN = _CS.value("bad_plate"), _CS.value("bad_track"), _CS.value("bad_warn")
@@ -62,6 +63,12 @@ MAX_FOCAL_Q = PQ.MAX_FOCAL_PX << PQ.Q_CAM
 MAX_PLATE_Q = PQ.MAX_PLATE_M << PQ.Q_PLATE
 _ST = TABLE.enum("app_selftest")
 WATCHDOG_MS = TABLE.const("APP_WATCHDOG_MS")
+BLACK_LUMA = TABLE.const("APP_BLACK_LUMA")
+FAULT_FRAMES = TABLE.const("APP_FAULT_FRAMES")
+FAULT_CLEAR_FRAMES = TABLE.const("APP_FAULT_CLEAR_FRAMES")
+R_VIDEO_ERROR = TABLE.const("HMI_REASON_VIDEO_ERROR")
+R_CAMERA_BLOCKED = TABLE.const("HMI_REASON_CAMERA_BLOCKED")
+R_LINK_ERROR = TABLE.const("HMI_REASON_LINK_ERROR")
 MAX_FRAME_STEP_MS = TABLE.const("APP_MAX_FRAME_STEP_MS")
 MAX_ROIS = TABLE.const("LINK_MAX_ROIS")
 MAX_PLATES = TABLE.const("APP_MAX_PLATES")
@@ -70,7 +77,7 @@ TX_BYTES = TABLE.const("APP_TX_FRAMES") * (2 * (L.HEADER.bytes + L.FRAME_ACK.byt
 COUNTERS = ("frames", "records_ok", "records_bad", "frames_unterminated", "number_mismatch", "rois_ok",
             "rois_rejected", "rois_dropped", "rois_missing", "own_motion", "no_warn", "time_jumps",
             "watchdog_trips", "hmi_dropped", "tx_dropped", "corners_ok", "poses_ok", "meas_dropped",
-            "stage_failures", "classify_ok", "plates")
+            "stage_failures", "classify_ok", "plates", "ticks", "video_bad", "link_bad", "fault_trips")
 
 
 @dataclass
@@ -144,6 +151,16 @@ class App:
     own: dict[str, int] = field(default_factory=dict)
     have_frame: bool = False
     watchdog_fault: bool = False
+    have_tick: bool = False  # a TICK came: the local clock is tick_ms from now on
+    tick_ms: int = 0
+    have_sig: bool = False  # the previous frame's signature (frozen test)
+    prev_sig: int = 0
+    bad_cause: int = 0  # the app fault cause of the current run of bad frames (an HMI_REASON_*), 0: none
+    bad_run: int = 0  # consecutive frames with bad_cause
+    good_run: int = 0  # consecutive good frames while a fault is active
+    fault: int = 0  # active app fault (HMI_REASON_*), 0: none
+    link_mark: int = 0  # link errors + seq gaps at the previous FRAME_END
+    frozen: bool = False  # this frame's signature repeats the previous frame's (the warn stage's health input)
     last_frame_raw_ms: int = 0
     last_frame_local: int = 0
     frame_t: int = 0
@@ -179,6 +196,7 @@ def _reset_frame(a: App) -> None:
     a.rois_taken = 0
     a.frame_status = F_OK
     a.roi_seen = set()
+    a.frozen = False
     a.cand = []
     a.plates = []
 
@@ -317,7 +335,7 @@ def _stage_warn(a: App, t_us: int) -> H.HmiWarn:
         if threat is not None:
             call, ttc = TQ.for_track(threat, a.cfg.warn.ttc)
             ttc = ttc if call == TQ.CALL_OK else None
-        st, o = WQ.update(a.warn_state, t_us, threat, own, WQ.HealthQ(1, 0, 1), ttc, a.cfg.warn)
+        st, o = WQ.update(a.warn_state, t_us, threat, own, WQ.HealthQ(1, int(a.frozen), 1), ttc, a.cfg.warn)
         if st == WQ.ST_OK:
             assert o is not None
             a.warn_out = o
@@ -356,22 +374,82 @@ def _stage_hmi(a: App, w: H.HmiWarn) -> None:
     _hmi_update(a, a.frame_t, w)
 
 
-def process_frame(a: App, frame_number: int, time_ms: int, now_ms: int) -> None:
+def local_ms(a: App, now_ms: int) -> int:
+    """The local clock: the latest TICK once one came (co-simulation time), else the port's."""
+    return a.tick_ms if a.have_tick else now_ms & 0xFFFFFFFF
+
+
+def _stage_video(a: App, video: int, luma: int, sig: int) -> int:
+    """The frame's video and link health: the frame's app fault cause (0: good), the frozen flag for the warn
+    stage in frame_status. Aborted and black frames and frames with link errors count towards their app fault;
+    a frozen frame (signature equal to the previous frame's) is the warn stage's (golden's frozen rule)."""
+    errs = (a.rx.count.errors + a.rx.count.seq_gaps) & 0xFFFFFFFF
+    link_bad = errs != a.link_mark
+    a.link_mark = errs
+    cause = 0
+    if video & L.VIDEO_ABORTED:
+        cause = R_VIDEO_ERROR
+        a.have_sig = False
+    elif video & L.VIDEO_MONITOR:
+        if luma < BLACK_LUMA:
+            cause = R_CAMERA_BLOCKED
+        if a.have_sig and sig == a.prev_sig:
+            a.frame_status |= F_VIDEO_BAD
+            a.frozen = True
+        a.have_sig, a.prev_sig = True, sig
+    if cause:
+        a.frame_status |= F_VIDEO_BAD
+    if link_bad:
+        a.frame_status |= F_LINK_BAD
+        a.count["link_bad"] += 1
+        cause = cause or R_LINK_ERROR
+    if a.frame_status & F_VIDEO_BAD:
+        a.count["video_bad"] += 1
+    return cause
+
+
+def _stage_fault(a: App, cause: int) -> None:
+    """App faults: APP_FAULT_FRAMES frames in a row with the same cause raise it, APP_FAULT_CLEAR_FRAMES good
+    frames in a row clear it (a different bad cause keeps the active one)."""
+    if cause:
+        a.bad_run = a.bad_run + 1 if cause == a.bad_cause else 1
+        a.bad_cause = cause
+        a.good_run = 0
+        if not a.fault and a.bad_run >= FAULT_FRAMES:
+            a.fault = cause
+            a.count["fault_trips"] += 1
+    else:
+        a.bad_run, a.bad_cause = 0, 0
+        if a.fault:
+            a.good_run += 1
+            if a.good_run >= FAULT_CLEAR_FRAMES:
+                a.fault, a.good_run = 0, 0
+    if a.fault:
+        a.frame_status |= F_FAULT
+
+
+def process_frame(a: App, frame_number: int, time_ms: int, now_ms: int, video: int = 0, luma: int = 0,
+                  sig: int = 0) -> None:
     if a.watchdog_fault:
         a.watchdog_fault = False
         a.frame_status |= F_WATCHDOG_RECOVERED
     _stage_records(a, frame_number)
     _stage_time(a, time_ms)
+    _stage_fault(a, _stage_video(a, video, luma, sig))
     t_us = a.frame_t * 1000
     _stage_rank(a)
     _stage_corners(a)
     if a.cfg is not None:
-        _stage_track(a, t_us, _stage_pose(a))
+        # a flagged frame or an active fault: no measurements, the tracks coast (and age out by the tracker's rules)
+        meas = _stage_pose(a) if not a.frame_status & (F_VIDEO_BAD | F_FAULT) else []
+        _stage_track(a, t_us, meas)
     else:
         a.frame_status |= F_NOT_CONFIGURED
     w = _stage_warn(a, t_us)
+    if a.fault:  # the app fault replaces the warn stage's output: no warning can start during it
+        w = H.HmiWarn(level=H.LEVEL_FAULT, reason=a.fault)
     _stage_hmi(a, w)
-    a.last_frame_local = now_ms & 0xFFFFFFFF
+    a.last_frame_local = local_ms(a, now_ms)
     a.count["frames"] += 1
     _reply(a, L.T_FRAME_ACK, L.pack(L.FRAME_ACK, frame_number=frame_number, cycles=0,
                                      rx_errors=a.rx.count.errors & 0xFFFFFFFF,
@@ -453,8 +531,12 @@ def _on_message(a: App, now_ms: int) -> int:
         a.have_warn = True
     elif m.type == L.T_FRAME_END:
         fn, t = L.read_frame_end(m.payload)
-        process_frame(a, fn, t, now_ms)
+        process_frame(a, fn, t, now_ms, *L.read_frame_video(m.payload))
         return EVENT_FRAME
+    elif m.type == L.T_TICK:
+        a.have_tick, a.tick_ms = True, L.read_tick(m.payload)
+        a.count["ticks"] += 1
+        return tick(a, now_ms)
     elif m.type == L.T_STOP:
         a.stopped = True
         return EVENT_STOP
@@ -480,7 +562,7 @@ def rx(a: App, data: bytes, now_ms: int, start: int = 0) -> tuple[int, int]:
 def tick(a: App, now_ms: int) -> int:
     if not a.have_frame or a.stopped:
         return EVENT_NONE
-    quiet = (now_ms - a.last_frame_local) & 0xFFFFFFFF
+    quiet = (local_ms(a, now_ms) - a.last_frame_local) & 0xFFFFFFFF
     if not a.watchdog_fault and quiet < WATCHDOG_MS:
         return EVENT_NONE
     t = max(a.frame_t + quiet, a.hmi_t)  # the HMI time line goes on at the local clock's pace

@@ -23,7 +23,9 @@ from golden.locate import records as rec
 _LT = TABLE.enum("link_type")
 T_RECORDS, T_ROI, T_OWN_MOTION = _LT.value("records"), _LT.value("roi"), _LT.value("own_motion")
 T_FRAME_END, T_WARN_INJECT, T_STOP = _LT.value("frame_end"), _LT.value("warn_inject"), _LT.value("stop")
-T_READY, T_FRAME_ACK = _LT.value("ready"), _LT.value("frame_ack")
+T_READY, T_FRAME_ACK, T_TICK = _LT.value("ready"), _LT.value("frame_ack"), _LT.value("tick")
+_LV = TABLE.enum("link_video")
+VIDEO_MONITOR, VIDEO_ABORTED = _LV.value("monitor"), _LV.value("aborted")
 _LS = TABLE.enum("link_status")
 OK, PENDING, FRAMING, TOO_SHORT = _LS.value("ok"), _LS.value("pending"), _LS.value("framing"), _LS.value("too_short")
 TOO_LONG, BAD_CRC, BAD_VERSION = _LS.value("too_long"), _LS.value("bad_crc"), _LS.value("bad_version")
@@ -40,6 +42,7 @@ HEADER = TABLE.message("link_header")
 ROI = TABLE.message("link_roi")
 OWN_MOTION = TABLE.message("link_own_motion")
 FRAME_END = TABLE.message("link_frame_end")
+TICK = TABLE.message("link_tick")
 WARN_INJECT = TABLE.message("link_warn_inject")
 STOP = TABLE.message("link_stop")
 READY = TABLE.message("link_ready")
@@ -50,7 +53,7 @@ MAX_WIDTH, MAX_HEIGHT = TABLE.param("MAX_WIDTH"), TABLE.param("MAX_HEIGHT")
 STREAM_OK = rec.StreamStatus.OK.value
 DELIM, ESC, ESC_XOR = 0x00, 0x7D, 0x20
 _FIXED_SIZE = {T_OWN_MOTION: OWN_MOTION.bytes, T_FRAME_END: FRAME_END.bytes, T_WARN_INJECT: WARN_INJECT.bytes,
-               T_STOP: STOP.bytes}
+               T_STOP: STOP.bytes, T_TICK: TICK.bytes}
 _HOST_TO_DSP = {T_RECORDS, T_ROI, *_FIXED_SIZE}
 _OWN_MOTION_VALID_MASK, _WARN_VALID_MASK = 0x0007, 0x03
 assert MAX_PAYLOAD == ROI.bytes + 3 * ROI_MAX_PIXELS, "LINK_MAX_PAYLOAD must be the largest ROI"
@@ -156,6 +159,27 @@ def read_frame_end(p: bytes) -> tuple[int, int]:
     return f["frame_number"], f["time_ms"]
 
 
+def read_frame_video(p: bytes) -> tuple[int, int, int]:
+    """FRAME_END's video status: (video bits, mean_luma, signature)."""
+    f = _fields(FRAME_END, p)
+    return f["video"], f["mean_luma"], f["signature"]
+
+
+def read_tick(p: bytes) -> int:
+    return _fields(TICK, p)["time_ms"]
+
+
+def _check_frame_end(p: bytes) -> int:
+    f = _fields(FRAME_END, p)
+    v = f["video"]
+    # one encoding per message: the monitor's fields are 0 when it did not run or the frame was aborted
+    measured = v == VIDEO_MONITOR
+    if (v & ~(VIDEO_MONITOR | VIDEO_ABORTED) or (v & VIDEO_ABORTED and not v & VIDEO_MONITOR) or f["reserved"]
+            or (not measured and (f["mean_luma"] or f["signature"]))):
+        return BAD_VALUE
+    return OK
+
+
 def _check_roi(p: bytes) -> int:
     if len(p) < ROI.bytes:
         return BAD_LENGTH
@@ -221,6 +245,8 @@ def decode_body(body: bytes, msg: LinkMsg) -> int:
         return _check_own_motion(msg.payload)
     if t == T_WARN_INJECT:
         return _check_warn_inject(msg.payload)
+    if t == T_FRAME_END:
+        return _check_frame_end(msg.payload)
     if t == T_STOP:
         return OK if int.from_bytes(msg.payload[:4], "little") == STOP_MAGIC else BAD_VALUE
     return OK

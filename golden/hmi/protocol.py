@@ -70,6 +70,7 @@ class FaultCode(IntEnum):
     LINK_ERROR = 4  # the DSP saw no device heartbeat or ACK
     CAMERA_BLOCKED = 5
     INTERNAL = 6  # watchdog, self-test
+    VIDEO_ERROR = 7  # malformed video: the locator aborts the frames (line packets of wrong lengths)
 
 
 class DspStatus(IntFlag):

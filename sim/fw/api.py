@@ -112,7 +112,8 @@ class AppCounters(C.Structure):
     _fields_ = [(n, U32) for n in ("frames", "records_ok", "records_bad", "frames_unterminated", "number_mismatch",
                                    "rois_ok", "rois_rejected", "rois_dropped", "rois_missing", "own_motion",
                                    "no_warn", "time_jumps", "watchdog_trips", "hmi_dropped", "tx_dropped",
-                                   "corners_ok", "poses_ok", "meas_dropped", "stage_failures", "classify_ok", "plates")]
+                                   "corners_ok", "poses_ok", "meas_dropped", "stage_failures", "classify_ok", "plates",
+                                   "ticks", "video_bad", "link_bad", "fault_trips")]
 
     def as_dict(self) -> dict[str, int]:
         return {n: getattr(self, n) for n, _ in self._fields_}

@@ -11,9 +11,11 @@ boot with the short scenario's preset (sim/fw/pipeline.py), and runs the same li
 - the short scenario's first 24 frames (its preliminary and collision onsets), only the ROIs rank can select
   (sim/fw/pipeline.py plate_candidates_only: one real candidate a frame): warms the tracker up to a confirmed,
   warned track;
-- then 6 frames of 4 candidates: the plate's record and ROI of the scenario frame, four times (rank scores and
-  classifies all four; its IoU merge keeps one plate, so pose runs once a frame: the pose row per candidate
-  is then a quarter of one solve).
+- then the same scenario with three more cars (adjacent lanes, 20 to 30 m ahead, moving with the own car) from
+  its frame 24 on: every record of a frame that rank can select (all records, not only the link's first
+  LINK_MAX_ROIS; usually 4 distinct plates, each with its own ROI), so rank, classify and pose run on four
+  plates and track + TTC + warn follow four targets; the 4-candidate rows are medians over those frames with
+  exactly four from frame FOUR_FROM on (the new tracks confirmed).
 
 Rows: corners, classify and pose (IPPE, width, cand_from_pose) per candidate, track + TTC + warn per frame,
 the whole frame (link parsing of every byte included) for 1 and for 4 candidates; medians.
@@ -32,7 +34,9 @@ from typing import Any
 
 import numpy as np
 
+from golden.fixed import corners_q as CQ
 from golden.fixed import link_q as L
+from golden.fixed import rank_q as RQ
 from golden.formats import TABLE
 from golden.locate import records as rec
 from sim.fw import pipeline
@@ -45,28 +49,46 @@ FLASH_BUDGET, RAM_BUDGET = 64 * 1024, 64 * 1024
 _CYC = TABLE.enum("app_cycles")
 STAGES = {s: _CYC.value(s) for s in ("total", "corners", "classify", "pose", "track_warn")}
 REPO = Path(__file__).resolve().parents[2]
-N_WARM, N_FOUR = 24, 6
+N_WARM, N_FOUR, FOUR_FROM = 24, 18, 30
 
 
-def four_candidates(f: pipeline.FrameIn) -> pipeline.FrameIn:
-    """The frame with its first ROI's record and pixels repeated as records 0..3 (4 candidates)."""
+def four_car_spec(spec: Any) -> Any:
+    """The short scenario's lead car and three more in the adjacent lanes at constant gaps (4 plates a frame)."""
+    v0 = spec.vehicles[0]
+    extra = tuple(replace(v0, gap_m=g, lateral_m=lat, speed_mps=spec.own.speed_mps, colour_rgb=c, target=False)
+                  for g, lat, c in ((20.0, -3.6, (40, 60, 150)), (25.0, 3.6, (60, 60, 60)),
+                                    (30.0, -7.0, (230, 230, 230))))
+    return replace(spec, name=f"{spec.name}-4cars", vehicles=(v0, *extra),
+                   duration_s=(N_WARM + N_FOUR) / spec.fps + 0.01)
+
+
+def _plate_rois(f: pipeline.FrameIn, rgb: Any) -> list[tuple[int, int, int, int, int, bytes]]:
+    """The ROIs of every record of the frame that the twin's rank scores OK as a plate."""
     fr = rec.unpack(f.records)
-    k, x0, y0, w, h, px = f.rois[0]
-    r = fr.records[k]
-    hdr = replace(fr.header, record_count=4, passed_count=max(fr.header.passed_count, 4),
-                  component_count=max(fr.header.component_count, fr.header.passed_count, 4))
-    return replace(f, records=rec.pack(rec.FrameResult(hdr, (r, r, r, r))),
-                   rois=[(i, x0, y0, w, h, px) for i in range(4)])
+    H, W = rgb.shape[:2]
+    out = []
+    for k, b in enumerate(fr.records):
+        st, (x0, y0, x1, y1), _ = CQ.roi((b.x0, b.y0, b.x1, b.y1), W, H)
+        if st != CQ.OK or (x1 - x0 + 1) * (y1 - y0 + 1) > pipeline.ROI_MAX_PIXELS:
+            continue
+        s = RQ.score(rgb, (b.x0, b.y0, b.x1, b.y1), min(int(b.area), 0x7FFFFFFF), (x0, y0, x1, y1))
+        if s.status == RQ.RS_OK and s.plate and len(out) < pipeline.MAX_ROIS:
+            out.append((k, x0, y0, x1 - x0 + 1, y1 - y0 + 1,
+                        np.ascontiguousarray(rgb[y0:y1 + 1, x0:x1 + 1]).tobytes()))
+    return out
 
 
 def bench_recording() -> tuple[pipeline.Recording, Any]:
     spec = pipeline.short_spec()
-    full = pipeline.record(spec)
-    r = pipeline.plate_candidates_only(full, N_WARM + N_FOUR)
-    frames = r.frames[:N_WARM]
-    for f in r.frames[N_WARM:]:
-        if f.rois:
-            frames.append(four_candidates(f))
+    r = pipeline.plate_candidates_only(pipeline.record(spec), N_WARM)
+    rois: dict[int, list[tuple[int, int, int, int, int, bytes]]] = {}
+
+    def hook(f: pipeline.FrameIn, rgb: Any, state_in: Any, state_out: Any) -> None:
+        if f.number >= N_WARM:
+            rois[f.number] = _plate_rois(f, rgb)
+
+    four = pipeline.record(four_car_spec(spec), on_frame=hook)
+    frames = r.frames[:N_WARM] + [replace(f, rois=rois[f.number]) for f in four.frames[N_WARM:N_WARM + N_FOUR]]
     return replace(r, frames=frames), spec
 
 
@@ -102,7 +124,7 @@ def run() -> dict[str, Any]:
         return float(np.median([cycles[name][k] / TICKS_PER_INSN for k in frames]))
 
     one = [k for k in range(10, N_WARM) if n_cand[k] == 1]
-    four = [k for k in range(N_WARM, len(r.frames)) if n_cand[k] == 4]
+    four = [k for k in range(FOUR_FROM, len(r.frames)) if n_cand[k] == 4]
     def per_cand(name: str) -> float:
         return float(np.median([cycles[name][k] / TICKS_PER_INSN / n_cand[k] for k in one + four]))
 

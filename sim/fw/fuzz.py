@@ -17,7 +17,7 @@ from sim.fw import linkgen
 
 def _sealed(rng: np.random.Generator, mtype: int, payload: bytes) -> bytes:
     """A link frame with a correct CRC but random version/flags/length now and then."""
-    version = 1 if rng.random() < 0.9 else int(rng.integers(0, 256))
+    version = L.VERSION if rng.random() < 0.9 else int(rng.integers(0, 256))
     flags = 0 if rng.random() < 0.9 else int(rng.integers(0, 256))
     length = len(payload) if rng.random() < 0.9 else int(rng.integers(0, 65536))
     body = bytes((version, mtype, int(rng.integers(0, 256)), flags)) + struct.pack("<H", length) + payload
@@ -53,8 +53,13 @@ def _random_message(rng: np.random.Generator, k: int) -> bytes:
     if choice == 3:
         return _sealed(rng, L.T_OWN_MOTION, rng.integers(0, 256, L.OWN_MOTION.bytes, dtype=np.uint8).tobytes())
     if choice == 4:
-        return _sealed(rng, L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=k,
-                                                  time_ms=int(rng.integers(0, 2**32))))
+        if rng.random() < 0.3:  # the co-simulation clock, anywhere in time (the watchdog follows it)
+            return _sealed(rng, L.T_TICK, L.pack(L.TICK, time_ms=int(rng.integers(0, 2**32))))
+        video = int(rng.choice([0, L.VIDEO_MONITOR, L.VIDEO_MONITOR | L.VIDEO_ABORTED, 4]))
+        measured = video == L.VIDEO_MONITOR
+        return _sealed(rng, L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=k, time_ms=int(rng.integers(0, 2**32)),
+                                                  video=video, mean_luma=int(rng.integers(0, 256)) if measured else 0,
+                                                  signature=int(rng.integers(0, 4)) if measured else 0))
     if choice == 5:
         return _sealed(rng, int(rng.integers(0, 256)), rng.integers(0, 256, int(rng.integers(0, 64)),
                                                                     dtype=np.uint8).tobytes())

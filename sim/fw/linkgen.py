@@ -116,3 +116,70 @@ def chunks(frames: list[LinkFrame], seq0: int = 0) -> tuple[list[bytes], int]:
             seq += 1
         out.append(bytes(c))
     return out, seq
+
+
+# ------------------------------------------------------------------ the co-simulation clock (TICK)
+
+TICK_STEP_MS = 10  # between frames and during a dropout the co-simulation sends a TICK this often
+
+
+class LinkSender:
+    """Everything the host sends, on one seq counter: the DSP counts a seq gap as a lost frame, and lost frames
+    in APP_FAULT_FRAMES frames in a row raise the link fault, so TICKs must share the frames' counter."""
+
+    def __init__(self, seq0: int = 0) -> None:
+        self.seq = seq0 & 0xFF
+
+    def put(self, mtype: int, payload: bytes) -> bytes:
+        w = L.put_frame(mtype, self.seq, payload)
+        self.seq = (self.seq + 1) & 0xFF
+        return w
+
+    def tick(self, time_ms: int) -> bytes:
+        """TICK(time_ms): from the first one on the DSP's local clock is the latest TICK's time."""
+        return self.put(L.T_TICK, L.pack(L.TICK, time_ms=time_ms & 0xFFFFFFFF))
+
+    def messages(self, msgs: list[tuple[int, bytes]]) -> bytes:
+        return b"".join(self.put(t, p) for t, p in msgs)
+
+    def rechunk(self, chunk: bytes) -> bytes:
+        """A chunk of wire frames (e.g. sim/fw/pipeline.link_frames') renumbered onto this counter."""
+        return self.messages(split_messages(chunk))
+
+    def stop(self) -> bytes:
+        return self.put(L.T_STOP, L.pack(L.STOP, magic=L.STOP_MAGIC))
+
+
+def split_messages(chunk: bytes) -> list[tuple[int, bytes]]:
+    """The (type, payload) of every well-formed host -> DSP wire frame in a chunk (a bad one: ValueError)."""
+    out = []
+    for part in chunk.split(b"\x00"):
+        if not part:
+            continue
+        body = L.unstuff(part)
+        msg = L.LinkMsg()
+        if body is None or L.decode_body(body, msg) != L.OK:
+            raise ValueError("not a well-formed host -> DSP link frame")
+        out.append((msg.type, msg.payload))
+    return out
+
+
+def tick_times(t0_ms: int, t1_ms: int, step_ms: int = TICK_STEP_MS) -> list[int]:
+    """The TICK times strictly between two instants (ms): t0 + step, t0 + 2 step, ... < t1."""
+    if step_ms <= 0:
+        raise ValueError("step_ms must be > 0")
+    return list(range(t0_ms + step_ms, t1_ms, step_ms))
+
+
+def with_ticks(chunks: list[bytes], times_ms: list[int], end_ms: int | None = None,
+               step_ms: int = TICK_STEP_MS) -> list[tuple[int, bytes]]:
+    """Per frame TICK(frame time) + the frame's messages, then TICKs every step_ms until the next frame (or
+    end_ms), all on one seq counter: a list of (local time ms, bytes) to send in order."""
+    if len(chunks) != len(times_ms):
+        raise ValueError("one time per chunk")
+    s, out = LinkSender(), []
+    nxt = [*times_ms[1:], end_ms if end_ms is not None else (times_ms[-1] + 1 if times_ms else 0)]
+    for c, t, t_next in zip(chunks, times_ms, nxt, strict=True):
+        out.append((t, s.tick(t) + s.rechunk(c)))
+        out += [(u, s.tick(u)) for u in tick_times(t, t_next, step_ms)]
+    return out

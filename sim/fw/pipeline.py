@@ -28,7 +28,7 @@ import math
 import sys
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -86,9 +86,18 @@ class Recording:
     spec: Any
     frames: list[FrameIn]
     plate_size_m: tuple[float, float]
+    trial: Any = None  # the sim.scenarios.runner.TrialResult of the run: the float golden scenario's trial
 
 
-def _cut_rois(rgb: NDArray[np.uint8], records: tuple[rec.CandidateRecord, ...]) -> list[tuple[int, int, int, int,
+class FrameHook(Protocol):
+    """Called by record() once per frame, before the DSP side: the frame's FrameIn (its own motion and golden's
+    levels are filled in once the runner's warning stage has run, i.e. before the next call or record()'s
+    return), the rendered RGB frame, and the locator state the frame started from and the one it left."""
+
+    def __call__(self, f: FrameIn, rgb: NDArray[np.uint8], state_in: Any, state_out: Any) -> None: ...
+
+
+def cut_rois(rgb: NDArray[np.uint8], records: tuple[rec.CandidateRecord, ...]) -> list[tuple[int, int, int, int,
                                                                                                  int, bytes]]:
     H, W = rgb.shape[:2]
     out = []
@@ -103,8 +112,10 @@ def _cut_rois(rgb: NDArray[np.uint8], records: tuple[rec.CandidateRecord, ...]) 
     return out
 
 
-def record(spec: Any, trial: int = 0) -> Recording:
-    """One trial through run_trial (golden engine), keeping the DSP's inputs and golden's levels per frame."""
+def record(spec: Any, trial: int = 0, *, on_frame: FrameHook | None = None,
+           progress: object | None = None) -> Recording:
+    """One trial through run_trial (golden engine), keeping the DSP's inputs and golden's levels per frame.
+    on_frame sees every rendered frame (the co-simulation feeds them to the RTL); progress: a tqdm bar."""
     import sim.scenarios.runner as runner
     from golden.detect import find_plates
     from golden.warn import WarningStateMachine, WarnOutput
@@ -114,11 +125,14 @@ def record(spec: Any, trial: int = 0) -> Recording:
 
     class RecEngine(GoldenEngine):
         def _plates(self, rgb: NDArray[np.uint8]) -> list[Any]:
+            state_in = self.state
             result, self.state = find_plates(rgb, camera=self.camera, region=self.spec.region, state=self.state)
             st = result.stages
             k = len(frames)
-            frames.append(FrameIn(k, round(k * 1000.0 / spec.fps), rec.pack(rec.FrameResult(st.header, st.records)),
-                                  _cut_rois(rgb, st.records)))
+            wire = rec.pack(rec.FrameResult(st.header, st.records))
+            frames.append(FrameIn(k, round(k * 1000.0 / spec.fps), wire, cut_rois(rgb, st.records)))
+            if on_frame is not None:
+                on_frame(frames[-1], rgb, state_in, self.state)
             return list(result.plates)
 
     class RecWsm(WarningStateMachine):
@@ -136,10 +150,10 @@ def record(spec: Any, trial: int = 0) -> Recording:
     saved = runner.make_engine, runner.WarningStateMachine
     runner.make_engine, runner.WarningStateMachine = make, RecWsm  # type: ignore[assignment,misc]
     try:
-        runner.run_trial(spec, trial)
+        tr = runner.run_trial(spec, trial, progress=progress)
     finally:
         runner.make_engine, runner.WarningStateMachine = saved  # type: ignore[assignment,misc]
-    return Recording(spec, frames, plate_size(spec))
+    return Recording(spec, frames, plate_size(spec), tr)
 
 
 def plate_candidates_only(r: Recording, n_frames: int | None = None) -> Recording:
@@ -167,27 +181,39 @@ def _q(x: float, frac: int, lo: int, hi: int) -> int:
     return max(lo, min(hi, round(x * (1 << frac))))
 
 
+def pack_frame(f: FrameIn, seq: int, *, tick: bool = False, inject: bytes | None = None,
+               time_ms: int | None = None) -> tuple[bytes, int]:
+    """One frame's link messages as one chunk, from link seq `seq`; returns the chunk and the next seq.
+    tick: a TICK(frame time) first (the co-simulation's time-stepped DSP clock, when link_q has TICK)."""
+    speed, yaw, acc = f.own
+    own = L.pack(L.OWN_MOTION, speed=_q(speed, _SPEED_Q, 0, 0xFFFF), yaw_rate=_q(yaw, _YAW_Q, -0x8000, 0x7FFF),
+                 accel=_q(acc, _ACCEL_Q, -0x8000, 0x7FFF), valid=7)
+    t = (f.time_ms if time_ms is None else time_ms) & 0xFFFFFFFF
+    msgs = []
+    if tick:
+        msgs.append((L.T_TICK, L.pack(L.TICK, time_ms=t)))  # type: ignore[attr-defined]
+    msgs.append((L.T_RECORDS, f.records))
+    msgs += [(L.T_ROI, L.pack_roi(f.number, k, x0, y0, w, h, px)) for k, x0, y0, w, h, px in f.rois]
+    msgs.append((L.T_OWN_MOTION, own))
+    if inject is not None:
+        msgs.append((L.T_WARN_INJECT, inject))
+    msgs.append((L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=f.number, time_ms=t)))
+    c = bytearray()
+    for mtype, payload in msgs:
+        c += L.put_frame(mtype, seq & 0xFF, payload)
+        seq += 1
+    return bytes(c), seq
+
+
 def link_frames(r: Recording, *, inject: dict[int, bytes] | None = None,
                 time_shift_ms: dict[int, int] | None = None) -> list[bytes]:
     """Each frame's link messages (RECORDS, its ROIs, OWN_MOTION, FRAME_END) as one chunk, one seq counter.
     Tests: inject puts a WARN_INJECT payload before frame k's FRAME_END, time_shift_ms moves its time."""
     out, seq = [], 0
     for f in r.frames:
-        speed, yaw, acc = f.own
-        own = L.pack(L.OWN_MOTION, speed=_q(speed, _SPEED_Q, 0, 0xFFFF), yaw_rate=_q(yaw, _YAW_Q, -0x8000, 0x7FFF),
-                     accel=_q(acc, _ACCEL_Q, -0x8000, 0x7FFF), valid=7)
-        msgs = [(L.T_RECORDS, f.records)]
-        msgs += [(L.T_ROI, L.pack_roi(f.number, k, x0, y0, w, h, px)) for k, x0, y0, w, h, px in f.rois]
-        msgs.append((L.T_OWN_MOTION, own))
-        if inject and f.number in inject:
-            msgs.append((L.T_WARN_INJECT, inject[f.number]))
-        t = (f.time_ms + (time_shift_ms or {}).get(f.number, 0)) & 0xFFFFFFFF
-        msgs.append((L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=f.number, time_ms=t)))
-        c = bytearray()
-        for mtype, payload in msgs:
-            c += L.put_frame(mtype, seq & 0xFF, payload)
-            seq += 1
-        out.append(bytes(c))
+        c, seq = pack_frame(f, seq, inject=(inject or {}).get(f.number),
+                            time_ms=f.time_ms + (time_shift_ms or {}).get(f.number, 0))
+        out.append(c)
     return out
 
 

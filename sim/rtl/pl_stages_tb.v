@@ -199,7 +199,7 @@ pl_candidate #(.RAW(RAW)) cand_inst (
 pl_components #(.AW(AW), .LABELS(LABELS), .LBW(LBW), .FAW(FAW)) comp_inst (
     .clk(clk), .clr(clr), .ce(ce), .width(width), .height(height), .in_cand(comp_cand), .in_edge(comp_edge),
     .in_ebin(comp_ebin), .in_trans(comp_trans), .in_colours(comp_colours), .in_plate(comp_plate),
-    .in_x(in_x), .in_y(in_y), .in_inside(in_inside), .in_last(comp_last), .in_ready(comp_ready),
+    .in_x(in_x), .in_y(in_y), .in_inside(in_inside), .in_last(comp_last), .in_ready(comp_ready), .in_ready_next(),
     .frame_number(frame_number), .thr(thr), .thr_adaptive(hdr_thr_adaptive), .mean_edge(mean_edge),
     .mean_valid(1'b1), .cfg_colour_gate(colour_gate), .cfg_min_w(min_w), .cfg_max_w(max_w),
     .cfg_min_h(min_h), .cfg_max_h(max_h), .cfg_min_area(min_area), .cfg_record_limit(record_limit),

@@ -26,6 +26,9 @@ enums:
       - {name: stage_failed, value: 256, meaning: "a stage returned a failure status (track or warn time not increasing after a time jump, table full, ...): its output this frame is empty"}
       - {name: meas_dropped, value: 512, meaning: "more plate measurements than TRACK_MAX_MEASUREMENTS: the lower-ranked plates' were dropped"}
       - {name: injected, value: 1024, meaning: "the warning output of this frame is the host's WARN_INJECT (test mode), not the warn stage's"}
+      - {name: video_bad, value: 2048, meaning: "FRAME_END's video status flags the frame (aborted, black or frozen): its records give no measurements (the tracks coast)"}
+      - {name: link_bad, value: 4096, meaning: "link frames were rejected or lost (errors or seq gaps) since the previous FRAME_END"}
+      - {name: fault, value: 8192, meaning: "an app fault (video error, camera blocked, link error) is active: the HMI shows it in place of the warn stage's output"}
   - name: app_selftest
     meaning: "boot self-test failures (READY.selftest, semihosting exit code)"
     values:
@@ -54,8 +57,11 @@ enums:
       - {name: track_warn, value: 3, meaning: "pfcw_track_update, threat selection, TTC and the warning tick"}
       - {name: classify, value: 4, meaning: "pfcw_classify_plate over the frame's plate candidates (rank's plate decision)"}
 dsp_constants:
-  - {name: APP_FW_VERSION, value: 3, meaning: "firmware version in READY (2: the DSP pipeline integrated; 3: rank integrated)"}
-  - {name: APP_WATCHDOG_MS, value: 1000, meaning: "no FRAME_END for this long (local clock) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame"}
+  - {name: APP_FW_VERSION, value: 4, meaning: "firmware version in READY (2: the DSP pipeline integrated; 3: rank integrated; 4: TICK clock, video and link faults)"}
+  - {name: APP_WATCHDOG_MS, value: 150, meaning: "no FRAME_END for this long (local clock: TICK or SysTick) -> FAULT NO_CAMERA_FRAMES; cleared by the next frame. 4.5 frame periods at 30 frames/s: the fault reaches the HMI within 200 ms of the first missing frame"}
+  - {name: APP_BLACK_LUMA, value: 16, meaning: "a frame whose mean luma (FRAME_END.mean_luma) is below this is black (lens covered, sensor dark): camera blocked"}
+  - {name: APP_FAULT_FRAMES, value: 3, meaning: "consecutive bad frames (aborted, black, link errors) that raise the app fault (video error, camera blocked, link error)"}
+  - {name: APP_FAULT_CLEAR_FRAMES, value: 3, meaning: "consecutive good frames that clear an app fault"}
   - {name: APP_MAX_FRAME_STEP_MS, value: 1000, meaning: "a longer frame time step is a time jump, not time passing (it would have tripped the watchdog): the HMI time line does not follow it"}
   - {name: APP_TX_FRAMES, value: 4, meaning: "replies (READY, FRAME_ACK) the TX buffer holds until the port drains it; more are dropped and counted"}
   - {name: APP_STAGES_INTEGRATED, value: 0xFF, meaning: "app_stage bits integrated in this build (all)"}

@@ -45,9 +45,15 @@ dsp_constants:
   - {name: HMI_REASON_NO_FRAMES, value: 16, meaning: "golden.warn.Reason.NO_FRAMES -> FAULT code 1 NO_CAMERA_FRAMES"}
   - {name: HMI_REASON_FROZEN_FRAMES, value: 17, meaning: "golden.warn.Reason.FROZEN_FRAMES -> FAULT code 2"}
   - {name: HMI_REASON_IMPLAUSIBLE, value: 18, meaning: "golden.warn.Reason.IMPLAUSIBLE -> FAULT code 3"}
+  - {name: HMI_REASON_LINK_ERROR, value: 19, meaning: "app fault (not a warn stage reason): FPGA -> DSP link frames rejected in APP_FAULT_FRAMES frames in a row -> FAULT code 4 LINK_ERROR"}
+  - {name: HMI_REASON_CAMERA_BLOCKED, value: 20, meaning: "app fault: APP_FAULT_FRAMES black frames in a row -> FAULT code 5 CAMERA_BLOCKED"}
+  - {name: HMI_REASON_VIDEO_ERROR, value: 21, meaning: "app fault: APP_FAULT_FRAMES aborted frames (malformed video lines) in a row -> FAULT code 7 VIDEO_ERROR"}
   - {name: HMI_FAULT_NO_CAMERA_FRAMES, value: 1, meaning: "FAULT code"}
   - {name: HMI_FAULT_FROZEN_FRAMES, value: 2, meaning: "FAULT code"}
   - {name: HMI_FAULT_IMPLAUSIBLE, value: 3, meaning: "FAULT code"}
+  - {name: HMI_FAULT_LINK_ERROR, value: 4, meaning: "FAULT code"}
+  - {name: HMI_FAULT_CAMERA_BLOCKED, value: 5, meaning: "FAULT code"}
+  - {name: HMI_FAULT_VIDEO_ERROR, value: 7, meaning: "FAULT code"}
   # alarm ids per (profile, level): voice | flash << 8 | tone << 16 (golden.hmi.alarms.ALARMS)
   - {name: HMI_ALARM_PAPER_PRELIMINARY, value: 0x000302, meaning: "keep distance, AMBER_FLASH, no tone"}
   - {name: HMI_ALARM_PAPER_COLLISION, value: 0x000403, meaning: "brake, RED_FLASH, no tone"}

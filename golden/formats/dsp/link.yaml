@@ -14,8 +14,14 @@ enums:
       - {name: frame_end, value: 0x24, meaning: "host -> DSP: the frame is complete; its time"}
       - {name: warn_inject, value: 0x25, meaning: "host -> DSP: the warning stage's output for this frame, while that stage is not integrated"}
       - {name: stop, value: 0x26, meaning: "host -> DSP: end of the run (QEMU: semihosting exit with the self-test result)"}
+      - {name: tick, value: 0x27, meaning: "host -> DSP: the co-simulation clock; from the first TICK on the app's local clock is the latest TICK's time"}
       - {name: ready, value: 0x31, meaning: "DSP -> host: the firmware is up and its receiver enabled"}
       - {name: frame_ack, value: 0x32, meaning: "DSP -> host: a frame was processed; cycles and counters"}
+  - name: link_video
+    meaning: "FRAME_END.video bits: the FPGA frame monitor's verdict on the frame (golden/locate/frame_monitor.py)"
+    values:
+      - {name: monitor, value: 1, meaning: "the frame monitor ran: mean_luma and signature are valid unless aborted (clear: no video checks, the fields are 0)"}
+      - {name: aborted, value: 2, meaning: "the locator aborted the frame (a line packet of the wrong length, too many or too few lines: docs/registers.md ERRORS); no RECORDS come for it; needs monitor"}
   - name: link_status
     meaning: "what the link parser made of the bytes so far (pfcw_link_feed); every error is also counted"
     values:
@@ -31,7 +37,7 @@ enums:
       - {name: bad_value, value: 9, meaning: "a field out of range, a reserved bit set, a value without its validity flag not 0"}
       - {name: bad_stream, value: 10, meaning: "a RECORDS payload failed the record stream checks (stream_status says which)"}
 dsp_constants:
-  - {name: LINK_VERSION, value: 1, meaning: "link protocol version"}
+  - {name: LINK_VERSION, value: 2, meaning: "link protocol version (2: TICK, FRAME_END with the video status)"}
   - {name: LINK_CRC_BYTES, value: 4, meaning: "CRC-32 (zlib) after the payload, low byte first, over header and payload"}
   - {name: LINK_ROI_MAX_PIXELS, value: 8192, meaning: "largest ROI (w x h) the link buffer takes (below CORNERS_MAX_ROI_PIXELS: RAM beside the corners work area); the sender must not exceed it"}
   - {name: LINK_MAX_PAYLOAD, value: 24592, meaning: "largest payload: an ROI of LINK_ROI_MAX_PIXELS (a full RECORDS stream is 9260)"}
@@ -67,11 +73,20 @@ messages:
       - {name: accel, offset: 4, type: s16, meaning: "Q format LINK_ACCEL"}
       - {name: valid, offset: 6, type: u16, meaning: "bit 0 speed, bit 1 yaw rate, bit 2 accel; others reserved; a value not valid is 0"}
   - name: link_frame_end
-    meaning: "end of one camera frame: the DSP runs its pipeline"
-    bytes: 8
+    meaning: "end of one camera frame: the DSP runs its pipeline; with the FPGA frame monitor's video status (golden/locate/frame_monitor.py)"
+    bytes: 16
     fields:
       - {name: frame_number, offset: 0, type: u32, meaning: "as in the frame's RECORDS header"}
       - {name: time_ms, offset: 4, type: u32, meaning: "frame time, ms, modulo 2^32; drives the HMI stream"}
+      - {name: video, offset: 8, type: u8, meaning: "link_video bits; others reserved 0"}
+      - {name: mean_luma, offset: 9, type: u8, meaning: "mean grey level of the frame (floor); 0 unless video says monitor and not aborted"}
+      - {name: reserved, offset: 10, type: u16, meaning: "0"}
+      - {name: signature, offset: 12, type: u32, meaning: "CRC-32 (zlib) of the frame's RGB888 bytes, row by row: a frozen camera repeats it; 0 unless video says monitor and not aborted"}
+  - name: link_tick
+    meaning: "the co-simulation clock source (docs/dsp-link.md TICK): scenario time"
+    bytes: 4
+    fields:
+      - {name: time_ms, offset: 0, type: u32, meaning: "scenario time, ms, modulo 2^32; the app's local clock from now on (the watchdog and the video faults run on it)"}
   - name: link_warn_inject
     meaning: "the warning stage's output, sent by the host while that stage is not integrated (docs/dsp-link.md)"
     bytes: 12

@@ -1,0 +1,53 @@
+"""The FPGA side's frame monitor: per camera frame the video status FRAME_END carries to the DSP
+(docs/dsp-link.md, "Video status"; golden/formats/dsp/link.yaml link_frame_end, link_video).
+
+- aborted: the locator aborted the frame (a line packet of the wrong length, too many or too few lines:
+  docs/registers.md ERRORS); the monitor then reports nothing else (luma and signature 0).
+- mean_luma: floor of the mean of the grey image (stage 1, golden/locate/grey.py) over the frame: a covered lens
+  or a dark sensor gives a black frame.
+- signature: CRC-32 (zlib, the link's CRC) of the frame's RGB888 bytes row by row: a frozen camera or a stuck
+  frame buffer repeats it exactly, any changed pixel changes it (sensor noise makes two live frames differ).
+
+In hardware both are running sums beside the grey stage (a 32-bit adder, a CRC-32 over three bytes a pixel);
+the RTL does not implement the monitor yet (docs/cosim.md "Faults"): the co-simulation's packer computes it
+with this function for every FPGA engine.
+"""
+
+from __future__ import annotations
+
+import zlib
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from golden.formats import TABLE
+from golden.locate.grey import grey
+
+_V = TABLE.enum("link_video")
+MONITOR, ABORTED = _V.value("monitor"), _V.value("aborted")
+
+
+@dataclass(frozen=True)
+class VideoStatus:
+    """FRAME_END's video, mean_luma and signature fields."""
+
+    video: int
+    mean_luma: int
+    signature: int
+
+    def fields(self) -> dict[str, int]:
+        return {"video": self.video, "mean_luma": self.mean_luma, "signature": self.signature}
+
+
+NONE = VideoStatus(0, 0, 0)  # no monitor: the DSP makes no video checks
+ABORTED_FRAME = VideoStatus(MONITOR | ABORTED, 0, 0)
+
+
+def monitor(rgb: NDArray[np.uint8]) -> VideoStatus:
+    """The status of a well-formed frame, (H, W, 3) RGB888."""
+    if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8 or rgb.size == 0:
+        raise ValueError(f"frame must be a non-empty H x W x 3 uint8 array, got {rgb.shape} {rgb.dtype}")
+    h, w = rgb.shape[:2]
+    luma = int(grey(rgb).sum(dtype=np.uint64)) // (h * w)
+    return VideoStatus(MONITOR, luma, zlib.crc32(np.ascontiguousarray(rgb).data))
