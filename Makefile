@@ -36,6 +36,10 @@ lint: setup  ## ruff on all Python
 demo: setup  ## the main job: LVS scenario end to end (render, locate, pose, track, warn) with the HMI over a pty
 	$(PLATEFCW) demo --out $(BUILD)/demo
 
+.PHONY: cosim
+cosim: setup  ## LVS, LVM, LVD through RTL + firmware in QEMU + pty + HMI device, 1 trial each: build/cosim/summary.md
+	$(PLATEFCW) cosim lvs lvm lvd --fpga rtl --dsp qemu --trials 1 --report $(BUILD)/cosim
+
 bench: setup  ## benchmarks: JSON + Markdown under build/bench, as ratios against baselines run side by side
 	mkdir -p $(BUILD)/bench
 	$(PLATEFCW) bench pose   --json $(BUILD)/bench/pose.json

@@ -31,7 +31,11 @@ MCU       := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # -mgeneral-regs-only: with the hard-float ABI gcc otherwise spills integers to s-registers (vpush, vldr/vstr):
 # the FPU would then be part of the algorithm path (context saves in interrupts, an FPU that must be on)
 # TGT_EXTRA_CFLAGS (empty): e.g. the built-in app configuration of the QEMU pipeline test (sim/fw/pipeline.py)
-TGT_CFLAGS := $(MCU) -mgeneral-regs-only -O2 -g -ffunction-sections -fdata-sections -ffreestanding $(WARN) $(INC) \
+# -Os (flash) for every module but the per-candidate pixel loops: -Os would cost corners 14 % and charrow 11 % more
+# instructions, rank none (the bench's ROIs); the rest is per plate or per frame
+TGT_FAST := corners charrow
+TGT_OPT = $(if $(filter $(TGT_FAST),$(basename $(notdir $<))),-O2,-Os)
+TGT_CFLAGS := $(MCU) -mgeneral-regs-only -g -ffunction-sections -fdata-sections -ffreestanding $(WARN) $(INC) \
               -I$(PORT) $(TGT_EXTRA_CFLAGS)
 TGT_LDFLAGS := $(MCU) -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
                -T$(PORT)/stm32f405.ld -Wl,-Map=$(TGT)/pfcw.map -Wl,--no-warn-rwx-segments
@@ -66,11 +70,11 @@ target-objs: $(TGT_OBJ)
 
 $(TGT)/obj/%.o: $(ROOT)/firmware/src/%.c $(HDR) $(ROOT)/firmware/Makefile
 	mkdir -p $(dir $@)
-	$(ARM)gcc $(CSTD) $(TGT_CFLAGS) -c $< -o $@
+	$(ARM)gcc $(CSTD) $(TGT_OPT) $(TGT_CFLAGS) -c $< -o $@
 
 $(TGT)/port/%.o: $(PORT)/%.c $(HDR) $(wildcard $(PORT)/*.h) $(ROOT)/firmware/Makefile
 	mkdir -p $(dir $@)
-	$(ARM)gcc -std=gnu11 $(TGT_CFLAGS) -Wno-pedantic -c $< -o $@
+	$(ARM)gcc -std=gnu11 $(TGT_OPT) $(TGT_CFLAGS) -Wno-pedantic -c $< -o $@
 
 $(TGT)/pfcw.elf: $(TGT_OBJ) $(PORT_OBJ) $(PORT)/stm32f405.ld
 	$(ARM)gcc $(TGT_LDFLAGS) $(TGT_OBJ) $(PORT_OBJ) -o $@

@@ -78,12 +78,38 @@ def parse_faults(texts: list[str]) -> tuple[Any, ...]:
     return tuple(out)
 
 
+def check_tools(fpga: str, dsp: str) -> None:
+    """Fail before the long run when a tool the chain needs is missing, saying how to get it."""
+    from platefcw.cli import CliError
+
+    if fpga == "rtl":
+        from sim.rtl.engine import verilator_env
+
+        try:
+            verilator_env()
+        except RuntimeError as e:
+            raise CliError(f"--fpga rtl needs Verilator: {e}") from None
+    if dsp == "qemu":
+        from sim.fw.qemu import tools_missing
+
+        missing = tools_missing()
+        if missing:
+            raise CliError(f"--dsp qemu needs {', '.join(missing)}: apt-get install qemu-system-arm "
+                           "gcc-arm-none-eabi libnewlib-arm-none-eabi (make setup does it), or use --dsp host")
+
+
 def cosim_scenario(spec: Any, opts: Any, out_dir: Path) -> dict[str, Any]:
-    """Every trial of spec through the chain; the report written to out_dir; its summary."""
+    """Every trial of spec through the chain; the report written to out_dir; its summary. A tool that fails
+    (a build, QEMU, the harness) ends the run with its message."""
+    from platefcw.cli import CliError
     from sim.cosim.chain import run_chain
     from sim.cosim.report import write_report
 
-    results = [run_chain(spec, opts, i) for i in range(spec.trials)]
+    check_tools(opts.fpga, opts.dsp)
+    try:
+        results = [run_chain(spec, opts, i) for i in range(spec.trials)]
+    except RuntimeError as e:
+        raise CliError(f"{spec.name}: {e}") from e
     return write_report(results, out_dir)
 
 
@@ -99,6 +125,7 @@ def run(args: argparse.Namespace) -> int:
     loaded = [load_cosim_spec(a) for a in args.scenario]  # every input checked before the long run starts
     if args.waves and args.fpga != "rtl":
         raise ValueError("--waves needs --fpga rtl (the waveform is the RTL's)")
+    check_tools(args.fpga, args.dsp)
     root = Path(args.report)
     summaries = []
     for spec, faults in loaded:

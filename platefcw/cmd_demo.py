@@ -11,6 +11,11 @@ Writes into --out: <scenario>/ (the scenario report: summary.json, summary.md, p
 hmi.bin, timeline.csv, pose_solvers.png), hmi/ (the device's hmi_log.jsonl, hmi_timeline.png,
 hmi_audio.wav), demo.json and demo.md. Exit code 0 when the demo ran (its verdict is printed; --strict: 1
 when the scenario failed).
+
+--fpga rtl|hls and/or --dsp qemu|host also run the first trial through the co-simulation chain (platefcw
+cosim, docs/cosim.md): that FPGA side and DSP, the HMI bytes over a pty to the HMI device, compared byte for
+byte with the golden-only run; its report goes to --out/cosim/<scenario>/ and into demo.md. The defaults
+(golden, twin) are golden's own FPGA side and bit-true DSP twin: no chain run.
 """
 
 from __future__ import annotations
@@ -33,6 +38,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="corner engine: golden (the full pipeline, default) or truth (exact corners + noise)")
     p.add_argument("--trials", type=positive_int, help="seeded trials (default: the scenario's, 7 for lvs)")
     p.add_argument("--camera", metavar="PRESET|FILE", help="override the scenario's camera")
+    p.add_argument("--fpga", choices=("golden", "rtl", "hls"), default="golden",
+                   help="co-simulation FPGA side for trial 0: golden (default: no chain run), rtl (Verilator), hls")
+    p.add_argument("--dsp", choices=("twin", "host", "qemu"), default="twin",
+                   help="co-simulation DSP for trial 0: twin (default: no chain run), host (host build), qemu")
     p.add_argument("--no-hmi", action="store_true", help="skip the HMI emulator subprocess")
     p.add_argument("--strict", action="store_true", help="exit 1 when the scenario fails its criteria")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -71,9 +80,26 @@ def run(args: argparse.Namespace) -> int:
         log = [json.loads(line) for line in Path(hmi["device"]["log"]).read_text().splitlines()]
         hmi["device_levels"] = sorted({e["level"] for e in log if e["event"] == "display"})
 
+    cosim: dict[str, Any] | None = None
+    if args.fpga != "golden" or args.dsp != "twin":
+        from platefcw.cmd_cosim import cosim_scenario
+        from sim.cosim.chain import ChainOptions
+        from sim.scenarios import with_overrides as wo
+
+        print(f"demo: trial 0 through the co-simulation chain: FPGA {args.fpga} -> DSP {args.dsp} -> pty -> HMI "
+              "device", flush=True)
+        cs = cosim_scenario(wo(spec, trials=1), ChainOptions(fpga=args.fpga, dsp=args.dsp, progress=not args.quiet),
+                            out / "cosim" / spec.name)
+        t0 = cs["trials"][0]
+        cosim = {"report": str(out / "cosim" / spec.name), "passed": cs["passed"], "fpga": args.fpga,
+                 "dsp": args.dsp, "hmi_equal": t0["hmi"]["equal"], "hmi_first_diff": t0["hmi"]["first_diff"],
+                 "records_equal": t0["records"]["equal"], "warning_onsets": cs["warning_onsets"],
+                 "latency_worst_ms": (t0["latency"]["worst_frame"] or {}).get("total_ms"),
+                 "latency_budget_ms": t0["latency"]["budget_ms"]}
+
     demo = {"scenario": spec.name, "passed": summary["passed"], "criteria": summary["criteria"],
             "warning_onsets": summary["warning_onsets"], "range_rms_pct": summary["range_rms_pct"],
-            "pose_solvers": solvers, "hmi": hmi, "report": str(rep), "timing": summary["timing"]}
+            "pose_solvers": solvers, "hmi": hmi, "report": str(rep), "timing": summary["timing"], "cosim": cosim}
     (out / "demo.json").write_text(json.dumps(demo, indent=2) + "\n", encoding="utf-8")
     text = _markdown(demo, summary)
     (out / "demo.md").write_text(text, encoding="utf-8")
@@ -104,5 +130,13 @@ def _markdown(d: dict[str, Any], s: dict[str, Any]) -> str:
                   f"- HMI link: {a['reliable_sent']} reliable frames sent, {a['acked']} ACKed, {a['naks']} NAKed, "
                   f"{a['unanswered']} unanswered, {a['retransmissions']} retransmissions; the device showed "
                   f"{', '.join(h['device_levels'])}"]
+    c = d.get("cosim")
+    if c is not None:
+        ons = ", ".join(f"{o['level'].lower()} TTC {o['ttc_true_s']} s" for o in c["warning_onsets"]) or "none"
+        lines += [f"- co-simulation (FPGA {c['fpga']}, DSP {c['dsp']}, trial 0): {c['report']}/summary.md, "
+                  f"{c['report']}/cosim.png; {'passed' if c['passed'] else 'FAILED'}; HMI bytes "
+                  + ("equal to the golden-only run's" if c["hmi_equal"] else f"DIFFER: {c['hmi_first_diff']}")
+                  + f"; records {'equal' if c['records_equal'] else 'DIFFER'}; device onsets {ons}; worst latency "
+                  f"{c['latency_worst_ms']} ms (budget {c['latency_budget_ms']} ms)"]
     lines += ["", f"**{d['scenario']}: {'PASSED' if d['passed'] else 'FAILED'}**"]
     return "\n".join(lines) + "\n"

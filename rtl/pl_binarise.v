@@ -50,12 +50,14 @@ module pl_binarise #(
     output reg  [7:0]    prev_mean = 8'd0
 );
 
-wire [15:0] prod = prev_mean * cfg_thr_gain;
+// the threshold in two registered steps (multiplier; shift, clamp and select): its inputs change only
+// between frames (registers sampled at the frame start, commit, st_load), and thr is valid two clocks later,
+// long before the first edge of a frame reaches a use
+reg [15:0] prod = 16'd0;
+always @(posedge clk) prod <= prev_mean * cfg_thr_gain;
 wire [15:0] t_sh = prod >> cfg_thr_shift;
 wire [7:0] t_lo = (t_sh < {8'd0, cfg_thr_min}) ? cfg_thr_min : ((t_sh > {8'd0, cfg_thr_max}) ? cfg_thr_max : t_sh[7:0]);
 assign thr_adaptive = cfg_thr_adaptive && has_prev;
-// registered: its inputs change only between frames (registers sampled at the frame start, commit), long
-// before the first edge of a frame reaches a use
 reg [7:0] thr_q = 8'd0;
 always @(posedge clk) thr_q <= thr_adaptive ? t_lo : cfg_thr_fixed;
 assign thr = thr_q;

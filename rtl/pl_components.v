@@ -197,7 +197,7 @@ localparam S_IDLE = 5'd0, S_ROW = 5'd1, S_SCAN = 5'd2, S_SCAN2 = 5'd3, S_FIND = 
            S_JOIN = 5'd6, S_M1 = 5'd7, S_M2 = 5'd8, S_ASSIGN = 5'd9, S_ADD = 5'd10, S_WRITE = 5'd11,
            S_C1 = 5'd12, S_C2 = 5'd13, S_HDR = 5'd14, S_HDRW = 5'd15, S_E1 = 5'd16, S_E2 = 5'd17,
            S_E3 = 5'd18, S_TRL = 5'd19, S_END = 5'd20, S_CW1 = 5'd21, S_CW2 = 5'd22, S_EW1 = 5'd23,
-           S_EW2 = 5'd24, S_SCANW = 5'd25;
+           S_EW2 = 5'd24, S_SCANW = 5'd25, S_M3 = 5'd26, S_ADD2 = 5'd27;
 reg [4:0] state = S_IDLE;
 
 reg        bank = 1'b0;
@@ -290,6 +290,10 @@ endfunction
 wire [ACW-1:0] run_acc = acc_init(R[R_EOF-1:0]);
 // the same run added to an existing label: not a top run
 wire [ACW-1:0] run_add = {poison_flag, run_acc[ACW-2:A_TOP+11], 11'd0, run_acc[A_TOP-1:0]};
+// one merge for both uses (a merge of two labels, a run added to its label), registered before it is
+// written back: acc_q is a block-RAM output, which leaves no time for the adders and the write in one clock
+wire [ACW-1:0] merged = acc_merge(acc_q, (state == S_M2) ? tmp : run_add);
+reg  [ACW-1:0] mres = {ACW{1'b0}};
 
 // does the accumulator pass the size filters
 wire [12:0] f_w = acc_q[A_X1 +: 12] - acc_q[A_X0 +: 12] + 1'b1;
@@ -486,7 +490,11 @@ always @(posedge clk) begin
             state <= S_M2;
         end
         S_M2: begin
-            acc_mem[mlo] <= acc_merge(acc_q, tmp);
+            mres <= merged;
+            state <= S_M3;
+        end
+        S_M3: begin
+            acc_mem[mlo] <= mres;
             parent_mem[mhi] <= mlo;
             cur <= mlo;
             k <= k + 1'b1;
@@ -513,7 +521,11 @@ always @(posedge clk) begin
             end
         end
         S_ADD: begin
-            acc_mem[cur] <= acc_merge(acc_q, run_add);
+            mres <= merged;
+            state <= S_ADD2;
+        end
+        S_ADD2: begin
+            acc_mem[cur] <= mres;
             lab <= cur;
             state <= S_WRITE;
         end

@@ -124,8 +124,14 @@ wire [3:0] hc = (x1_reg == 0) ? 4'd0 : hc_reg;
 // vc_new >= M and hc_new >= K with the line-buffer word q (a slow block-RAM output) one compare from the
 // result: vc_new >= M <=> M = 0, or a 1 here and (q + 1 >= M, saturating: q >= M - 1; top row: M = 1); the
 // count of the row (hc + 1 >= K) comes from registers alone
-wire [2:0] m_less = cfg_rows - 1'b1;
-wire vok = (cfg_rows == 3'd0) || (b1_reg && (top ? (cfg_rows == 3'd1) : (q >= m_less)));
+// m_ok[v] = (v + 1 >= M, or v = 7), a table of the configuration registered beside the data path: the
+// test of q is then one table look-up (the configuration is set before the frame's clear)
+reg [7:0] m_ok = 8'd0;
+integer v;
+always @(posedge clk) begin
+    for (v = 0; v < 8; v = v + 1) m_ok[v] <= (v + 1 >= cfg_rows) || (v == 7);
+end
+wire vok = (cfg_rows == 3'd0) || (b1_reg && (top ? (cfg_rows == 3'd1) : m_ok[q]));
 wire [3:0] hc_inc = (hc == 4'd15) ? hc : hc + 1'b1;
 wire [3:0] hc_new = vok ? hc_inc : 4'd0;
 wire f_ok = (cfg_cols == 4'd0) || (vok && (hc_inc >= cfg_cols));
@@ -193,9 +199,15 @@ reg [13:0] sr_reg = 14'd0;     // bit j: the column j + 1 steps back is within M
 wire top = (y1_reg == 0);
 wire [3:0] d_above = top ? 4'd15 : q;
 wire [3:0] d_new = b1_reg ? 4'd0 : ((d_above == 4'd15) ? d_above : d_above + 1'b1);
-// d_new < M with the line-buffer word q one compare from the result: a 1 here (0 < M), else not the top row
-// and q + 1 < M (q = 15 saturates: never below M <= 15)
-wire g = b1_reg ? (cfg_rows != 4'd0) : (!top && (q != 4'd15) && ({1'b0, q} + 5'd1 < {1'b0, cfg_rows}));
+// d_new < M with the line-buffer word q (a slow block-RAM output) one table look-up from the result: a 1
+// here (0 < M), else not the top row and q + 1 < M (q = 15 saturates: never below M <= 15). m_lt[v] =
+// (v + 1 < M) is registered beside the data path (the configuration is set before the frame's clear).
+reg [15:0] m_lt = 16'd0;
+integer v;
+always @(posedge clk) begin
+    for (v = 0; v < 16; v = v + 1) m_lt[v] <= (v + 1 < cfg_rows);
+end
+wire g = b1_reg ? (cfg_rows != 4'd0) : (!top && m_lt[q]);
 wire [14:0] sr_new = {sr_reg, g};
 
 pl_linebuf #(.DW(4), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (

@@ -324,3 +324,181 @@ def test_fuzz_long_run_host_san() -> None:
     assert got["bytes_in"] == len(data) and got["selftest"] == 0
     assert got["frames_ok"] + got["errors"] + got["idle"] <= data.count(b"\x00")
     assert len(FrameDecoder().feed(r.stdout)) > 1000
+
+
+# ------------------------------------------------------------------ the TICK clock and the app faults
+
+def _steps(app: Driven, steps: list[tuple[int, bytes]]) -> list[tuple[bytes, bytes]]:
+    """(HMI bytes, replies) after each step's bytes, fed at its local time."""
+    out = [(b"", app.tx_drain())]
+    for now, data in steps:
+        pos = 0
+        while pos < len(data):
+            pos += app.rx(data, now, pos)[1]
+        out.append((app.hmi_drain(), app.tx_drain()))
+    return out
+
+
+def _both_steps(steps: list[tuple[int, bytes]], cfg: A.AppConfig | None = None) -> tuple[
+        list[bytes], list[dict[str, int]], dict[str, int]]:
+    """C and twin step by step: equal HMI bytes and replies at every step; the twin's per-step HMI bytes, its
+    FRAME_ACKs and its counters."""
+    c, t = api.CApp(library()), Twin()
+    if cfg is not None:
+        assert c.configure(cfg.to_bytes()) == A.CFG_OK and A.configure(t.a, cfg) == A.CFG_OK
+    sc, st = _steps(c, steps), _steps(t, steps)
+    for k, ((ch, ct), (th, tt)) in enumerate(zip(sc, st, strict=True)):
+        assert ch == th, f"step {k}: HMI bytes: " + first_diff(ch, th)
+        assert ct == tt, f"step {k}: replies: " + first_diff(ct, tt)
+    assert c.counters()[0] == t.a.count
+    acks = [r[2] for r in L.split_replies(b"".join(x[1] for x in st)) if r is not None and r[0] == L.T_FRAME_ACK]
+    return [x[0] for x in st[1:]], acks, dict(t.a.count)
+
+
+def _faults(hmi: bytes) -> list[tuple[protocol.FaultCode, bool]]:
+    return [(f.msg.code, f.msg.active) for f in FrameDecoder().feed(hmi)  # type: ignore[union-attr]
+            if isinstance(f.msg, protocol.Fault)]  # type: ignore[union-attr]
+
+
+def _plain_frames(seed: int, n: int, video: dict[int, dict[str, int]] | None = None,
+                  aborted: set[int] | None = None) -> list[linkgen.LinkFrame]:
+    """Frames without injected warnings (the app's own output is NONE), FRAME_END with the given video status:
+    video[k] the fields of frame k (default: monitor, luma 120, signature k), aborted: no RECORDS and ROIs."""
+    frames = linkgen.random_frames(seed, n, max_rois=1, max_box=(40, 12))
+    for f in frames:
+        v = (video or {}).get(f.number, {"video": L.VIDEO_MONITOR, "mean_luma": 120, "signature": f.number})
+        if f.number in (aborted or set()):
+            v = {"video": L.VIDEO_MONITOR | L.VIDEO_ABORTED}
+        keep = [(m, p) for m, p in f.messages if m not in (L.T_WARN_INJECT, L.T_FRAME_END)
+                and not (f.number in (aborted or set()) and m in (L.T_RECORDS, L.T_ROI))]
+        f.messages = [*keep, (L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=f.number, time_ms=f.time_ms, **v))]
+    return frames
+
+
+def _ticked(frames: list[linkgen.LinkFrame], drop: set[int] = frozenset(), end_pad_ms: int = 100,  # type: ignore[assignment]
+            port_ms: int | None = 7) -> list[tuple[int, bytes]]:
+    """linkgen.with_ticks over the frames not in drop; the port clock passed is port_ms (constant: TICK rules)
+    or, with None, the TICK time."""
+    kept = [f for f in frames if f.number not in drop]
+    chunks, _ = linkgen.chunks(kept)
+    steps = linkgen.with_ticks(chunks, [f.time_ms for f in kept], kept[-1].time_ms + end_pad_ms)
+    return [(t if port_ms is None else port_ms, d) for t, d in steps]
+
+
+def test_tick_is_the_local_clock_the_watchdog_trips_after_exactly_its_time() -> None:
+    frames = _plain_frames(41, 40)
+    drop = set(range(20, 30))
+    steps = _ticked(frames, drop)
+    times = [linkgen.split_messages(d)[0] for _, d in steps]  # every step starts with its TICK
+    tick_ms = [L.read_tick(p) for m, p in times if m == L.T_TICK]
+    assert len(tick_ms) == len(steps)
+    hmi, acks, count = _both_steps(steps)
+    on = next(k for k, h in enumerate(hmi) if (protocol.FaultCode.NO_CAMERA_FRAMES, True) in _faults(h))
+    off = next(k for k, h in enumerate(hmi) if (protocol.FaultCode.NO_CAMERA_FRAMES, False) in _faults(h))
+    assert tick_ms[on] - frames[19].time_ms == A.WATCHDOG_MS  # ticks every 10 ms from the frame: exact
+    assert tick_ms[off] == frames[30].time_ms and count["watchdog_trips"] == 1
+    assert count["ticks"] == len(steps) and count["time_jumps"] == 0
+    assert acks[20]["frame_number"] == 30 and acks[20]["status"] & A.F_WATCHDOG_RECOVERED
+    # the port's clock no longer matters: wild port times give the same bytes
+    rng = np.random.default_rng(42)
+    wild = [(int(rng.integers(0, 2**32)), d) for _, d in steps]
+    assert _both_steps(wild)[0] == hmi
+
+
+def test_tick_jumps_are_counted_and_do_not_flood_the_hmi() -> None:
+    frames = _plain_frames(43, 12)
+    s = linkgen.LinkSender()
+    steps = [(0, s.tick(f.time_ms) + s.messages(f.messages)) for f in frames]
+    steps.append((0, s.tick(frames[-1].time_ms + 3_600_000)))  # an hour ahead: a jump, not time passing
+    steps.append((0, s.tick(frames[-1].time_ms + 3_600_000 + A.WATCHDOG_MS)))
+    hmi, _, count = _both_steps(steps)
+    assert count["time_jumps"] == 1
+    assert _faults(b"".join(hmi)) == [(protocol.FaultCode.NO_CAMERA_FRAMES, True)]  # after the quiet time only
+    assert len(b"".join(hmi[-2:])) < 200
+
+
+def test_black_and_aborted_frames_raise_their_faults_after_three_and_clear_after_three_good() -> None:
+    black = {k: {"video": L.VIDEO_MONITOR, "mean_luma": A.BLACK_LUMA - 1, "signature": 1000 + k}
+             for k in range(10, 18)}
+    frames = _plain_frames(44, 50, black, aborted=set(range(30, 38)))
+    steps = _ticked(frames, port_ms=None)
+    hmi, acks, count = _both_steps(steps)
+    frame_of_step = []  # the last frame whose FRAME_END came by each step
+    n = -1
+    for _, d in steps:
+        if any(m == L.T_FRAME_END for m, _ in linkgen.split_messages(d)):
+            n += 1
+        frame_of_step.append(n)
+    changes = [(fc, frame_of_step[i]) for i, h in enumerate(hmi) for fc in _faults(h)]
+    assert changes == [((protocol.FaultCode.CAMERA_BLOCKED, True), 10 + A.FAULT_FRAMES - 1),
+                       ((protocol.FaultCode.CAMERA_BLOCKED, False), 17 + A.FAULT_CLEAR_FRAMES),
+                       ((protocol.FaultCode.VIDEO_ERROR, True), 30 + A.FAULT_FRAMES - 1),
+                       ((protocol.FaultCode.VIDEO_ERROR, False), 37 + A.FAULT_CLEAR_FRAMES)]
+    assert count["fault_trips"] == 2 and count["video_bad"] == 16 and count["watchdog_trips"] == 0
+    bad = [a["frame_number"] for a in acks if a["status"] & A.F_VIDEO_BAD]
+    assert bad == [*range(10, 18), *range(30, 38)]
+    assert all(a["status"] & A.F_NO_RECORDS for a in acks if 30 <= a["frame_number"] < 38)
+
+
+def test_frozen_frames_are_the_warn_stages_fault_with_golden_numbers() -> None:
+    from golden.warn import WarnConfig
+    from sim.fw.pipeline import small_camera
+
+    frozen = {k: {"video": L.VIDEO_MONITOR, "mean_luma": 120, "signature": 77} for k in range(10, 20)}
+    frames = _plain_frames(45, 70, frozen)
+    cfg = A.AppConfig.from_golden(small_camera(320, 240), (0.52, 0.11), 1, use_classify=False)
+    steps = _ticked(frames, port_ms=None)
+    hmi, acks, count = _both_steps(steps, cfg)
+    changes = [(fc, i) for i, h in enumerate(hmi) for fc in _faults(h)]
+    assert [fc for fc, _ in changes] == [(protocol.FaultCode.FROZEN_FRAMES, True),
+                                         (protocol.FaultCode.FROZEN_FRAMES, False)]
+    fn = [a["frame_number"] for a in acks]
+    frozen_acks = [a["frame_number"] for a in acks if a["status"] & A.F_VIDEO_BAD]
+    assert frozen_acks == list(range(11, 20))  # frame 10 differs from 9; 11..19 repeat 10
+    fp = WarnConfig().fault
+    # raised by the frozen_frames-th repeat, cleared recovery_s after the first live frame
+    on_step, off_step = changes[0][1], changes[1][1]
+    tick_of = [L.read_tick(linkgen.split_messages(d)[0][1]) for _, d in steps]
+    assert tick_of[on_step] == frames[10 + fp.frozen_frames].time_ms
+    assert tick_of[off_step] - frames[20].time_ms == pytest.approx(fp.recovery_s * 1000, abs=40)
+    assert len(fn) == 70
+
+
+def test_link_errors_raise_and_clear_the_link_fault() -> None:
+    frames = _plain_frames(46, 40)
+    steps = _ticked(frames, port_ms=None)
+    rng = np.random.default_rng(47)
+    bad = []
+    for t, d in steps:
+        msgs = linkgen.split_messages(d)
+        b = bytearray(d)
+        fe = L.read_frame_end(next(p for m, p in msgs if m == L.T_FRAME_END))[0] if any(
+            m == L.T_FRAME_END for m, _ in msgs) else -1
+        if 10 <= fe < 20:  # corrupt the RECORDS (the frame's second wire frame), keep its FRAME_END
+            i = b.index(b"\x00\x00") + 2 + int(rng.integers(0, 6))
+            b[i] ^= 1 << int(rng.integers(0, 8))
+        bad.append((t, bytes(b)))
+    hmi, acks, count = _both_steps(bad)
+    fbad = [a["frame_number"] for a in acks if a["status"] & A.F_LINK_BAD]
+    assert fbad == list(range(10, 20))
+    on = [a["frame_number"] for a in acks if a["status"] & A.F_FAULT]
+    assert on == list(range(10 + A.FAULT_FRAMES - 1, 20 + A.FAULT_CLEAR_FRAMES - 1))
+    assert _faults(b"".join(hmi)) == [(protocol.FaultCode.LINK_ERROR, True), (protocol.FaultCode.LINK_ERROR, False)]
+    assert count["link_bad"] == 10 and count["records_ok"] == 30
+
+
+def test_frames_that_arrive_broken_trip_the_watchdog_as_a_link_fault() -> None:
+    frames = _plain_frames(48, 30)
+    steps = _ticked(frames, port_ms=None)
+    bad = []
+    for t, d in steps:
+        msgs = linkgen.split_messages(d)
+        fe = [L.read_frame_end(p)[0] for m, p in msgs if m == L.T_FRAME_END]
+        b = bytearray(d)
+        if fe and 10 <= fe[0] < 20:  # every frame but the leading TICK (the clock goes on) fails its CRC
+            for i in [i for i in range(1, len(b) - 1) if b[i] == 0 and b[i - 1] == 0]:
+                b[i + 1] ^= 0x01  # the version byte
+        bad.append((t, bytes(b)))
+    hmi, _, count = _both_steps(bad)
+    assert _faults(b"".join(hmi))[0] == (protocol.FaultCode.LINK_ERROR, True)
+    assert count["watchdog_trips"] == 1

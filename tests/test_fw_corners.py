@@ -232,6 +232,18 @@ class Loss:
                 f"over 1/32 px")
 
 
+def _beyond_work_area(cases: list[Case]) -> int:
+    """How many cases have an ROI beyond the firmware's work area (CORNERS_MAX_ROI_W / _H / _PIXELS; the pixels
+    limit is the link's LINK_ROI_MAX_PIXELS: no larger ROI reaches the DSP)."""
+    n = 0
+    for k in cases:
+        H, W = k.frame.shape[:2]
+        st, (x0, y0, x1, y1), _ = cq.roi(k.box, W, H)
+        w, h = x1 - x0 + 1, y1 - y0 + 1
+        n += st == cq.OK and (w > cq.MAX_ROI_W or h > cq.MAX_ROI_H or w * h > cq.MAX_ROI_PIXELS)
+    return n
+
+
 def _loss(cases: list[Case], ref: list[CornerResult]) -> Loss:
     diffs, chans, errs, big = [], [], [], 0
     for k, f in zip(cases, ref, strict=True):
@@ -410,7 +422,7 @@ def test_malformed_inputs_give_status_codes(c: CRunner) -> None:
         assert got == np.frombuffer(raw, "<i4")[0] and (got == want if want != cq.OK else got == BAD), (i, bx, fw, fh)
     # rows `stride` bytes apart: the ROI inside a wider buffer (the frame itself) gives the same bytes
     plate = _synthetic_frames()[3][1]
-    pbox = (30, 48, 169, 71)
+    pbox = (36, 48, 163, 71)  # an ROI of 8064 pixels (the work area holds 8192)
     st, (px0, py0, px1, py1), _ = cq.roi(pbox, 200, 120)
     inside = np.ascontiguousarray(plate)[py0:py1 + 1, px0:]
     got = c.raw(inside, px0, py0, px1 - px0 + 1, py1 - py0 + 1, 3 * 200, pbox, 200, 120)
@@ -470,8 +482,9 @@ def test_twin_follows_the_float_reference_on_the_vector_suite(suite_cases: list[
     assert exact.errors.max() <= TOL_PX
     # the reference as is breaks some ties of equal responses by rounding: rare, and only there
     assert len(plain.status_diff) <= 0.01 * plain.n and (plain.errors > TOL_PX).sum() <= 0.05 * plain.errors.size
-    # ROIs beyond the work area (CORNERS_MAX_ROI_PIXELS): mostly large clutter candidates, a few near plates
-    assert exact.too_large == plain.too_large <= 0.1 * exact.n
+    # TOO_LARGE exactly where the ROI exceeds the work area (the link's ROI limit): mostly large clutter
+    # candidates, some near plates (no sample set of the suite comes near CORNERS_MAX_SAMPLES)
+    assert exact.too_large == plain.too_large == _beyond_work_area(suite_cases) <= 0.15 * exact.n
 
 
 def test_twin_follows_the_float_reference_on_rendered_plates(render_cases: list[Case]) -> None:
@@ -481,7 +494,9 @@ def test_twin_follows_the_float_reference_on_rendered_plates(render_cases: list[
           f"{plain.summary()}")
     for d in exact.status_diff + exact.channel_diff + plain.status_diff:
         print("  ", d)
-    assert exact.status_diff == [] and len(exact.channel_diff) <= 2 and exact.too_large == 0
+    assert exact.status_diff == [] and len(exact.channel_diff) <= 2
+    # the near (8 m) plates of the HD camera have ROIs beyond the link's limit: TOO_LARGE, nothing else
+    assert exact.too_large == _beyond_work_area(render_cases) <= len(render_cases) // 4
     # FLAT channels are float32 in the reference: a pixel exactly at .5 levels can round the other way (one
     # pixel in 1568 of cn-blue@20m moves a FLAT-pass side by 0.04 px), and two near-equal FLAT channels can
     # swap (cn-yellow@20m); the rest is below 0.001 px

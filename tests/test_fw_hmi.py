@@ -55,7 +55,15 @@ def test_table_agrees_with_golden_protocol() -> None:
     assert hq.pack_config(0) == protocol.Config(alarms.Profile.PAPER)._pack()
     assert hq.FAULT_OF_REASON == {Reason.NO_FRAMES.value: protocol.FaultCode.NO_CAMERA_FRAMES.value,
                                   Reason.FROZEN_FRAMES.value: protocol.FaultCode.FROZEN_FRAMES.value,
-                                  Reason.IMPLAUSIBLE.value: protocol.FaultCode.IMPLAUSIBLE_MEASUREMENT.value}
+                                  Reason.IMPLAUSIBLE.value: protocol.FaultCode.IMPLAUSIBLE_MEASUREMENT.value,
+                                  # the app's own faults: reasons past golden.warn.Reason's
+                                  TABLE.const("HMI_REASON_LINK_ERROR"): protocol.FaultCode.LINK_ERROR.value,
+                                  TABLE.const("HMI_REASON_CAMERA_BLOCKED"): protocol.FaultCode.CAMERA_BLOCKED.value,
+                                  TABLE.const("HMI_REASON_VIDEO_ERROR"): protocol.FaultCode.VIDEO_ERROR.value}
+    assert not set(hq.FAULT_OF_REASON) - {r.value for r in Reason} - {
+        TABLE.const(n) for n in ("HMI_REASON_LINK_ERROR", "HMI_REASON_CAMERA_BLOCKED", "HMI_REASON_VIDEO_ERROR")}
+    assert not {r.value for r in Reason} & {TABLE.const(n) for n in ("HMI_REASON_LINK_ERROR",
+                                            "HMI_REASON_CAMERA_BLOCKED", "HMI_REASON_VIDEO_ERROR")}
 
 
 def test_crc16_check_value(c: ctypes.CDLL) -> None:

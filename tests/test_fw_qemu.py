@@ -51,13 +51,21 @@ def _no_cycles(r: tuple[int, int, dict[str, int]] | None) -> tuple[int, int, dic
     return None if r is None else (r[0], r[1], {**r[2], "cycles": 0})
 
 
+def _ticked(chunks: list[bytes]) -> tuple[list[bytes], int]:
+    """Each chunk after a TICK of twin_run's local time (40 ms a frame): the target's clock is then the twin's,
+    whatever pace the host and the emulated UART keep (APP_WATCHDOG_MS is 150 ms); and the next seq."""
+    s = linkgen.LinkSender()
+    out = [s.tick(40 * k) + s.rechunk(c) for k, c in enumerate(chunks)]
+    return out, s.seq
+
+
 def _frames(seed: int, n: int) -> list[linkgen.LinkFrame]:
     return linkgen.random_frames(seed, n, width=160, height=120, max_records=3, max_rois=1, max_box=(20, 8))
 
 
 def test_qemu_round_trip_equals_twin() -> None:
     frames = _frames(21, 45)
-    chunks, seq = linkgen.chunks(frames)
+    chunks, seq = _ticked(linkgen.chunks(frames)[0])
     with qemu.QemuFirmware() as q:
         ready = q.wait_ready()
         assert ready["selftest"] == 0 and ready["stages"] == A.STAGES and ready["max_payload"] == L.MAX_PAYLOAD
@@ -76,12 +84,12 @@ def test_qemu_round_trip_equals_twin() -> None:
 
 def test_qemu_corrupted_link_counts_errors_like_the_twin() -> None:
     rng = np.random.default_rng(22)
-    chunks, seq = linkgen.chunks(_frames(23, 25))
+    chunks, seq = _ticked(linkgen.chunks(_frames(23, 25))[0])
     bad = []
     for k, c in enumerate(chunks):
         b = bytearray(c)
-        if k % 3 == 1:  # keep FRAME_END intact (flow control waits for its ACK): flip inside the first message
-            b[int(rng.integers(1, 40))] ^= 1 << int(rng.integers(0, 8))
+        if k % 3 == 1:  # keep FRAME_END intact (flow control waits for its ACK): flip in the first messages
+            b[int(rng.integers(1, 60))] ^= 1 << int(rng.integers(0, 8))
         bad.append(bytes(b))
     with qemu.QemuFirmware() as q:
         q.wait_ready()
@@ -95,7 +103,8 @@ def test_qemu_corrupted_link_counts_errors_like_the_twin() -> None:
 
 
 def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
-    chunks, seq = linkgen.chunks(_frames(24, 16))
+    frames = _frames(24, 16)
+    chunks, seq = linkgen.chunks(frames)  # no TICK: the target's own clock (SysTick) runs the watchdog
     with qemu.QemuFirmware() as q:
         q.wait_ready()
         q.send_frames(chunks[:8])
@@ -104,7 +113,7 @@ def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
         t0 = time.monotonic()
         assert q.hmi.wait_for(lambda d: any(isinstance(f.msg, protocol.Fault)  # type: ignore[union-attr]
                                             for f in FrameDecoder().feed(d)), 20.0)
-        assert time.monotonic() - t0 >= 0.9
+        assert time.monotonic() - t0 >= 0.9 * A.WATCHDOG_MS / 1000
         time.sleep(0.3)
         q.send_frames(chunks[8:])
         assert q.stop(seq) == 0
@@ -114,7 +123,8 @@ def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
     assert [(f.code, f.active) for f in faults] == [(protocol.FaultCode.NO_CAMERA_FRAMES, True),
                                                    (protocol.FaultCode.NO_CAMERA_FRAMES, False)]
     hb = [m.uptime_ms for m in msgs if isinstance(m, protocol.Heartbeat)]
-    assert all(b - a == 100 for a, b in zip(hb, hb[1:], strict=False)) and hb[-1] >= 1200
+    assert all(b - a == 100 for a, b in zip(hb, hb[1:], strict=False))
+    assert hb[-1] >= frames[-1].time_ms - frames[0].time_ms + A.WATCHDOG_MS - 100
     acks = [r[2] for r in replies if r is not None and r[0] == L.T_FRAME_ACK]
     assert acks[8]["status"] & A.F_WATCHDOG_RECOVERED
 

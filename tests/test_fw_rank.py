@@ -204,10 +204,23 @@ def test_c_equals_twin_on_random_boxes(c: CRunner, random_cases: list[Case]) -> 
     print(f"\n{len(random_cases)} random cases bit-exact ({sum(cs.twin.n_chars > 0 for cs in random_cases)} rows)")
 
 
+def _beyond_search_area(cs: Case) -> bool:
+    """The search image (block means of tall boxes) exceeds the work area: RANK_MAX_ROI_W wide or
+    RANK_MAX_SEARCH_PIXELS (the link's ROI limit: no larger ROI reaches the DSP)."""
+    h, w = cs.rgb.shape[:2]
+    f = max(1, (cs.box[3] - cs.box[1] + 1) // q.MAX_SEARCH_HEIGHT)
+    return w // f > q.MAX_ROI_W or (w // f) * (h // f) > q.MAX_SEARCH_PIXELS
+
+
 def test_twin_equals_the_float_reference_on_the_vector_suite(suite_cases: list[Case]) -> None:
+    """Within the work area; TOO_LARGE exactly beyond it (the float has no limit)."""
     one = 1 << q.Q_COUNT
     bad: dict[str, list[str]] = {k: [] for k in ("n_chars", "box", "height", "polarity", "transitions", "strokes")}
+    beyond = [cs for cs in suite_cases if _beyond_search_area(cs)]
+    assert [cs.name for cs in suite_cases if cs.twin.status == q.TOO_LARGE] == [cs.name for cs in beyond]
     for cs in suite_cases:
+        if cs.twin.status == q.TOO_LARGE:
+            continue
         ref = gc.char_row(_grey(cs.rgb), cs.box)
         t = cs.twin
         if t.n_chars != ref.n_chars:
@@ -224,7 +237,8 @@ def test_twin_equals_the_float_reference_on_the_vector_suite(suite_cases: list[C
         g = _grey(cs.rgb[y0:y1 + 1, x0:x1 + 1])
         if q.stroke_extrema(g) != gc.stroke_extrema(g) * one:
             bad["strokes"].append(cs.name)
-    print(f"\ntwin vs float on {len(suite_cases)} candidates, differing: "
+    print(f"\ntwin vs float on {len(suite_cases) - len(beyond)} candidates ({len(beyond)} beyond the work area), "
+          "differing: "
           + ", ".join(f"{k} {len(v)}" for k, v in bad.items()))
     assert all(not v for v in bad.values()), {k: v[:5] for k, v in bad.items() if v}
 
@@ -250,10 +264,10 @@ def test_malformed_inputs_give_status_codes(c: CRunner) -> None:
     st, raw = c.row(wide, (0, 0, 1099, 59))
     assert st == q.TOO_LARGE and raw == q.row(wide, (0, 0, 1099, 59)).pack()
     # isolated dots (a new label every other pixel of every other row): TOO_MANY_LABELS, as the twin says
-    dots = np.full((70, 200, 3), 255, np.uint8)
+    dots = np.full((60, 120, 3), 255, np.uint8)  # 1800 labels, within RANK_MAX_SEARCH_PIXELS
     dots[1::2, 1::2] = 0
-    st, raw = c.row(dots, (0, 0, 199, 69))
-    tw = q.row(dots, (0, 0, 199, 69))
+    st, raw = c.row(dots, (0, 0, 119, 59))
+    tw = q.row(dots, (0, 0, 119, 59))
     assert st == q.TOO_MANY_LABELS == tw.status and raw == tw.pack()
     for name in ("band_transitions", "stroke_extrema"):
         fn = getattr(lib, f"pfcw_charrow_{name}")
@@ -495,7 +509,7 @@ def test_terms_on_the_vector_suite(rk: ctypes.CDLL, c: CRunner, suite_cases: lis
                        TABLE.const("RANK_TRANSITIONS_FULL_PM"))
         ref_tr = min(1.0, max(0.0, (cs.twin.transitions / one - 3.0) / 9.0))
         worst["transitions"] = max(worst["transitions"], abs(e_tr / one - ref_tr))
-        if pw >= RankParams().small_w:
+        if pw >= RankParams().small_w and cs.twin.status != q.TOO_LARGE:  # beyond the work area: no row
             decisions += 1
             e_char = rq.chars_evidence(cs.twin.n_chars)
             assert abs(e_char / one - _chars_evidence(cs.twin.n_chars, 4, 12)) <= 0.5 / one

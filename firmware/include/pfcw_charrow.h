@@ -35,13 +35,15 @@ typedef struct pfcw_charrow_stat {
 
 /* The work area (81 KB with the table's sizes, 48 KB of it the search image). Give it static storage. */
 typedef struct pfcw_charrow_work {
-    uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];          /* the search image */
+    union {                                            /* never at the same time: */
+        uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];      /* the search image */
+        uint16_t counts[PFCW_MAX_HEIGHT];              /* per-row counts of a band, for the median (before it) */
+    } u;
     uint16_t lab[2][PFCW_RANK_MAX_ROI_W];              /* labels of the previous and the current row */
     uint16_t parent[PFCW_RANK_MAX_LABELS + 1];         /* union-find, parent[l] <= l */
     pfcw_charrow_stat_t stat[PFCW_RANK_MAX_LABELS + 1];
     uint16_t blobs[PFCW_RANK_MAX_LABELS];              /* character-like components, then the kept ones */
     uint16_t tmp[PFCW_RANK_MAX_LABELS];                /* merge-sort buffer */
-    uint16_t counts[PFCW_MAX_HEIGHT];                  /* per-row counts of a band, for the median */
     uint32_t hist[256];
 } pfcw_charrow_work_t;
 

@@ -35,19 +35,23 @@ typedef struct pfcw_corners_result {
     int32_t fx_flags;    /* pfcw_fx_status_t bits OR-ed over the run */
 } pfcw_corners_result_t;
 
-/* The work area: one int16 plane of the largest ROI (the closed channel), line buffers for the closing and the coarse profiles,
- * the level samples being sorted; the ROI pixels are read where they are. Give it static storage. */
+/* The work area: one int16 plane of the largest ROI (the closed channel), in the same memory the level samples
+ * being selected (while no plane is needed), line buffers for the closing and the profiles, the fine passes' scan
+ * lines; the ROI pixels are read where they are. Give it static storage. */
 typedef struct pfcw_corners_work {
-    int16_t plane[PFCW_CORNERS_MAX_ROI_PIXELS];
-    /* the closing's two line buffers (halves), one coarse profile (whole) */
-    int16_t line[2 * (PFCW_CORNERS_MAX_ROI_W > PFCW_CORNERS_MAX_ROI_H ? PFCW_CORNERS_MAX_ROI_W : PFCW_CORNERS_MAX_ROI_H)];
-    int32_t sort[PFCW_CORNERS_MAX_SAMPLES]; /* channel values in corners_level (Q8) */
+    union {
+        int16_t plane[PFCW_CORNERS_MAX_ROI_PIXELS];
+        int32_t sort[PFCW_CORNERS_MAX_SAMPLES]; /* channel values in corners_level (Q8) */
+    } u;
+    /* the closing's two line buffers (halves), one profile (whole) */
+    int16_t line[2 * (PFCW_CORNERS_MAX_ROI_W > PFCW_CORNERS_MAX_ROI_H ? PFCW_CORNERS_MAX_ROI_W
+                                                                       : PFCW_CORNERS_MAX_ROI_H)];
     struct {                                           /* the fine passes' scan lines (here, not on the stack) */
         int32_t pos[4][PFCW_CORNERS_MAX_LINES];      /* scan lines per side */
-        int64_t expected[4][PFCW_CORNERS_MAX_LINES]; /* where the side's line crosses them (corners_coord) */
+        int32_t expected[4][PFCW_CORNERS_MAX_LINES]; /* where the side's line crosses them (corners_coord) */
         int32_t xs[PFCW_CORNERS_MAX_LINES], ys[PFCW_CORNERS_MAX_LINES]; /* one side's border points */
         int32_t rows[PFCW_CORNERS_MAX_LINES];        /* EU band: the rows that show it ... */
-        int64_t start[2][PFCW_CORNERS_MAX_LINES];    /* ... and where their profiles start and end */
+        int32_t start[2][PFCW_CORNERS_MAX_LINES];    /* ... and where their profiles start and end */
     } scan;
 } pfcw_corners_work_t;
 

@@ -803,10 +803,10 @@ typedef enum pfcw_stream_status {
 #define PFCW_CORNERS_MAX_ROI_W UINT32_C(1024)
 /* tallest ROI (rows) */
 #define PFCW_CORNERS_MAX_ROI_H UINT32_C(1024)
-/* largest ROI w x h: one int16 plane of this many pixels in the work area (the work area is 63 KB in all: it fits the STM32F405 beside the app) */
-#define PFCW_CORNERS_MAX_ROI_PIXELS UINT32_C(16384)
-/* level samples per set (plate interior, ROI frame; int32 in the work area): a regular subsampling to about CORNERS_LEVEL_SAMPLES gives fewer than 6000 (4500 once the step exceeds 1) for ROIs up to 1024 px a side */
-#define PFCW_CORNERS_MAX_SAMPLES UINT32_C(6144)
+/* largest ROI w x h: one int16 plane of this many pixels in the work area; = LINK_ROI_MAX_PIXELS, the largest ROI the link carries (a larger work area would be RAM no ROI can use; the work area is 23 KB in all) */
+#define PFCW_CORNERS_MAX_ROI_PIXELS UINT32_C(8192)
+/* level samples per set (plate interior, ROI frame; int32, in the plane's memory, free while the levels are taken: at most CORNERS_MAX_ROI_PIXELS / 2); a regular subsampling to about CORNERS_LEVEL_SAMPLES: the interior is a tenth of the box, the frame thin (the vector suite needs up to 1968) */
+#define PFCW_CORNERS_MAX_SAMPLES UINT32_C(4096)
 /* target sample count of the level medians (subsampling step floor(sqrt(area / this))) */
 #define PFCW_CORNERS_LEVEL_SAMPLES UINT32_C(1500)
 /* fine-pass scan lines per side at most (CornerParams.max_lines) */
@@ -1003,8 +1003,8 @@ typedef enum pfcw_stream_status {
 #define PFCW_HMI_MAX_WIRE UINT32_C(76)
 /* heartbeats at k x this (frame time) */
 #define PFCW_HMI_HEARTBEAT_PERIOD_MS UINT32_C(100)
-/* ALERT_STATE repeated this often while level != NONE */
-#define PFCW_HMI_ALERT_REPEAT_MS UINT32_C(200)
+/* ALERT_STATE repeated this often while level != NONE (golden.hmi.protocol.ALERT_REPEAT_MS: a change lost to a line error arrives with a copy 100 ms later) */
+#define PFCW_HMI_ALERT_REPEAT_MS UINT32_C(100)
 /* HMI output buffer, drained by the caller after every call */
 #define PFCW_HMI_OUT_BYTES UINT32_C(2048)
 /* CONFIG sent at start: volume */
@@ -1397,10 +1397,10 @@ typedef enum pfcw_stream_status {
 #define PFCW_RANK_EXP_TERMS UINT32_C(12)
 /* widest character-search image (pixels, after the block means of tall boxes) */
 #define PFCW_RANK_MAX_ROI_W UINT32_C(1024)
-/* largest character-search image (uint8 plane in the work area; the vector suite needs up to 45570: a 294 x 155 photo candidate) */
-#define PFCW_RANK_MAX_SEARCH_PIXELS UINT32_C(49152)
+/* largest character-search image (uint8 plane in the work area): LINK_ROI_MAX_PIXELS, the largest ROI the link carries (the vector suite's photo candidates need up to 45570, a 294 x 155 one: TOO_LARGE here) */
+#define PFCW_RANK_MAX_SEARCH_PIXELS UINT32_C(8192)
 /* provisional labels per binary image (a new label at each pixel whose four earlier neighbours are background); stats are kept per provisional label; the vector suite needs up to 257 */
-#define PFCW_RANK_MAX_LABELS UINT32_C(1024)
+#define PFCW_RANK_MAX_LABELS UINT32_C(512)
 /* charrow.N_LEVELS: thresholds evenly spaced between the box's 2nd and 98th grey percentiles */
 #define PFCW_RANK_N_LEVELS UINT32_C(6)
 /* lower percentile of the threshold spread */

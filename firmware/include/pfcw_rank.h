@@ -64,7 +64,7 @@ typedef struct pfcw_rank_score {
 
 /* The work area of pfcw_rank_score: the character search's or the corner fit's. A union: each call into charrow
  * or corners leaves nothing in its work area that the score needs afterwards (results are copied out), so the two
- * never live at the same time (81 KB with the table's sizes instead of 145 KB). Give it static storage. */
+ * never live at the same time (23 KB with the table's sizes instead of 46 KB). Give it static storage. */
 typedef union pfcw_rank_work {
     pfcw_charrow_work_t charrow;
     pfcw_corners_work_t corners;

@@ -443,8 +443,7 @@ static uint8_t stage_video(pfcw_app_t *a, uint8_t video, uint8_t luma, uint32_t 
     } else if (video & PFCW_LINK_VIDEO_MONITOR) {
         if (luma < PFCW_APP_BLACK_LUMA) {
             cause = (uint8_t)PFCW_HMI_REASON_CAMERA_BLOCKED;
-        }
-        if (a->have_sig && sig == a->prev_sig) {
+        } else if (a->have_sig && sig == a->prev_sig) { /* black frames repeat trivially: blocked, not frozen */
             a->frame_status |= PFCW_APP_FRAME_VIDEO_BAD;
             a->frozen = 1;
         }
@@ -637,6 +636,26 @@ static void on_roi(pfcw_app_t *a, const uint8_t *p)
     a->count.rois_ok++;
 }
 
+/* The local clock becomes the TICK's time. The first TICK restarts the watchdog's quiet time (the port's clock
+ * it replaces is unrelated); a step backwards or longer than APP_MAX_FRAME_STEP_MS is a time jump (counted): the
+ * clock is re-based so that the quiet time carries over, as a frame time jump does not move the HMI time line
+ * (a jump of hours would otherwise mean millions of heartbeats). */
+static void on_tick(pfcw_app_t *a, uint32_t t)
+{
+    if (!a->have_tick) {
+        a->last_frame_local = t;
+    } else {
+        uint32_t d = t - a->tick_ms;
+        if (d > PFCW_APP_MAX_FRAME_STEP_MS) {
+            a->last_frame_local += d;
+            a->count.time_jumps++;
+        }
+    }
+    a->have_tick = 1;
+    a->tick_ms = t;
+    a->count.ticks++;
+}
+
 static pfcw_app_event_t on_message(pfcw_app_t *a, uint32_t now_ms)
 {
     const pfcw_link_msg_t *m = &a->rx.msg;
@@ -668,9 +687,7 @@ static pfcw_app_event_t on_message(pfcw_app_t *a, uint32_t now_ms)
         return PFCW_APP_EVENT_FRAME;
     }
     case PFCW_LINK_TYPE_TICK:
-        a->have_tick = 1;
-        a->tick_ms = pfcw_link_read_tick(m->payload);
-        a->count.ticks++;
+        on_tick(a, pfcw_link_read_tick(m->payload));
         return pfcw_app_tick(a, now_ms); /* the watchdog at the new time: FRAME when it sent HMI bytes */
     case PFCW_LINK_TYPE_STOP:
         a->stopped = 1;
@@ -723,7 +740,9 @@ pfcw_app_event_t pfcw_app_tick(pfcw_app_t *a, uint32_t now_ms)
         pfcw_hmi_warn_t w;
         memset(&w, 0, sizeof(w));
         w.level = (uint8_t)PFCW_HMI_LEVEL_FAULT;
-        w.reason = (uint8_t)PFCW_HMI_REASON_NO_FRAMES;
+        /* frames that arrive broken are a link fault, not a camera's */
+        int broken = a->rx.count.errors + a->rx.count.seq_gaps != a->link_mark;
+        w.reason = (uint8_t)(broken ? PFCW_HMI_REASON_LINK_ERROR : PFCW_HMI_REASON_NO_FRAMES);
         hmi_update(a, t, &w);
     } else {
         uint32_t dropped = a->hmi_out.dropped;

@@ -234,9 +234,9 @@ static int32_t transitions_of(const src_t *s, int32_t bx, int32_t by, int32_t bw
             c += u != prev;
             prev = u;
         }
-        wk->counts[r] = (uint16_t)c;
+        wk->u.counts[r] = (uint16_t)c;
     }
-    return median_q(wk->counts, b.h);
+    return median_q(wk->u.counts, b.h);
 }
 
 /* Turning points of a band row with hysteresis num / den grey levels (charrow._turns, exact). */
@@ -284,9 +284,9 @@ static int32_t strokes_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, in
     int64_t floor_num = I64(PFCW_RANK_STROKE_MIN_LEVELS) * den;
     num = num > floor_num ? num : floor_num;
     for (int32_t r = 0; r < b.h; r++) {
-        wk->counts[r] = (uint16_t)turns_of(s, b.x0, b.y0 + r, b.w, num, den);
+        wk->u.counts[r] = (uint16_t)turns_of(s, b.x0, b.y0 + r, b.w, num, den);
     }
-    return median_q(wk->counts, b.h);
+    return median_q(wk->u.counts, b.h);
 }
 
 /* ---- labelling ---- */
@@ -329,9 +329,8 @@ static int32_t label(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t t, i
     for (int32_t x = 0; x < W; x++) {
         prev[x] = 0;
     }
-    /* foreground: v <= t for dark, v > t else; as v <= t1 or v >= t0 on ints */
     for (int32_t y = 0; y < H; y++) {
-        const uint8_t *row = wk->img + (size_t)y * (size_t)W;
+        const uint8_t *row = wk->u.img + (size_t)y * (size_t)W;
         int32_t x = 0;
         while (x < W) {
             if (dark) {
@@ -618,7 +617,7 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
             }
             int32_t q = sum / area, r = sum % area;
             q += (2 * r > area || (2 * r == area && (f == 2 || (q & 1)))) ? 1 : 0;
-            work->img[(size_t)y * (size_t)W + (size_t)x] = (uint8_t)q;
+            work->u.img[(size_t)y * (size_t)W + (size_t)x] = (uint8_t)q;
         }
     }
     out->factor = f;
@@ -632,7 +631,7 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
     }
     for (int32_t y = sb[1]; y <= sb[3]; y++) {
         for (int32_t x = sb[0]; x <= sb[2]; x++) {
-            work->hist[work->img[(size_t)y * (size_t)W + (size_t)x]]++;
+            work->hist[work->u.img[(size_t)y * (size_t)W + (size_t)x]]++;
         }
     }
     int64_t n = I64(sb[2] - sb[0] + 1) * (sb[3] - sb[1] + 1);

@@ -58,8 +58,8 @@ static const int32_t CHAR_ORDER[5] = {PFCW_CLASSIFY_PIXEL_BLUE, PFCW_CLASSIFY_PI
 
 /* ---------------------------------------------------------------- integer helpers */
 
-/* (a + d i) / den rounded half to even (numpy's rint) for i = 0, 1, ...: the floor quotient and remainder carried along, one division
- * for the start and one for the step instead of one per point (exact; den > 0) */
+/* (a + d i) / den rounded half to even (numpy's rint) for i = 0, 1, ...: the floor quotient and remainder carried
+ * along, one division for the start and one for the step instead of one per point (exact; den > 0) */
 typedef struct {
     int64_t q, r, dq, dr, den;
 } stepper_t;

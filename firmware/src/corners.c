@@ -384,7 +384,7 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t 
         cand_k[nc++] = pfcw_div_q(num >> sh, var_n2 >> sh, Q_MIX, &kfl);
     }
     const int64_t kq = imin64(m - 1, K(SURROUND_PCT) * m / 100); /* = int(0.8 m) for every m */
-    int32_t *buf = wk->sort;
+    int32_t *buf = wk->u.sort;
     for (int c = 0; c < nc; c++) {
         const int ch = cand_ch[c];
         const int64_t k = cand_k[c];
@@ -467,6 +467,18 @@ static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, 
     const int32_t step = along_rows ? 1 : w, lstep = along_rows ? w : 1;
     for (int32_t l = 0; l < lines; l++) {
         int16_t *v = img + l * lstep;
+        if (k == 3 && n >= 2) { /* the common case: in place, the left neighbour's old value carried along */
+            int16_t left = v[0], here = v[0];
+            for (int32_t i = 0; i < n - 1; i++) {
+                const int16_t right = v[(i + 1) * step];
+                int16_t best = EXT(left, here);
+                v[i * step] = EXT(best, right);
+                left = here;
+                here = right;
+            }
+            v[(n - 1) * step] = EXT(left, here);
+            continue;
+        }
         if (k <= 5 || n <= k) {
             for (int32_t i = 0; i < n; i++) {
                 g[i] = v[i * step];
@@ -474,13 +486,8 @@ static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, 
             for (int32_t i = 0; i < n; i++) {
                 const int32_t lo = i - rad > 0 ? i - rad : 0, hi = i + rad < n - 1 ? i + rad : n - 1;
                 int16_t best = g[lo];
-                if (k == 3 && hi - lo == 2) { /* the common case, unrolled */
-                    best = EXT(best, g[lo + 1]);
-                    best = EXT(best, g[hi]);
-                } else {
-                    for (int32_t j = lo + 1; j <= hi; j++) {
-                        best = EXT(best, g[j]);
-                    }
+                for (int32_t j = lo + 1; j <= hi; j++) {
+                    best = EXT(best, g[j]);
                 }
                 v[i * step] = best;
             }
@@ -526,10 +533,10 @@ static void close_plane(pfcw_corners_work_t *wk, int64_t h, int64_t w, int64_t k
 {
     const int32_t hh = (int32_t)h, ww = (int32_t)w, kk = (int32_t)k;
     int16_t *g = wk->line, *e = wk->line + sizeof wk->line / sizeof wk->line[0] / 2;
-    running(wk->plane, g, e, hh, ww, kk, 1, 1);
-    running(wk->plane, g, e, hh, ww, kk, 0, 1);
-    running(wk->plane, g, e, hh, ww, kk, 1, 0);
-    running(wk->plane, g, e, hh, ww, kk, 0, 0);
+    running(wk->u.plane, g, e, hh, ww, kk, 1, 1);
+    running(wk->u.plane, g, e, hh, ww, kk, 0, 1);
+    running(wk->u.plane, g, e, hh, ww, kk, 1, 0);
+    running(wk->u.plane, g, e, hh, ww, kk, 0, 0);
 }
 
 /* max(3, 2 round(0.5 (frac bh - 1)) + 1), round half to even on the exact rational */
@@ -1053,7 +1060,7 @@ static int refine_step(const plane_t *pl, int vertical, int64_t fixed, int64_t s
 
 /* the side's scan lines between its corners (Q16 quad), skipping the rounded corners, and the crossings (Q16) */
 static int scan_lines(int side, const line_t *line, const pt_t quad[4], int64_t h, int64_t w, pfcw_fx_flags_t *fl,
-                      int32_t *pos, int64_t *expected)
+                      int32_t *pos, int32_t *expected)
 {
     const int horizontal = side == TOP || side == BOTTOM;
     const pt_t *qa = &quad[SIDE_CORNERS[side][0]], *qb = &quad[SIDE_CORNERS[side][1]];
@@ -1064,13 +1071,13 @@ static int scan_lines(int side, const line_t *line, const pt_t quad[4], int64_t 
     const int need = (int)(horizontal ? K(MIN_POINTS_TB) : K(MIN_POINTS_LR));
     int n = hi >= lo ? rows_between(lo, hi, 2 * skip_pm, size, need, MAXL, pos) : 0;
     for (int i = 0; i < n; i++) {
-        expected[i] = horizontal ? y_at(line, pos[i], fl) : x_at(line, pos[i], fl);
+        expected[i] = (int32_t)(horizontal ? y_at(line, pos[i], fl) : x_at(line, pos[i], fl)); /* div_q: int32 */
     }
     return n;
 }
 
 /* border points (x, y; Q12) of one side: profiles from outside inwards, start = rint(expected) - inw half */
-static int scan_side(const plane_t *pl, int side, const int32_t *pos, const int64_t *expected, int n, int64_t band,
+static int scan_side(const plane_t *pl, int side, const int32_t *pos, const int32_t *expected, int n, int64_t band,
                      int64_t min_pm_c, int64_t level_x2, pfcw_fx_flags_t *fl, int32_t *xs, int32_t *ys)
 {
     const int64_t inw = side == TOP || side == LEFT ? 1 : -1;
@@ -1214,13 +1221,13 @@ static void flat_pass(const roi_t *r, pfcw_corners_work_t *wk, const chan_t *fla
     if (!make_quad(lines, fl, quad)) {
         return;
     }
-    channel_plane(r, flat, wk->plane);
+    channel_plane(r, flat, wk->u.plane);
     close_plane(wk, r->h, r->w, closing);
-    const plane_t pl = {wk->plane, r, r->h, r->w, wk->line};
+    const plane_t pl = {wk->u.plane, r, r->h, r->w, wk->line};
     const int64_t band = K(FLAT_BAND_Q16);
     const int64_t contrast = flat->plate_level - flat->surround_level;
     int32_t(*pos)[PFCW_CORNERS_MAX_LINES] = wk->scan.pos;
-    int64_t(*expected)[PFCW_CORNERS_MAX_LINES] = wk->scan.expected;
+    int32_t(*expected)[PFCW_CORNERS_MAX_LINES] = wk->scan.expected;
     int32_t *xs = wk->scan.xs, *ys = wk->scan.ys;
     int n[4];
     for (int side = 0; side < 4; side++) { /* every side's scan lines from the lines before this pass */
@@ -1252,7 +1259,7 @@ static void flat_pass(const roi_t *r, pfcw_corners_work_t *wk, const chan_t *fla
  * next to the side; col: |2B - R - G| over the ROI (Q1 of |B - (R + G) / 2|, exact); border_x: the side's
  * crossings of its scan rows (Q16); h2: twice the plate height (Q16). 90th percentile (linear) times 100:
  * P100; thr400 = max(400 MIN_COLOUR, P100) is 400 x the float's threshold. */
-static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const int32_t *rows, const int64_t *border_x,
+static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const int32_t *rows, const int32_t *border_x,
                             int n, int64_t outward, int64_t h2, pfcw_fx_flags_t *fl, fit_t *out)
 {
     const int minp = (int)K(MIN_POINTS_LR);
@@ -1261,11 +1268,11 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
     }
     const int64_t den = (int64_t)2000 << Q_POS; /* a per-mille share of plate_h = h2 / 2^17: pm h2 / den */
     const int64_t length = imax64(4, (K(EUBAND_MAX_RUN_PM) * h2 + den - 1) / den + 3);
-    int64_t *starts = wk->scan.start[0];
-    int32_t *v = wk->sort; /* 3 n <= 3 MAX_LINES samples; free at this step */
+    int32_t *starts = wk->scan.start[0];
+    int32_t *v = wk->u.sort; /* 3 n <= 3 MAX_LINES samples; the plane is not needed at this step */
     int nv = 0;
     for (int i = 0; i < n; i++) {
-        starts[i] = round_half_even(border_x[i], ONE_POS) - outward; /* one sample inside the side */
+        starts[i] = (int32_t)(round_half_even(border_x[i], ONE_POS) - outward); /* one sample inside the side */
         for (int64_t k = 1; k < 4; k++) {
             v[nv++] = sample(col, 0, rows[i], starts[i], outward, k);
         }
@@ -1276,7 +1283,7 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
     const int64_t p100 = 100 * (int64_t)v[lo] + (rem ? rem * ((int64_t)v[lo + 1] - v[lo]) : 0);
     const int64_t thr400 = imax64(400 * K(EUBAND_MIN_COLOUR), p100);
     int32_t *keep_rows = wk->scan.rows;
-    int64_t *outers = wk->scan.start[1];
+    int32_t *outers = wk->scan.start[1];
     int m = 0;
     for (int i = 0; i < n; i++) {
 #define STRONG(k) (200 * (int64_t)sample(col, 0, rows[i], starts[i], outward, (k)) >= thr400)
@@ -1300,7 +1307,7 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
         const int64_t run = end - first;
         if (run * den >= K(EUBAND_MIN_RUN_PM) * h2 && run * den <= K(EUBAND_MAX_RUN_PM) * h2 && end < length - 1) {
             keep_rows[m] = rows[i];
-            outers[m++] = starts[i] + outward * end;
+            outers[m++] = (int32_t)(starts[i] + outward * end);
         }
     }
     if (m < minp || 1000 * (int64_t)m < K(EUBAND_MIN_SHARE_PM) * n) {
@@ -1335,9 +1342,9 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
     }
     const int64_t bh = g->box[3] - g->box[1] + 1;
     const int64_t closing = closing_size(bh);
-    channel_plane(r, cc, wk->plane);
+    channel_plane(r, cc, wk->u.plane);
     close_plane(wk, r->h, r->w, closing);
-    const plane_t pl = {wk->plane, r, r->h, r->w, wk->line};
+    const plane_t pl = {wk->u.plane, r, r->h, r->w, wk->line};
     const coarse_levels_t lv = {imax64(2, round_half_even(K(BOX_FRAC_PM) * bh, 1000)), contrast, cc->surround_level};
     line_t lines[4];
     if (!coarse_outline(&pl, wk->line, g->box, &lv, fl, lines)) {
@@ -1364,7 +1371,7 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
     int all = 1;
     for (int side = 0; side < 4; side++) {
         int32_t *pos = wk->scan.pos[side], *xs = wk->scan.xs, *ys = wk->scan.ys;
-        int64_t *expected = wk->scan.expected[side];
+        int32_t *expected = wk->scan.expected[side];
         const int n = scan_lines(side, &lines[side], quad, r->h, r->w, fl, pos, expected);
         const int m = scan_side(&pl, side, pos, expected, n, band, min_pm_c, level_x2, fl, xs, ys);
         res->scanned[side] = n;
@@ -1393,7 +1400,7 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
         for (int k = 0; k < 2; k++) {
             const int side = k == 0 ? LEFT : RIGHT;
             int32_t *rows = wk->scan.pos[side];
-            int64_t *xs = wk->scan.expected[side];
+            int32_t *xs = wk->scan.expected[side];
             const int n = scan_lines(side, &lines[side], quad, r->h, r->w, fl, rows, xs);
             fit_t moved;
             if (colour_band_side(wk, &col, rows, xs, n, k == 0 ? -1 : 1, ln[1] + ln[3], fl, &moved)) {

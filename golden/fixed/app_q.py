@@ -8,7 +8,11 @@ dsp_side selection, IoU merge and APP_MAX_PLATES), pose of the selected plates i
 corners Q16 -> pose_px Q8 by a rounding shift; the classified type's size, or the config's plate and key),
 track (track_q.update), ttc and warn (warn_q.select_threat,
 ttc_q.for_track, warn_q.update; own motion from the last OWN_MOTION, camera health frame_received = 1,
-frame_frozen = 0, plausible = 1: the record stream has no pixels to compare), hmi (hmi_q). The stages past
+frame_frozen = FRAME_END's signature equal to the previous frame's, plausible = 1), hmi (hmi_q). Before them the
+frame's video status and the link's error counters give the app faults (VIDEO_ERROR, CAMERA_BLOCKED, LINK_ERROR:
+APP_FAULT_FRAMES bad frames in a row raise one, APP_FAULT_CLEAR_FRAMES good ones clear it; while one is active its
+FAULT replaces the warn stage's output, and flagged frames give no measurements). The local clock is the port's
+until the first TICK, then the latest TICK's (docs/dsp-link.md "Clock"). The stages past
 corners run only once configure() took an AppConfig (the link has no configuration message). WARN_INJECT is a
 test mode: it replaces the warn stage's output for its frame. HMI time is ms since the first frame, never
 decreasing; FRAME_END time drives it, and the tracker and the state machine run on it x 1000 us.
@@ -393,7 +397,7 @@ def _stage_video(a: App, video: int, luma: int, sig: int) -> int:
     elif video & L.VIDEO_MONITOR:
         if luma < BLACK_LUMA:
             cause = R_CAMERA_BLOCKED
-        if a.have_sig and sig == a.prev_sig:
+        elif a.have_sig and sig == a.prev_sig:  # black frames repeat trivially: blocked, not frozen
             a.frame_status |= F_VIDEO_BAD
             a.frozen = True
         a.have_sig, a.prev_sig = True, sig
@@ -516,6 +520,22 @@ def _on_roi(a: App, p: bytes) -> None:
     a.count["rois_ok"] += 1
 
 
+def _on_tick(a: App, t: int) -> None:
+    """The local clock becomes the TICK's time. The first TICK restarts the watchdog's quiet time (the port's
+    clock it replaces is unrelated); a step backwards or longer than APP_MAX_FRAME_STEP_MS is a time jump
+    (counted): the clock is re-based so that the quiet time carries over, as a frame time jump does not move the
+    HMI time line (a jump of hours would otherwise mean millions of heartbeats)."""
+    if not a.have_tick:
+        a.last_frame_local = t
+    else:
+        d = (t - a.tick_ms) & 0xFFFFFFFF
+        if d > MAX_FRAME_STEP_MS:
+            a.last_frame_local = (a.last_frame_local + d) & 0xFFFFFFFF
+            a.count["time_jumps"] += 1
+    a.have_tick, a.tick_ms = True, t
+    a.count["ticks"] += 1
+
+
 def _on_message(a: App, now_ms: int) -> int:
     m = a.rx.msg
     if m.type == L.T_RECORDS:
@@ -534,8 +554,7 @@ def _on_message(a: App, now_ms: int) -> int:
         process_frame(a, fn, t, now_ms, *L.read_frame_video(m.payload))
         return EVENT_FRAME
     elif m.type == L.T_TICK:
-        a.have_tick, a.tick_ms = True, L.read_tick(m.payload)
-        a.count["ticks"] += 1
+        _on_tick(a, L.read_tick(m.payload))
         return tick(a, now_ms)
     elif m.type == L.T_STOP:
         a.stopped = True
@@ -570,7 +589,10 @@ def tick(a: App, now_ms: int) -> int:
     if not a.watchdog_fault:
         a.watchdog_fault = True
         a.count["watchdog_trips"] += 1
-        _hmi_update(a, t, H.HmiWarn(level=H.LEVEL_FAULT, reason=TABLE.const("HMI_REASON_NO_FRAMES")))
+        # frames that arrive broken are a link fault, not a camera's
+        broken = (a.rx.count.errors + a.rx.count.seq_gaps) & 0xFFFFFFFF != a.link_mark
+        _hmi_update(a, t, H.HmiWarn(level=H.LEVEL_FAULT,
+                                    reason=R_LINK_ERROR if broken else TABLE.const("HMI_REASON_NO_FRAMES")))
     else:
         dropped = a.hmi_out.dropped
         H.stream_timers(a.hmi, t, a.hmi_out)

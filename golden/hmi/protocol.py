@@ -36,7 +36,8 @@ MAX_WIRE = MAX_STUFFED + 2
 HEARTBEAT_PERIOD_MS = 100  # both ends send a HEARTBEAT this often
 LINK_TIMEOUT_MS = 300  # device: no valid frame for this long -> fault display
 STARTUP_TIMEOUT_MS = 2000  # device: no valid frame at all this long after power-up -> fault display
-ALERT_REPEAT_MS = 200  # DSP: repeat the current ALERT_STATE this often while level != NONE
+ALERT_REPEAT_MS = 100  # DSP: repeat the current ALERT_STATE this often while level != NONE (100: a change lost
+# to a line error arrives with the next copy within 100 ms, two lost copies within the 200 ms of issue 8)
 ALERT_HOLD_MS = 1000  # device: an active alert with no ALERT_STATE for this long is dropped (stale)
 ACK_TIMEOUT_MS = 50  # DSP: a reliable frame not ACKed within this is retransmitted
 MAX_RETRIES = 3  # retransmissions after the first attempt; then the send has failed

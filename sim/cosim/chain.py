@@ -48,15 +48,15 @@ from sim.cosim.latency import TICKS_PER_INSN, fpga_clock, frame_row
 from sim.cosim.serial_link import SerialRelay
 from sim.fw import pipeline as P
 
-FPGA_KINDS = ("rtl", "hls")
-DSP_KINDS = ("qemu", "host")
+FPGA_KINDS = ("rtl", "hls", "golden")
+DSP_KINDS = ("qemu", "host", "twin")
 REPO = Path(__file__).resolve().parents[2]
 
 
 @dataclass(frozen=True)
 class ChainOptions:
-    fpga: str = "rtl"  # rtl (Verilator harness) | hls (the HLS C model)
-    dsp: str = "qemu"  # qemu (target firmware on netduinoplus2) | host (host build)
+    fpga: str = "rtl"  # rtl (Verilator harness) | hls (the HLS C model) | golden (golden/locate)
+    dsp: str = "qemu"  # qemu (target firmware on netduinoplus2) | host (host build) | twin (app_q.py)
     faults: tuple[Any, ...] = ()  # sim.cosim.faults.Fault
     waves: Path | None = None  # FST of the first frame's RTL run
     progress: bool = True
@@ -67,9 +67,11 @@ class ChainOptions:
 
     def check(self) -> None:
         if self.fpga not in FPGA_KINDS:
-            raise ValueError(f"unknown --fpga {self.fpga!r}: use rtl (Verilator harness) or hls (HLS C model)")
+            raise ValueError(f"unknown --fpga {self.fpga!r}: use rtl (Verilator harness), hls (HLS C model) or "
+                             "golden (golden's numpy locator)")
         if self.dsp not in DSP_KINDS:
-            raise ValueError(f"unknown --dsp {self.dsp!r}: use qemu (target firmware in QEMU) or host (host build)")
+            raise ValueError(f"unknown --dsp {self.dsp!r}: use qemu (target firmware in QEMU), host (host build) or "
+                             "twin (golden's bit-true DSP twin)")
 
 
 # ------------------------------------------------------------------------------------------------ faults
@@ -137,6 +139,7 @@ class FrameJob:
     state_in: LocatorState
     state_out: LocatorState
     rendered_s: float = 0.0
+    video: Any = None  # the VideoFrame the camera delivered (its line packets, for a malformed frame)
 
 
 @dataclass
@@ -210,6 +213,22 @@ def _state_diff(got: LocatorState, want: LocatorState) -> str | None:
 
 
 Put = Callable[[FrameJob, "Future[FpgaOut]"], None]  # hands a frame's pending FPGA result to the DSP stage
+
+
+class GoldenSide:
+    """Golden's FPGA side itself (the records record() got from golden/locate on the delivered frame)."""
+
+    def submit(self, job: FrameJob, out: Put) -> None:
+        fut: Future[FpgaOut] = Future()
+        w = job.golden_records
+        fut.set_result(FpgaOut(None, []) if job.rgb is None or w is None else FpgaOut(w, _rois(job.rgb, w)))
+        out(job, fut)
+
+    def flush(self, out: Put) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
 
 
 class HlsSide:
@@ -297,13 +316,17 @@ class RtlSide:
         try:
             rj: list[Job | None] = []
             for j in jobs:
-                if j.rgb is None or j.aborted:
+                if j.rgb is None:
                     rj.append(None)
                     continue
                 p = d / f"f{j.f.number:05d}.rgb"
                 p.write_bytes(np.ascontiguousarray(j.rgb, dtype=np.uint8).tobytes())
                 h, w = j.rgb.shape[:2]
-                rj.append(Job(p, d / f"o{j.f.number:05d}", w, h, words, j.state_in))
+                lines = None
+                if j.aborted:  # the camera's malformed line packets go to the RTL as such: it must abort
+                    F = faults_module()
+                    lines = F.rtl_job_lines(j.video) if F is not None else None
+                rj.append(Job(p, d / f"o{j.f.number:05d}", w, h, words, j.state_in, line_lengths=lines))
             real = [x for x in rj if x is not None]
             if real:
                 run_jobs(real, waves=None if waves is None else str(waves))
@@ -317,6 +340,9 @@ class RtlSide:
                 wire = (x.out_dir / "records.bin").read_bytes()
                 s = read_stats(x.out_dir)
                 got = LocatorState(s["frame_count"], s["prev_mean"] if s["has_prev"] else None)
+                if j.aborted and not wire:  # aborted as golden's rule says: no records, nothing to cut
+                    outs.append(FpgaOut(None, [], s, _state_diff(got, j.state_out), wall))
+                    continue
                 outs.append(FpgaOut(wire, _rois(j.rgb, wire), s, _state_diff(got, j.state_out), wall))
             return outs
         finally:
@@ -381,8 +407,8 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
     if isinstance(dsp, D.DspQemu):
         dsp.elf = D.build_target(cfg)
     timing["dsp_build_s"] = time.perf_counter() - t0
-    fpga: RtlSide | HlsSide = RtlSide(work, opts.rtl_batch, opts.rtl_workers, opts.waves) \
-        if opts.fpga == "rtl" else HlsSide()
+    fpga: RtlSide | HlsSide | GoldenSide = RtlSide(work, opts.rtl_batch, opts.rtl_workers, opts.waves) \
+        if opts.fpga == "rtl" else HlsSide() if opts.fpga == "hls" else GoldenSide()
     timing["fpga_build_s"] = time.perf_counter() - t0 - timing["dsp_build_s"]
 
     n_frames = spec.frames
@@ -421,44 +447,64 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
                 bar_d.update(1)
         except BaseException as e:  # noqa: BLE001 -- re-raised in the main thread
             errors.append(e)
-            while True:  # unblock the renderer
+            while True:  # unblock the renderer until the main thread ends the run
                 ahead.release()
                 try:
-                    if q.get_nowait() is None:
+                    if q.get(timeout=0.05) is None:
                         return
                 except queue.Empty:
-                    time.sleep(0.05)
+                    pass
+
+    def send_ticks(job: FrameJob) -> None:
+        """A dropout: no frame, so the FPGA side sends only the co-simulation clock, a TICK every
+        TICK_STEP_MS of scenario time until the next frame; HMI bytes they cause go out at their time."""
+        from sim.fw.linkgen import tick_times
+
+        t_next = round((job.f.number + 1) * 1000.0 / spec.fps)
+        for u in [job.f.time_ms, *tick_times(job.f.time_ms, t_next)]:
+            c, state["seq"] = P.pack_tick(u, state["seq"])
+            dsp.send(injector.link(u / 1000.0, c), u, ack="none")
+            emit(u / 1000.0, u / 1000.0)
+
+    def emit(t_s: float, t_emit: float) -> bytes:
+        all_hmi = dsp.hmi_bytes_so_far()
+        new, state["hmi_len"] = all_hmi[state["hmi_len"]:], len(all_hmi)
+        tr = time.perf_counter()
+        relay.advance(t_s)
+        relay.deliver(t_emit, new)
+        state["relay_s"] += time.perf_counter() - tr
+        return new
 
     def dsp_frame(job: FrameJob, out: FpgaOut) -> FrameTrace:
+        from golden.locate import frame_monitor as FM
+
         f = job.f
         eq, diff = check_records(job.golden_records, out.records)
         golden_chunk, _ = P.pack_frame(f, state["seq"], tick=tick)
-        chunk = b""
-        if job.rgb is not None:
-            fin = replace(f, records=out.records if out.records is not None else b"", rois=out.rois)
-            if out.records is None:  # an aborted frame: FRAME_END alone (helper D's video error goes here)
-                fin = replace(fin, records=b"", rois=[])
-            chunk, state["seq"] = P.pack_frame(fin, state["seq"], tick=tick)
-        sent = injector.link(job.t_s, chunk) if chunk else b""
         reset = injector.dsp_reset_between(state["t_prev"], job.t_s)
         state["t_prev"] = job.t_s
         td = time.perf_counter()
         if reset:
             dsp.reset()
-        ack = dsp.send(sent, f.time_ms, ack_required=sent == chunk) if sent else None
-        all_hmi = dsp.hmi_bytes_so_far()
-        new, state["hmi_len"] = all_hmi[state["hmi_len"]:], len(all_hmi)
+        chunk, ack = b"", None
+        if job.rgb is None:
+            send_ticks(job)
+        else:
+            video = FM.ABORTED_FRAME if job.aborted else f.video if fault_free else FM.monitor(job.rgb)
+            fin = replace(f, records=out.records or b"", rois=out.rois, video=video)
+            chunk, state["seq"] = P.pack_frame(fin, state["seq"], tick=tick)
+            sent = injector.link(job.t_s, chunk)
+            ack = dsp.send(sent, f.time_ms, ack="required" if sent == chunk else "maybe")
         dt_dsp = time.perf_counter() - td
         state["dsp_s"] += dt_dsp
         rtl_cycles = out.stats["latency"] if out.stats else None
         fw_ticks = int(ack["cycles"]) if ack is not None and isinstance(dsp, D.DspQemu) and opts.icount else None
-        lat = frame_row(f.number, job.t_s, rtl_cycles, fw_ticks, len(new), mhz)
+        n_new = len(dsp.hmi_bytes_so_far()) - state["hmi_len"]
+        lat = frame_row(f.number, job.t_s, rtl_cycles, fw_ticks, n_new, mhz)
         t_emit = job.t_s + (0.0 if rtl_cycles is None else rtl_cycles / (mhz * 1e6)) + \
             (0.0 if fw_ticks is None else fw_ticks / TICKS_PER_INSN / 168e6)
         tr = time.perf_counter()
-        relay.advance(job.t_s)
-        relay.deliver(t_emit, new)
-        state["relay_s"] += time.perf_counter() - tr
+        new = emit(job.t_s, t_emit)
         return FrameTrace(f.number, job.t_s, f.time_ms, job.rgb is not None, job.aborted, eq, diff, out.state_diff,
                           len(chunk), chunk == golden_chunk, len(out.rois), ack, new, t_emit if new else None, lat,
                           reset, {"render_s": job.rendered_s, "fpga_s": out.wall_s, "dsp_s": dt_dsp,
@@ -487,7 +533,7 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
             g_rec, s_out = _golden_on(delivered, ab, s_in)
             gstate[0] = s_out
         now = time.perf_counter()
-        job = FrameJob(f, t, delivered, ab, g_rec, s_in, s_out, now - t_last[0])
+        job = FrameJob(f, t, delivered, ab, g_rec, s_in, s_out, now - t_last[0], vf)
         t_last[0] = now
         ahead.acquire()
         fpga.submit(job, put)
@@ -510,6 +556,7 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
         dsp_exit = dsp.stop() if isinstance(dsp, D.DspQemu) else 0
         relay.finish(max(rec.trial.end_time_s, relay.line_free_s))
     finally:
+        q.put(None)  # ends the DSP thread on any exit
         bar_r.close()
         bar_d.close()
         fpga.close()

@@ -19,6 +19,9 @@ and the relay can send them at that frame's time.
 
 from __future__ import annotations
 
+import fcntl
+import struct
+import termios
 import time
 from pathlib import Path
 from typing import Any, Protocol
@@ -40,7 +43,7 @@ class Dsp(Protocol):
     name: str
 
     def start(self) -> dict[str, int]: ...
-    def send(self, chunk: bytes, t_ms: int, *, ack_required: bool = True) -> dict[str, int] | None: ...
+    def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None: ...
     def hmi_bytes_so_far(self) -> bytes: ...
     def reset(self) -> None: ...
     def stop(self) -> int: ...
@@ -74,13 +77,56 @@ class DspHost:
         self.tx += self.app.tx_drain()
         return {}
 
-    def send(self, chunk: bytes, t_ms: int, *, ack_required: bool = True) -> dict[str, int] | None:
+    def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None:
         pos, before = 0, len(_frame_acks(L.split_replies(bytes(self.tx))))
         while pos < len(chunk):
             _, n = self.app.rx(chunk, t_ms, pos)
             pos += n
         self.hmi += self.app.hmi_drain()
         self.tx += self.app.tx_drain()
+        acks = _frame_acks(L.split_replies(bytes(self.tx)))
+        return acks[-1] if len(acks) > before else None
+
+    def hmi_bytes_so_far(self) -> bytes:
+        return bytes(self.hmi)
+
+    def reset(self) -> None:
+        self.start()
+
+    def stop(self) -> int:
+        return 0
+
+    def close(self) -> None:
+        self.app = None
+
+
+class DspTwin:
+    """Golden's bit-true DSP twin (golden/fixed/app_q.py), the firmware's specification, as the DSP."""
+
+    name = "twin"
+
+    def __init__(self, cfg: A.AppConfig, profile: int = 0) -> None:
+        self.cfg = cfg
+        self.profile = profile
+        self.app: Any = None
+        self.hmi = bytearray()
+        self.tx = bytearray()
+
+    def start(self) -> dict[str, int]:
+        self.app = A.App()
+        A.init(self.app, self.profile)
+        if A.configure(self.app, self.cfg) != A.CFG_OK:
+            raise DspError("the twin refused the scenario's configuration")
+        self.tx += A.tx_drain(self.app)
+        return {}
+
+    def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None:
+        pos, before = 0, len(_frame_acks(L.split_replies(bytes(self.tx))))
+        while pos < len(chunk):
+            _, n = A.rx(self.app, chunk, t_ms, pos)
+            pos += n
+        self.hmi += A.hmi_drain(self.app)
+        self.tx += A.tx_drain(self.app)
         acks = _frame_acks(L.split_replies(bytes(self.tx)))
         return acks[-1] if len(acks) > before else None
 
@@ -104,6 +150,20 @@ def build_target(cfg: A.AppConfig) -> Path:
     return pipeline.build_preset_target(cfg, COSIM_BUILD, extra=WATCHDOG_EXTRA)
 
 
+def boost_io_thread(pid: int, nice: int = -5) -> bool:
+    """Raise the priority of QEMU's main thread (its I/O loop; on Linux a nice value is per thread, and the
+    main thread's id is the pid) when allowed. The emulated USART takes one byte per main-loop wake-up, so on a
+    loaded host the link runs at the pace that thread gets scheduled; it sleeps between bytes, so this costs
+    others little. The vCPU thread (busy polling the USART) keeps its nice value. False when not permitted."""
+    import os
+
+    try:
+        os.setpriority(os.PRIO_PROCESS, pid, nice)
+    except (OSError, AttributeError):
+        return False
+    return True
+
+
 class DspQemu:
     """The target build on QEMU netduinoplus2, -icount shift=0 by default: FRAME_ACK.cycles then counts SysTick
     at 168 MHz with 1 ns of virtual time per instruction, i.e. 0.168 x the instructions of the frame."""
@@ -118,7 +178,6 @@ class DspQemu:
         self.elf = elf
         self.q: Any = None
         self.seq = 0  # link seq for STOP
-        self.hmi_frames = 0  # HMI frames announced by FRAME_ACKs since boot
         self.hmi_prefix = b""  # HMI bytes of QEMU instances before the last reset
         self.acks_seen = 0
 
@@ -132,35 +191,61 @@ class DspQemu:
             ready = self.q.wait_ready(30.0)
         except QemuError as e:
             raise DspError(str(e)) from None
-        self.hmi_frames = 0
+        boost_io_thread(self.q.proc.pid)
         self.acks_seen = 0
         return ready
 
     def _acks(self) -> list[dict[str, int]]:
         return _frame_acks(self.q.replies())
 
-    def send(self, chunk: bytes, t_ms: int, *, ack_required: bool = True) -> dict[str, int] | None:
-        """ack_required False: the chunk may legitimately get no FRAME_ACK (its FRAME_END was corrupted on the
-        link, or there was none); the wait is then bounded by the UART's time for the chunk."""
+    def _unread(self) -> int:
+        """Link bytes QEMU has not taken off its socket yet (TIOCOUTQ/SIOCOUTQ on our end): the emulated
+        USART takes one byte at a time as the firmware reads it, so 0 means the firmware has (almost) all."""
+        buf = fcntl.ioctl(self.q.socks["link"].fileno(), termios.TIOCOUTQ, struct.pack("i", 0))
+        return int(struct.unpack("i", buf)[0])
+
+    def _drain(self, limit_s: float) -> None:
+        end = time.monotonic() + limit_s
+        while self._unread() > 0 and time.monotonic() < end and self.q.proc.poll() is None:
+            time.sleep(0.002)
+
+    def _settle(self, quiet_s: float = 0.02, limit_s: float = 0.5) -> None:
+        """Until the HMI output holds only whole frames (two 0x00 each) and has been quiet for quiet_s."""
+        end = time.monotonic() + limit_s
+        last, since = -1, time.monotonic()
+        while time.monotonic() < end:
+            d = self.q.hmi_bytes()
+            if len(d) != last:
+                last, since = len(d), time.monotonic()
+            elif time.monotonic() - since >= quiet_s and d.count(0) % 2 == 0:
+                return
+            time.sleep(0.002)
+
+    def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None:
+        """ack: "required" (a frame ending in FRAME_END: no FRAME_ACK is an error), "maybe" (a frame the fault
+        injector changed: its FRAME_END may be gone) or "none" (TICKs only)."""
         if not chunk:
             return None
+        z0 = self.q.hmi_bytes().count(0)
         self.q.send(chunk)
         want = self.acks_seen + 1
-        wait = self.timeout_s if ack_required else 5.0 + len(chunk) / 10_000
-        ok = self.q.link.wait_for(lambda d: len(_frame_acks(L.split_replies(d))) >= want, wait)
-        if not ok:
-            if ack_required:
-                raise DspError(f"no FRAME_ACK within {wait:.0f} s for the frame at {t_ms} ms "
-                               f"({len(chunk)} link bytes)")
-            return None
-        ack = self._acks()[want - 1]
+        if ack != "required":
+            self._drain(self.timeout_s)
+            if ack == "none" or not self.q.link.wait_for(
+                    lambda d: len(_frame_acks(L.split_replies(d))) >= want, 0.3):
+                self._settle()
+                return None
+        elif not self.q.link.wait_for(lambda d: len(_frame_acks(L.split_replies(d))) >= want, self.timeout_s):
+            raise DspError(f"no FRAME_ACK within {self.timeout_s:.0f} s for the frame at {t_ms} ms "
+                           f"({len(chunk)} link bytes)")
+        got = self._acks()[want - 1]
         self.acks_seen = want
-        self.hmi_frames += int(ack["hmi_frames"])
-        need = 2 * self.hmi_frames
-        end = time.monotonic() + 10.0
-        while self.q.hmi_bytes().count(0) < need and time.monotonic() < end:
-            self.q.hmi.wait_for(lambda d: d.count(0) >= need, 0.5)
-        return ack
+        # QEMU writes the HMI bytes (USART2) before the FRAME_ACK (USART1), so they are on their way already:
+        # FRAME_ACK.hmi_frames of them at least (a TICK's own HMI frames come first), each with two 0x00
+        need = z0 + 2 * int(got["hmi_frames"])
+        self.q.hmi.wait_for(lambda d: d.count(0) >= need, 10.0)
+        self._settle(0.005, 0.2)
+        return got
 
     def hmi_bytes_so_far(self) -> bytes:
         return self.hmi_prefix + self.q.hmi_bytes()
@@ -188,4 +273,7 @@ def make_dsp(kind: str, cfg: A.AppConfig, *, icount: bool = True) -> Dsp:
         return DspHost(cfg)
     if kind == "qemu":
         return DspQemu(cfg, icount=icount)
-    raise ValueError(f"unknown --dsp {kind!r}: use qemu (the target firmware in QEMU) or host (the host build)")
+    if kind == "twin":
+        return DspTwin(cfg)
+    raise ValueError(f"unknown --dsp {kind!r}: use qemu (the target firmware in QEMU), host (the host build) or "
+                     "twin (golden's bit-true DSP twin)")

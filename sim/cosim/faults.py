@@ -6,8 +6,8 @@ streams, seeded and deterministic. The chain (sim/cosim/chain.py) asks a FaultIn
 | dropout | camera -> FPGA | no frame in [start, end) (video() returns None) | - |
 | frozen | camera -> FPGA | every frame in [start, end) repeats the last frame before start | - |
 | black | camera -> FPGA | all-zero frames (a covered lens) | - |
-| malformed_lines | camera -> FPGA | line packets of wrong lengths: the locator aborts the frame | fraction of lines hit (0: one line a frame) |
-| link_corrupt | FPGA -> DSP | one bit flipped in link frames | fraction of link frames hit (0: all) |
+| malformed_lines | camera -> FPGA | line packets of wrong lengths: the frame is aborted | lines hit (0: one) |
+| link_corrupt | FPGA -> DSP | one bit flipped in link frames | frames hit (0: all) |
 | serial_bit_errors | DSP -> HMI | every data bit flipped with probability rate | bit error rate (> 0) |
 | serial_drop | DSP -> HMI | every byte dropped with probability rate | drop probability (> 0) |
 | hmi_disconnect | DSP -> HMI | the relay passes nothing (the cable is out) | - |
@@ -28,6 +28,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+
+from golden.fixed import link_q as L
 
 KINDS = ("dropout", "frozen", "black", "malformed_lines", "link_corrupt", "serial_bit_errors", "serial_drop",
          "hmi_disconnect", "dsp_reset")
@@ -131,8 +133,11 @@ def rtl_job_lines(frame: VideoFrame) -> tuple[int, ...] | None:
     through the rows; a longer packet repeats the row's last pixel)."""
     if frame.line_lengths is None:
         return None
-    if any(n < 0 for n in frame.line_lengths):
-        raise FaultError("line lengths must be >= 0")
+    if len(frame.line_lengths) != frame.rgb.shape[0] or any(n < 0 for n in frame.line_lengths):
+        # a frame cut short is aborted only by the next frame's start (err_sof_mid), a frame with extra lines
+        # completes and drops the rest (err_orphan): one job cannot show either, so the harness takes H packets
+        raise FaultError(f"the RTL harness takes {frame.rgb.shape[0]} line packets of >= 0 pixels, got "
+                         f"{len(frame.line_lengths)}")
     return tuple(int(n) for n in frame.line_lengths)
 
 
@@ -183,7 +188,8 @@ class FaultInjector:
 
     def link(self, t_s: float, data: bytes) -> bytes:
         """One frame's FPGA -> DSP bytes: under link_corrupt one bit flipped in each hit link frame (a byte between
-        its delimiters), so the DSP's CRC rejects it."""
+        its delimiters), so the DSP's CRC rejects it. TICKs pass untouched: they stand for the DSP's own clock,
+        which a bad link does not stop (docs/dsp-link.md "Clock")."""
         f = self._on("link_corrupt", t_s)
         if f is None or not data:
             return data
@@ -191,6 +197,8 @@ class FaultInjector:
         rng = self._rng_link
         zeros = [i for i, b in enumerate(d) if b == 0]
         for a, b in zip(zeros, zeros[1:], strict=False):
+            if b - a > 2 and d[a + 2] == L.T_TICK:  # version, type: a TICK's type byte is never stuffed
+                continue
             if b - a > 1 and (f.rate == 0.0 or rng.random() < f.rate):
                 i = int(rng.integers(a + 1, b))
                 d[i] ^= 1 << int(rng.integers(0, 8))

@@ -211,6 +211,8 @@ def _level_steps(events: list[Any], end_s: float) -> tuple[list[float], list[int
     for e in events:
         if e.kind == "display":
             v = LEVEL_VALUE.get(str(e.data["level"]), 0)
+            if v == 0 and e.data.get("fault_display"):
+                v = LEVEL_VALUE["FAULT"]  # what the device shows: a warning first, else the fault
             if v != lv[-1]:
                 ts.append(e.t)
                 lv.append(v)

@@ -41,7 +41,9 @@ class SerialRelay:
     def __init__(self, profile: Profile | int, injector: Any = None, *, baud: int = BAUD, pty: bool = True) -> None:
         self.baud = baud
         self.injector = injector
-        self.dev = HmiDevice(profile)
+        # the device takes the DSP heartbeat's alert/fault bits as state (docs/hmi-protocol.md "Heartbeat
+        # state"): a lost ALERT_STATE or FAULT frame under bit errors still reaches it
+        self.dev = HmiDevice(profile, follow_dsp_status=True)
         self.dev.start(0.0)
         self.now = 0.0  # scenario time the device has been run up to
         self.line_free_s = 0.0  # when the line is idle again

@@ -146,7 +146,8 @@ def run() -> dict[str, Any]:
                    "frame_ok": ms(whole4) <= BUDGET_MS, "flash_bytes": size["flash_bytes"],
                    "flash_budget": FLASH_BUDGET, "flash_ok": size["flash_bytes"] < FLASH_BUDGET,
                    "ram_static_bytes": size["ram_static_bytes"], "ram_budget": RAM_BUDGET,
-                   "ram_ok": size["ram_static_bytes"] < RAM_BUDGET, "stack_bytes": size["stack_bytes"]},
+                   "ram_ok": size["ram_static_bytes"] < RAM_BUDGET, "stack_bytes": size["stack_bytes"],
+                   "sram_static_bytes": size["sram_static_bytes"], "ccm_bytes": size["ccm_bytes"]},
     }
 
 
@@ -162,10 +163,13 @@ def markdown(r: dict[str, Any]) -> str:
     lines += ["", "| budget | used | limit | within |", "|---|---|---|---|",
               f"| frame, 4 candidates | {b['frame_4_candidates_ms']} ms | {b['frame_ms']} ms | {ok[b['frame_ok']]} |",
               f"| flash | {b['flash_bytes']} B | {b['flash_budget']} B | {ok[b['flash_ok']]} |",
-              f"| static RAM | {b['ram_static_bytes']} B | {b['ram_budget']} B | {ok[b['ram_ok']]} |", "",
+              f"| static RAM (SRAM {b['sram_static_bytes']} B + CCM {b['ccm_bytes']} B) | {b['ram_static_bytes']} B "
+              f"| {b['ram_budget']} B | {ok[b['ram_ok']]} |", "",
               "Instructions from SysTick under -icount shift=0 (0.168 SysTick cycles per instruction); CPI 1 is a "
-              "floor for the real part. Static RAM: the corners work area (CORNERS_MAX_ROI_PIXELS) and the link "
-              "buffer (LINK_MAX_PAYLOAD) are most of it.", ""]
+              "floor for the real part. Static RAM: the link buffer (LINK_MAX_PAYLOAD) and the one work area of "
+              "rank and corners (sized by LINK_ROI_MAX_PIXELS) are most of it; the stack (what SRAM has left, "
+              f"{b['stack_bytes']} B) is not counted. QEMU's netduinoplus2 does not model the CCM (an access "
+              "faults), so nothing is placed there.", ""]
     return "\n".join(lines)
 
 

@@ -39,6 +39,7 @@ from golden.fixed import corners_q as CQ
 from golden.fixed import link_q as L
 from golden.fixed import rank_q as RQ
 from golden.formats import TABLE
+from golden.locate import frame_monitor as FM
 from golden.locate import records as rec
 
 MAX_ROIS = TABLE.const("LINK_MAX_ROIS")
@@ -79,6 +80,7 @@ class FrameIn:
     golden_level: int = 0
     golden_track: int = 0
     golden_ttc_s: float = math.inf  # golden's warning TTC (inf when not valid)
+    video: FM.VideoStatus = FM.NONE  # the FPGA frame monitor's status for FRAME_END
 
 
 @dataclass
@@ -130,7 +132,8 @@ def record(spec: Any, trial: int = 0, *, on_frame: FrameHook | None = None,
             st = result.stages
             k = len(frames)
             wire = rec.pack(rec.FrameResult(st.header, st.records))
-            frames.append(FrameIn(k, round(k * 1000.0 / spec.fps), wire, cut_rois(rgb, st.records)))
+            frames.append(FrameIn(k, round(k * 1000.0 / spec.fps), wire, cut_rois(rgb, st.records),
+                                  video=FM.monitor(rgb)))
             if on_frame is not None:
                 on_frame(frames[-1], rgb, state_in, self.state)
             return list(result.plates)
@@ -184,25 +187,32 @@ def _q(x: float, frac: int, lo: int, hi: int) -> int:
 def pack_frame(f: FrameIn, seq: int, *, tick: bool = False, inject: bytes | None = None,
                time_ms: int | None = None) -> tuple[bytes, int]:
     """One frame's link messages as one chunk, from link seq `seq`; returns the chunk and the next seq.
-    tick: a TICK(frame time) first (the co-simulation's time-stepped DSP clock, when link_q has TICK)."""
+    tick: a TICK(frame time) first (the co-simulation's time-stepped DSP clock). A frame the locator aborted
+    (f.video has the aborted bit) has no RECORDS and no ROIs: the FPGA sends nothing for it but FRAME_END."""
     speed, yaw, acc = f.own
     own = L.pack(L.OWN_MOTION, speed=_q(speed, _SPEED_Q, 0, 0xFFFF), yaw_rate=_q(yaw, _YAW_Q, -0x8000, 0x7FFF),
                  accel=_q(acc, _ACCEL_Q, -0x8000, 0x7FFF), valid=7)
     t = (f.time_ms if time_ms is None else time_ms) & 0xFFFFFFFF
     msgs = []
     if tick:
-        msgs.append((L.T_TICK, L.pack(L.TICK, time_ms=t)))  # type: ignore[attr-defined]
-    msgs.append((L.T_RECORDS, f.records))
-    msgs += [(L.T_ROI, L.pack_roi(f.number, k, x0, y0, w, h, px)) for k, x0, y0, w, h, px in f.rois]
+        msgs.append((L.T_TICK, L.pack(L.TICK, time_ms=t)))
+    if not f.video.video & FM.ABORTED:
+        msgs.append((L.T_RECORDS, f.records))
+        msgs += [(L.T_ROI, L.pack_roi(f.number, k, x0, y0, w, h, px)) for k, x0, y0, w, h, px in f.rois]
     msgs.append((L.T_OWN_MOTION, own))
     if inject is not None:
         msgs.append((L.T_WARN_INJECT, inject))
-    msgs.append((L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=f.number, time_ms=t)))
+    msgs.append((L.T_FRAME_END, L.pack(L.FRAME_END, frame_number=f.number, time_ms=t, **f.video.fields())))
     c = bytearray()
     for mtype, payload in msgs:
         c += L.put_frame(mtype, seq & 0xFF, payload)
         seq += 1
     return bytes(c), seq
+
+
+def pack_tick(time_ms: int, seq: int) -> tuple[bytes, int]:
+    """A TICK alone (the co-simulation clock while no frame comes); returns it and the next seq."""
+    return L.put_frame(L.T_TICK, seq & 0xFF, L.pack(L.TICK, time_ms=time_ms & 0xFFFFFFFF)), seq + 1
 
 
 def link_frames(r: Recording, *, inject: dict[int, bytes] | None = None,

@@ -2,9 +2,10 @@
 
     python sim/fw/size_report.py SECTIONS.txt LINKER.ld OUT.json OUT.txt
 
-Flash = every section loaded from flash (vector table, code and constants, .data's initial values); RAM =
-.data + .bss (static), and the stack is what is left of RAM above them. Standard library only (the firmware
-Makefile runs it with any python3).
+Flash = every section loaded from flash (vector table, code and constants, .data's initial values); SRAM =
+.data + .bss (static), and the stack is what is left of SRAM above them; CCM = the .ccm section (the core-coupled
+64 KB at 0x10000000, if the linker script has it: statics the firmware places there). ram_static_bytes is SRAM +
+CCM, the figure the RAM budget counts. Standard library only (the firmware Makefile runs it with any python3).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from pathlib import Path
 
 FLASH_SECTIONS = (".isr_vector", ".text", ".preinit_array", ".init_array", ".fini_array", ".ARM.exidx", ".data")
 RAM_SECTIONS = (".data", ".bss")
+CCM_SECTIONS = (".ccm",)
 
 
 def memory_lengths(ld: str) -> dict[str, int]:
@@ -33,17 +35,20 @@ def report(sections_txt: str, ld: str) -> dict[str, object]:
             sizes[parts[0]] = int(parts[1])
     mem = memory_lengths(ld)
     flash = sum(sizes.get(s, 0) for s in FLASH_SECTIONS)
-    ram = sum(sizes.get(s, 0) for s in RAM_SECTIONS)
-    return {"flash_bytes": flash, "flash_total": mem.get("FLASH", 0), "ram_static_bytes": ram,
-            "ram_total": mem.get("RAM", 0), "stack_bytes": mem.get("RAM", 0) - ram,
-            "sections": {k: v for k, v in sizes.items() if k in FLASH_SECTIONS + RAM_SECTIONS}}
+    sram = sum(sizes.get(s, 0) for s in RAM_SECTIONS)
+    ccm = sum(sizes.get(s, 0) for s in CCM_SECTIONS)
+    return {"flash_bytes": flash, "flash_total": mem.get("FLASH", 0), "ram_static_bytes": sram + ccm,
+            "sram_static_bytes": sram, "ccm_bytes": ccm, "ccm_total": mem.get("CCM", 0),
+            "ram_total": mem.get("RAM", 0), "stack_bytes": mem.get("RAM", 0) - sram,
+            "sections": {k: v for k, v in sizes.items() if k in FLASH_SECTIONS + RAM_SECTIONS + CCM_SECTIONS}}
 
 
 def text(r: dict[str, object]) -> str:
     f, ft, m, mt = r["flash_bytes"], r["flash_total"], r["ram_static_bytes"], r["ram_total"]
     assert isinstance(f, int) and isinstance(ft, int) and isinstance(m, int) and isinstance(mt, int)
     return (f"pfcw.elf (STM32F405): flash {f} B of {ft} B ({100 * f / max(ft, 1):.1f} %), "
-            f"RAM {m} B static of {mt} B ({100 * m / max(mt, 1):.1f} %), stack {r['stack_bytes']} B\n")
+            f"RAM {m} B static (SRAM {r['sram_static_bytes']} B of {mt} B, CCM {r['ccm_bytes']} B), "
+            f"stack {r['stack_bytes']} B\n")
 
 
 def main(argv: list[str]) -> None:

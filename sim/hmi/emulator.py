@@ -28,6 +28,7 @@ from golden.hmi.protocol import (
     AlertState,
     Config,
     DeviceStatus,
+    DspStatus,
     Fault,
     FaultCode,
     Frame,
@@ -56,7 +57,7 @@ class HmiDevice:
     def __init__(self, profile: Profile | int = Profile.PAPER, *, link_timeout_s: float = LINK_TIMEOUT_MS / 1000,
                  startup_timeout_s: float = STARTUP_TIMEOUT_MS / 1000,
                  heartbeat_period_s: float = HEARTBEAT_PERIOD_MS / 1000,
-                 alert_hold_s: float = ALERT_HOLD_MS / 1000) -> None:
+                 alert_hold_s: float = ALERT_HOLD_MS / 1000, follow_dsp_status: bool = False) -> None:
         if min(link_timeout_s, startup_timeout_s, heartbeat_period_s, alert_hold_s) <= 0:
             raise ValueError("timeouts and periods must be > 0")
         self.profile = Profile(profile)
@@ -67,6 +68,11 @@ class HmiDevice:
         self.startup_timeout_s = startup_timeout_s
         self.heartbeat_period_s = heartbeat_period_s
         self.alert_hold_s = alert_hold_s
+        # docs/hmi-protocol.md "Heartbeat state": the DSP heartbeat's ALERT_ACTIVE and FAULT_ACTIVE bits end an
+        # alert and raise or clear the fault display whose own frame a line error destroyed
+        self.follow_dsp_status = follow_dsp_status
+        self.status_fault = False  # FAULT_ACTIVE seen in a heartbeat without a FAULT frame: code unknown
+        self.peer_uptime_ms: int | None = None  # the DSP's last heartbeat uptime (a step back: it restarted)
         self.decoder = FrameDecoder()
         self.events: list[Event] = []
         self.counters: Counter[str] = Counter()
@@ -136,7 +142,7 @@ class HmiDevice:
 
     @property
     def fault_display(self) -> bool:
-        return self.link == "lost" or bool(self.faults)
+        return self.link == "lost" or bool(self.faults) or self.status_fault
 
     @property
     def level(self) -> WarningLevel:
@@ -171,6 +177,13 @@ class HmiDevice:
         if isinstance(msg, Heartbeat):
             self.peer_status = msg.status
             self.counters["heartbeats"] += 1
+            last, self.peer_uptime_ms = self.peer_uptime_ms, msg.uptime_ms
+            if last is not None and (last - msg.uptime_ms) & 0xFFFFFFFF < 0x80000000 and last != msg.uptime_ms:
+                # uptime went back (not a wrap, which steps forward): the DSP restarted
+                self.counters["peer_restarts"] += 1
+                self._event(now, "peer_restart", uptime_ms=msg.uptime_ms, previous_ms=last)
+            if self.follow_dsp_status:
+                self._follow_status(msg.status, now)
             return b""
         if isinstance(msg, Ack):
             self.counters["unexpected_acks"] += 1  # the device sends nothing reliable
@@ -206,8 +219,40 @@ class HmiDevice:
             self._voice(now, a.voice)
         self._update_display(now)
 
+    def _follow_status(self, status: int, now: float) -> None:
+        """A DSP heartbeat is sent after every frame of the state it reports (golden/fixed/hmi_q.py), so a
+        contradiction means a lost frame: no ALERT_ACTIVE ends the alert (its NONE was lost; a rise is repeated
+        every ALERT_REPEAT_MS anyway), FAULT_ACTIVE without a known fault raises the display, its absence clears
+        every fault."""
+        if self.alert is not None and not status & DspStatus.ALERT_ACTIVE:
+            self.alert = None
+            self.counters["status_alert_cleared"] += 1
+            self._event(now, "alert_cleared", reason="dsp_status")
+            self._update_display(now)
+        before = self.fault_display
+        if status & DspStatus.FAULT_ACTIVE and not self.faults and not self.status_fault:
+            self.status_fault = True
+            self.counters["status_fault_raised"] += 1
+            self._event(now, "fault", code="UNKNOWN", active=True, detail=0, source="dsp_status")
+        elif not status & DspStatus.FAULT_ACTIVE and (self.faults or self.status_fault):
+            for code in list(self.faults):
+                self._event(now, "fault", code=code.name, active=False, detail=0, source="dsp_status")
+            if self.status_fault:
+                self._event(now, "fault", code="UNKNOWN", active=False, detail=0, source="dsp_status")
+            self.faults.clear()
+            self.status_fault = False
+            self.counters["status_fault_cleared"] += 1
+        else:
+            return
+        if not before and self.fault_display:
+            self._voice(now, FAULT_ALARM.voice)
+        elif before and not self.fault_display and self.link == "up":
+            self._voice(now, VoicePrompt.SYSTEM_READY)
+        self._update_display(now)
+
     def _on_fault(self, f: Fault, now: float) -> None:
-        before = bool(self.faults)
+        before = bool(self.faults) or self.status_fault
+        self.status_fault = False  # the code is known now
         if f.active:
             self.faults[f.code] = f.detail
         else:

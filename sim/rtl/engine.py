@@ -81,12 +81,19 @@ class Job:
     height: int
     config_words: list[int]
     state: LocatorState
+    line_lengths: tuple[int, ...] | None = None  # None: H lines of W pixels; else the camera's line packets
+    # (malformed video, sim/cosim/faults.rtl_job_lines): the RTL aborts the frame, no records come
 
     def line(self) -> str:
         prev = self.state.prev_mean_edge
         words = " ".join(str(w) for w in self.config_words)
+        lines = ""
+        if self.line_lengths is not None:
+            if not self.line_lengths or any(n < 0 for n in self.line_lengths):
+                raise ValueError("line_lengths: at least one packet, none of negative length")
+            lines = " lines=" + ",".join(str(int(n)) for n in self.line_lengths)
         return (f"{self.rgb_path} {self.out_dir} {self.width} {self.height} {self.state.frame_number} "
-                f"{0 if prev is None else 1} {0 if prev is None else prev} {words}")
+                f"{0 if prev is None else 1} {0 if prev is None else prev} {words}{lines}")
 
 
 def run_jobs(jobs: list[Job], max_width: int = 4096, idle: int = 0, bp: int = 0, seed: int = 1,

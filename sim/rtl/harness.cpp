@@ -3,7 +3,11 @@
 //
 // usage: harness [--idle PERCENT] [--bp PERCENT] [--seed N] [--waves FILE] JOBFILE
 // JOBFILE: one frame per line:
-//   INPUT.rgb OUTDIR W H FRAME_NUMBER HAS_PREV PREV_MEAN WORD0 .. WORD13
+//   INPUT.rgb OUTDIR W H FRAME_NUMBER HAS_PREV PREV_MEAN WORD0 .. WORD13 [lines=N0,N1,...]
+// lines=: the camera's line packets instead of H lines of W pixels (malformed video, sim/cosim/faults.py): packet
+// i carries N_i beats, the first pixels of row i mod H (past the row's end its last pixel again), tlast on its
+// last beat, tuser on the frame's first beat. The RTL aborts such a frame (docs/registers.md ERRORS) and sends
+// no records: the job ends DRAIN_CYCLES after the last beat (stats: err_flags, err_frames).
 // Every frame starts from a reset core with the state preset (st_load), so each case stands alone.
 // OUTDIR gets grey.pgm edge.pgm colour_{blue,yellow,green,white}.pbm plate_colour.pbm edge_bin.pbm
 // closed.pbm opened.pbm candidate.pbm records.bin and stats.txt (cycles, latency, state after the frame).
@@ -130,6 +134,31 @@ int main(int argc, char** argv) {
         uint32_t words[14];
         ls >> inpath >> outdir >> W >> H >> frame_number >> has_prev >> prev_mean;
         for (int i = 0; i < 14; i++) ls >> words[i];
+        std::vector<size_t> lines;
+        std::string tok;
+        if (ls >> tok) {
+            if (tok.rfind("lines=", 0) != 0) {
+                fprintf(stderr, "harness: %s: unknown job field %s\n", outdir.c_str(), tok.c_str());
+                return 2;
+            }
+            std::istringstream ns(tok.substr(6));
+            std::string v;
+            while (std::getline(ns, v, ',')) lines.push_back((size_t)strtoull(v.c_str(), nullptr, 10));
+        }
+        const bool malformed = !lines.empty();
+        if (!malformed) lines.assign((size_t)H, (size_t)W);
+        // the beats: pixel index, tuser, tlast
+        std::vector<uint32_t> beat_pix;
+        std::vector<uint8_t> beat_user, beat_last;
+        for (size_t i = 0; i < lines.size(); i++) {
+            size_t row = i % (size_t)H;
+            for (size_t j = 0; j < lines[i]; j++) {
+                size_t x = j < (size_t)W ? j : (size_t)W - 1;
+                beat_pix.push_back((uint32_t)(row * W + x));
+                beat_user.push_back(beat_pix.size() == 1);
+                beat_last.push_back(j + 1 == lines[i]);
+            }
+        }
         std::vector<uint8_t> rgb((size_t)W * H * 3);
         {
             std::ifstream f(inpath, std::ios::binary);
@@ -159,7 +188,8 @@ int main(int argc, char** argv) {
         Image grey(W, H), edge(W, H), ebin(W, H), closed(W, H), opened(W, H), cand(W, H), plate(W, H);
         Image col[4] = {Image(W, H), Image(W, H), Image(W, H), Image(W, H)};
         std::vector<uint8_t> rec;
-        size_t n = (size_t)W * H, sent = 0;
+        size_t n = beat_pix.size(), sent = 0;
+        const uint64_t DRAIN_CYCLES = 200000;
         uint64_t c_start = cycles, c_last_pix = 0, c_last_rec = 0, guard = 0;
         bool done = false;
         while (!done) {
@@ -167,10 +197,10 @@ int main(int argc, char** argv) {
             bool offer = sent < n && (idle == 0 || rnd100() >= (uint32_t)idle);
             top->s_axis_tvalid = offer;
             if (sent < n) {
-                size_t p = sent;
+                size_t p = beat_pix[sent];
                 top->s_axis_tdata = rgb[3 * p] | (rgb[3 * p + 1] << 8) | (rgb[3 * p + 2] << 16);
-                top->s_axis_tuser = (p == 0);
-                top->s_axis_tlast = ((p % W) == (size_t)W - 1);
+                top->s_axis_tuser = beat_user[sent];
+                top->s_axis_tlast = beat_last[sent];
             }
             top->m_axis_tready = (bp == 0 || rnd100() >= (uint32_t)bp);
             top->clk = 0;
@@ -204,6 +234,7 @@ int main(int argc, char** argv) {
                     done = true;
                 }
             }
+            if (malformed && sent == n && cycles - c_last_pix > DRAIN_CYCLES) break;  // aborted: no records
             if (++guard > 64ull * n + 2000000ull) {
                 fprintf(stderr, "harness: %s: timeout (no tlast)\n", outdir.c_str());
                 status = 1;
@@ -227,6 +258,7 @@ int main(int argc, char** argv) {
         }
         {
             std::ofstream f(o + "stats.txt");
+            if (rec.empty()) c_last_rec = c_last_pix;  // an aborted frame: no records, no latency
             f << "cycles " << (cycles - c_start) << "\nlast_pixel " << (c_last_pix - c_start)
               << "\nlast_record " << (c_last_rec - c_start) << "\nlatency " << (c_last_rec - c_last_pix)
               << "\nframe_count " << top->frame_count << "\nhas_prev " << (int)top->state_has_prev

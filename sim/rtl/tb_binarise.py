@@ -49,7 +49,7 @@ async def test_binarise_threshold_mean_and_state_are_golden(dut):
             if j == 3:
                 cfg = LocatorConfig(**{**cfg.to_dict(), "thr_adaptive": 0})
                 bench.set(thr_adaptive=0)
-            await bench.frame_gap()
+            await bench.frame_gap(2)  # thr is registered in two steps (multiplier, then clamp)
             thr, adaptive = edge_threshold(cfg, prev)
             assert (int(dut.bin_thr.value), int(dut.bin_thr_adaptive.value)) == (thr, adaptive), what
             edge = (rng.integers(0, 256, (h, w)) * (rng.random((h, w)) < 0.5)).astype(np.uint8)

@@ -33,8 +33,8 @@ enums:
 dsp_constants:
   - {name: CORNERS_MAX_ROI_W, value: 1024, meaning: "widest ROI the work area takes (pixels)"}
   - {name: CORNERS_MAX_ROI_H, value: 1024, meaning: "tallest ROI (rows)"}
-  - {name: CORNERS_MAX_ROI_PIXELS, value: 16384, meaning: "largest ROI w x h: one int16 plane of this many pixels in the work area (the work area is 63 KB in all: it fits the STM32F405 beside the app)"}
-  - {name: CORNERS_MAX_SAMPLES, value: 6144, meaning: "level samples per set (plate interior, ROI frame; int32 in the work area): a regular subsampling to about CORNERS_LEVEL_SAMPLES gives fewer than 6000 (4500 once the step exceeds 1) for ROIs up to 1024 px a side"}
+  - {name: CORNERS_MAX_ROI_PIXELS, value: 8192, meaning: "largest ROI w x h: one int16 plane of this many pixels in the work area; = LINK_ROI_MAX_PIXELS, the largest ROI the link carries (a larger work area would be RAM no ROI can use; the work area is 23 KB in all)"}
+  - {name: CORNERS_MAX_SAMPLES, value: 4096, meaning: "level samples per set (plate interior, ROI frame; int32, in the plane's memory, free while the levels are taken: at most CORNERS_MAX_ROI_PIXELS / 2); a regular subsampling to about CORNERS_LEVEL_SAMPLES: the interior is a tenth of the box, the frame thin (the vector suite needs up to 1968)"}
   - {name: CORNERS_LEVEL_SAMPLES, value: 1500, meaning: "target sample count of the level medians (subsampling step floor(sqrt(area / this)))"}
   - {name: CORNERS_MAX_LINES, value: 64, meaning: "fine-pass scan lines per side at most (CornerParams.max_lines)"}
   - {name: CORNERS_COARSE_MAX_LINES, value: 24, meaning: "coarse-outline scan lines per side at most"}

@@ -35,7 +35,7 @@ dsp_constants:
   - {name: HMI_MAX_PAYLOAD, value: 31, meaning: "largest HMI payload"}
   - {name: HMI_MAX_WIRE, value: 76, meaning: "largest HMI wire frame (delimiters included)"}
   - {name: HMI_HEARTBEAT_PERIOD_MS, value: 100, meaning: "heartbeats at k x this (frame time)"}
-  - {name: HMI_ALERT_REPEAT_MS, value: 200, meaning: "ALERT_STATE repeated this often while level != NONE"}
+  - {name: HMI_ALERT_REPEAT_MS, value: 100, meaning: "ALERT_STATE repeated this often while level != NONE (golden.hmi.protocol.ALERT_REPEAT_MS: a change lost to a line error arrives with a copy 100 ms later)"}
   - {name: HMI_OUT_BYTES, value: 2048, meaning: "HMI output buffer, drained by the caller after every call"}
   - {name: HMI_CONFIG_VOLUME_PCT, value: 80, meaning: "CONFIG sent at start: volume"}
   - {name: HMI_CONFIG_BRIGHTNESS_PCT, value: 100, meaning: "CONFIG sent at start: brightness"}

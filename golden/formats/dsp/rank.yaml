@@ -82,8 +82,8 @@ dsp_constants:
   - {name: RANK_LN2_Q30, value: 744261118, meaning: "ln 2 in rank_log (Q30), rounded"}
   - {name: RANK_EXP_TERMS, value: 12, meaning: "Taylor terms of exp(-r), 0 <= r < ln 2 (error below 2^-30)"}
   - {name: RANK_MAX_ROI_W, value: 1024, meaning: "widest character-search image (pixels, after the block means of tall boxes)"}
-  - {name: RANK_MAX_SEARCH_PIXELS, value: 49152, meaning: "largest character-search image (uint8 plane in the work area; the vector suite needs up to 45570: a 294 x 155 photo candidate)"}
-  - {name: RANK_MAX_LABELS, value: 1024, meaning: "provisional labels per binary image (a new label at each pixel whose four earlier neighbours are background); stats are kept per provisional label; the vector suite needs up to 257"}
+  - {name: RANK_MAX_SEARCH_PIXELS, value: 8192, meaning: "largest character-search image (uint8 plane in the work area): LINK_ROI_MAX_PIXELS, the largest ROI the link carries (the vector suite's photo candidates need up to 45570, a 294 x 155 one: TOO_LARGE here)"}
+  - {name: RANK_MAX_LABELS, value: 512, meaning: "provisional labels per binary image (a new label at each pixel whose four earlier neighbours are background); stats are kept per provisional label; the vector suite needs up to 257"}
   - {name: RANK_N_LEVELS, value: 6, meaning: "charrow.N_LEVELS: thresholds evenly spaced between the box's 2nd and 98th grey percentiles"}
   - {name: RANK_LEVEL_LO_PCT, value: 2, meaning: "lower percentile of the threshold spread"}
   - {name: RANK_LEVEL_HI_PCT, value: 98, meaning: "upper percentile of the threshold spread"}
