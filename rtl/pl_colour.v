@@ -1,5 +1,7 @@
 // pl_colour: stage 2, the four colour-class masks and the plate-colour mask (docs/locate-stages.md section 2).
 // Differences are exact; "difference >= dom" uses a saturating subtract (dom >= 1 by the register ranges).
+// Two register stages (the class bits, then the plate-colour OR), like pl_grey: a pixel's grey and colours
+// come out in the same step.
 `resetall
 `timescale 1ns / 1ps
 `default_nettype none
@@ -63,9 +65,19 @@ wire white  = (r >= cfg_white_min) && (g >= cfg_white_min) && (b >= cfg_white_mi
             && le_plus(b, g, cfg_white_spread) && le_plus(g, b, cfg_white_spread);
 wire [3:0] cls = in_inside ? {white, green, yellow, blue} : 4'd0;
 
-pl_stage_reg #(.DW(5), .XW(XW), .YW(YW)) out_reg (
-    .clk(clk), .clr(clr), .ce(ce), .in_val({|(cls & cfg_colour_enable), cls}),
+wire [3:0] k_cls;
+wire [XW-1:0] k_x;
+wire [YW-1:0] k_y;
+wire k_inside, k_first;
+pl_stage_reg #(.DW(4), .XW(XW), .YW(YW)) cls_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(cls),
     .in_x(in_x), .in_y(in_y), .in_inside(in_inside), .in_first(in_first),
+    .out_val(k_cls), .out_x(k_x), .out_y(k_y), .out_inside(k_inside), .out_first(k_first)
+);
+
+pl_stage_reg #(.DW(5), .XW(XW), .YW(YW)) out_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val({|(k_cls & cfg_colour_enable), k_cls}),
+    .in_x(k_x), .in_y(k_y), .in_inside(k_inside), .in_first(k_first),
     .out_val({out_plate, out_colours}), .out_x(out_x), .out_y(out_y), .out_inside(out_inside),
     .out_first(out_first)
 );

@@ -27,6 +27,8 @@ import pytest
 from numpy.typing import NDArray
 
 from golden.fixed import app_q as A
+from golden.hmi.protocol import Fault
+from golden.hmi.stream import FrameDecoder
 from golden.locate import frame_monitor as FM
 from golden.locate import records as rec
 from golden.locate.pipeline import LocatorState, locate_stages
@@ -35,8 +37,6 @@ from sim.cosim.dsp import DspHost
 from sim.cosim.serial_link import SerialRelay
 from sim.fw import pipeline as P
 from sim.fw.linkgen import tick_times
-from golden.hmi.protocol import Fault
-from golden.hmi.stream import FrameDecoder
 from sim.hmi.emulator import Event
 
 DEADLINE_S = 0.2  # issue 8: a fault reaches the HMI within 200 ms

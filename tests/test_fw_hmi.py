@@ -236,11 +236,14 @@ def test_stream_statuses(c: ctypes.CDLL) -> None:
 
 
 def test_tie_order_heartbeat_before_repeat(c: ctypes.CDLL) -> None:
-    """An alert set at t = 100 ms is repeated at 300 ms, when a heartbeat is also due: the heartbeat goes first."""
+    """An alert set at t = 100 ms is repeated at 200 and 300 ms (HMI_ALERT_REPEAT_MS 100), when a heartbeat is also
+    due: the heartbeat goes first."""
+    assert hq.ALERT_REPEAT_MS == 100
     warns = [hq.HmiWarn(2, 1, True, True, 1500, 2000, 300, 1), hq.HmiWarn(2, 1, True, True, 1500, 2000, 300, 1)]
     got, _ = run_c(c, 0, [100, 350], warns)
     want, _ = run_twin(0, [100, 350], warns)
     assert got == want
     from golden.hmi.stream import FrameDecoder
     kinds = [f.msg.TYPE.name for f in FrameDecoder().feed(want)]  # type: ignore[union-attr]
-    assert kinds == ["CONFIG", "HEARTBEAT", "HEARTBEAT", "ALERT_STATE", "HEARTBEAT", "HEARTBEAT", "ALERT_STATE"]
+    assert kinds == ["CONFIG", "HEARTBEAT", "HEARTBEAT", "ALERT_STATE", "HEARTBEAT", "ALERT_STATE", "HEARTBEAT",
+                     "ALERT_STATE"]

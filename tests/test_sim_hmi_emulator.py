@@ -529,3 +529,30 @@ def test_cli_run_on_loop_url_and_bad_arguments(tmp_path: Path, capsys: pytest.Ca
     args = p.parse_args(["hmi", "--port", "/nonexistent/tty", "--voice", "tones", "--out", str(tmp_path)])
     with pytest.raises(OSError):  # platefcw.cli prints it as one line, exit 2
         args.func(args)
+
+
+def test_following_the_dsp_heartbeat_state_repairs_lost_frames_and_sees_a_restart() -> None:
+    """follow_dsp_status (docs/hmi-protocol.md "Heartbeat state"): a heartbeat without ALERT_ACTIVE ends the alert
+    whose NONE was lost, FAULT_ACTIVE without a FAULT frame raises the fault display, its absence clears the
+    faults; an uptime going back is a DSP restart. Without the option the heartbeat's status changes nothing."""
+    ok, alert, fault = 0x01, 0x01 | 0x08, 0x04
+    script = [(0.05, Heartbeat(0, ok)), (0.1, AlertState.from_si(WarningLevel.COLLISION, Profile.PAPER, ttc_s=1.0)),
+              (0.2, Heartbeat(100, alert)), (0.3, Heartbeat(200, ok)), (0.4, Heartbeat(300, fault)),
+              (0.45, Fault(FaultCode.LINK_ERROR, True, 0)), (0.5, Heartbeat(400, fault)), (0.6, Heartbeat(500, ok)),
+              (0.7, Heartbeat(0, ok))]
+    seen = {}
+    for follow in (True, False):
+        dev = HmiDevice(Profile.PAPER, follow_dsp_status=follow)
+        dev.start(0.0)
+        states = []
+        for seq, (t, msg) in enumerate(script):
+            dev.receive(encode(msg, seq), t)
+            states.append((dev.level.name, dev.fault_display))
+        seen[follow] = (states, [e.kind for e in dev.events])
+    states, kinds = seen[True]
+    assert states == [("NONE", False), ("COLLISION", False), ("COLLISION", False), ("NONE", False), ("NONE", True),
+                      ("NONE", True), ("NONE", True), ("NONE", False), ("NONE", False)]
+    assert kinds.count("peer_restart") == 1 and "alert_cleared" in kinds
+    states, kinds = seen[False]
+    assert states[3] == ("COLLISION", False) and states[4] == ("COLLISION", False)  # the status is not followed
+    assert states[5] == ("COLLISION", True) and kinds.count("peer_restart") == 1

@@ -17,7 +17,7 @@ import yaml
 
 from golden.camera import get_camera
 from golden.hmi.alarms import Profile, WarningLevel
-from golden.hmi.protocol import AlertState, Config, Frame, Heartbeat, MsgType
+from golden.hmi.protocol import ALERT_REPEAT_MS, AlertState, Config, Frame, Heartbeat, MsgType
 from golden.hmi.stream import FrameDecoder
 from golden.track import position_in_body
 from golden.warn import Reason, WarnLevel, WarnOutput
@@ -371,7 +371,8 @@ def test_hmi_stream_heartbeats_alerts_at_once_and_repeats_while_active() -> None
     assert alerts[0] == (0.0, WarningLevel.NONE)
     assert alerts[1] == (pytest.approx(onset), WarningLevel.COLLISION)
     repeats = [t for t, lv in alerts[2:] if lv == WarningLevel.COLLISION]
-    assert repeats == pytest.approx([onset + 0.2, onset + 0.4])
+    period = ALERT_REPEAT_MS / 1000  # repeated while active: the repeats due up to the frame that ends it (1.0 s)
+    assert repeats == pytest.approx([onset + k * period for k in range(1, 10) if onset + k * period <= 1.0 + 1e-9])
     assert alerts[-1][1] == WarningLevel.NONE and alerts[-1][0] == pytest.approx(30 / fps)
     assert [f.seq for f in s.frames] == [k & 0xFF for k in range(len(s.frames))]
     assert s.frames[0].msg == Config(Profile.FMVSS127)

@@ -95,8 +95,12 @@ def bench_recording() -> tuple[pipeline.Recording, Any]:
 def run() -> dict[str, Any]:
     r, spec = bench_recording()
     cfg = pipeline.spec_config(spec)
-    chunks = pipeline.link_frames(r)
-    seq = sum(len(f.rois) + 3 for f in r.frames)
+    # a TICK of the frame time before each frame: the target's clock is the twin's whatever pace the loaded host
+    # keeps (the watchdog cannot trip on a slow host), so its HMI bytes are the twin's
+    chunks, seq = [], 0
+    for f in r.frames:
+        c, seq = pipeline.pack_frame(f, seq, tick=True)
+        chunks.append(c)
     n_cand = [len(f.rois) for f in r.frames]
     want = pipeline.run_twin(chunks, [f.time_ms for f in r.frames], cfg)
     cycles: dict[str, list[int]] = {}
