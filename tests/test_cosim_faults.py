@@ -268,6 +268,8 @@ def _check_video_like(kind: str, extra: str = "") -> tuple[CaseRun, float, float
     d2 = fault_delay(lead.tl, WINDOW[0])
     assert d2 is not None and d2 <= DEADLINE_S, f"{text} (warning scenario): fault shown after {d2} s"
     assert false_collisions(lead.tl, ref) == [], f"{text}: false collision warnings"
+    back = WINDOW[1] + limit + 1 / 30  # the warning is back as in the fault-free run once the display is off
+    assert shown_at(lead.tl, back).level == shown_at(ref, back).level == "COLLISION", f"{text}: no warning after"
     return far, d, c
 
 

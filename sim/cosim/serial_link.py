@@ -125,6 +125,7 @@ class SerialRelay:
         if self.ser is None:
             self.back += out
             return
+        self._drain_back()  # room in the pty's buffer first: nothing else reads the master end
         self.ser.write(out)
         self._drain_back()
 

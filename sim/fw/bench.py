@@ -12,10 +12,13 @@ boot with the short scenario's preset (sim/fw/pipeline.py), and runs the same li
   (sim/fw/pipeline.py plate_candidates_only: one real candidate a frame): warms the tracker up to a confirmed,
   warned track;
 - then the same scenario with three more cars (adjacent lanes, 20 to 30 m ahead, moving with the own car) from
-  its frame 24 on: every record of a frame that rank can select (all records, not only the link's first
-  LINK_MAX_ROIS; usually 4 distinct plates, each with its own ROI), so rank, classify and pose run on four
-  plates and track + TTC + warn follow four targets; the 4-candidate rows are medians over those frames with
-  exactly four from frame FOUR_FROM on (the new tracks confirmed).
+  its frame 24 on: the ROIs of the records that rank can select, looked for among all records of the frame (the
+  link cut keeps the first LINK_MAX_ROIS records, clutter first here), up to LINK_MAX_ROIS: usually 4 distinct
+  plates, each with its own ROI, so rank, classify and pose run on four plates and track + TTC + warn follow
+  four targets; the 4-candidate rows are medians over the frames with exactly four from frame FOUR_FROM on
+  (the three new tracks six frames old).
+
+Each frame is preceded by a TICK of its time: the target's clock is the twin's whatever pace the host keeps.
 
 Rows: corners, classify and pose (IPPE, width, cand_from_pose) per candidate, track + TTC + warn per frame,
 the whole frame (link parsing of every byte included) for 1 and for 4 candidates; medians.

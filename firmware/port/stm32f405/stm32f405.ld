@@ -1,6 +1,7 @@
 /* STM32F405RG (netduinoplus2 in QEMU): 1 MB flash at 0x08000000, 128 KB SRAM1+SRAM2 at 0x20000000 (the 64 KB
- * CCM at 0x10000000 is not used: DMA cannot reach it and nothing here needs it). No heap: the firmware never
- * allocates; the stack is what is left at the top of SRAM, at least _min_stack. */
+ * CCM at 0x10000000 is not used: DMA cannot reach it, nothing here needs it, and QEMU 7.2's netduinoplus2 does
+ * not model it: an access there faults). No heap: the firmware never allocates; the stack is what is left at the
+ * top of SRAM, at least _min_stack. */
 ENTRY(pfcw_reset_handler)
 
 MEMORY
