@@ -220,11 +220,18 @@ wire [11:0] p_b = runs_q[12 +: 12];
 wire [LBW-1:0] p_l = runs_q[24 +: LBW];
 // the run above against the current run, registered (S_SCANW): a block-RAM output (runs_q) is slow, so it
 // only goes through the compares in one clock and the scan's decision starts at flip-flops in the next
+// against r_a - 1 and r_b + 1, registered when R is loaded (S_ROW, before any scan), so that the compare is
+// one carry chain: p_b + 1 < r_a <=> r_a >= 1 and p_b < r_a - 1
 reg sc_left = 1'b0, sc_right = 1'b0, sc_poison = 1'b0;
 reg [LBW-1:0] sc_l = 0;
+reg [12:0] ra_m1 = 13'd0, rb_p1 = 13'd0;
+reg ra_nz = 1'b0;
 always @(posedge clk) begin
-    sc_left   <= ({1'b0, p_b} + 1'b1 < {1'b0, r_a});
-    sc_right  <= ({1'b0, p_a} > {1'b0, r_b} + 1'b1);
+    ra_m1     <= {1'b0, r_a} - 1'b1;
+    ra_nz     <= (r_a != 12'd0);
+    rb_p1     <= {1'b0, r_b} + 1'b1;
+    sc_left   <= ra_nz && ({1'b0, p_b} < ra_m1);
+    sc_right  <= ({1'b0, p_a} > rb_p1);
     sc_poison <= (p_l == POISON);
     sc_l      <= p_l;
 end
