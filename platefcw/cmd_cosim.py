@@ -98,26 +98,31 @@ def check_tools(fpga: str, dsp: str) -> None:
                            "gcc-arm-none-eabi libnewlib-arm-none-eabi (make setup does it), or use --dsp host")
 
 
-def cosim_scenario(spec: Any, opts: Any, out_dir: Path) -> dict[str, Any]:
+def cosim_scenario(spec: Any, opts: Any, out_dir: Path, digests: tuple[str, str] | None = None) -> dict[str, Any]:
     """Every trial of spec through the chain; the report written to out_dir; its summary. A tool that fails
-    (a build, QEMU, the harness) ends the run with its message."""
+    (a build, QEMU, the harness) ends the run with its message. digests: sim.cosim.chain.source_digest() when
+    the golden side was imported and after the firmware was built (default: both now, the firmware built by
+    the chain); the report flags a difference (two versions of the sources met)."""
     from platefcw.cli import CliError
-    from sim.cosim.chain import run_chain
+    from sim.cosim.chain import run_chain, source_digest
     from sim.cosim.report import write_report
 
     check_tools(opts.fpga, opts.dsp)
+    d0, d1 = (source_digest(), source_digest()) if digests is None else digests
     try:
         results = [run_chain(spec, opts, i) for i in range(spec.trials)]
     except RuntimeError as e:
         raise CliError(f"{spec.name}: {e}") from e
-    return write_report(results, out_dir)
+    return write_report(results, out_dir, sources=(d0, d1, source_digest()))
 
 
 def run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
     from golden.camera import get_camera
-    from sim.cosim.chain import ChainOptions, load_cosim_spec
+    from sim.cosim import dsp as D
+    from sim.cosim.chain import ChainOptions, load_cosim_spec, source_digest
+    from sim.fw.pipeline import spec_config
     from sim.scenarios import with_overrides
 
     camera = get_camera(args.camera) if args.camera else None
@@ -127,24 +132,36 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("--waves needs --fpga rtl (the waveform is the RTL's)")
     check_tools(args.fpga, args.dsp)
     root = Path(args.report)
+    specs = [(with_overrides(spec, trials=args.trials, camera=camera), faults) for spec, faults in loaded]
+    digest = source_digest()
+    elfs: dict[str, Path] = {}
+    if args.dsp == "qemu":  # every scenario's firmware now, from the sources the golden twin was imported from
+        print(f"cosim: building the firmware for {', '.join(s.name for s, _ in specs)}", flush=True)
+        for spec, _ in specs:
+            elfs[spec.name] = D.build_target(spec_config(spec), D.COSIM_BUILD / spec.name)
+    built = source_digest()
     summaries = []
-    for spec, faults in loaded:
-        spec = with_overrides(spec, trials=args.trials, camera=camera)
+    for spec, faults in specs:
         out = root / spec.name
         opts = ChainOptions(fpga=args.fpga, dsp=args.dsp, faults=faults + cli_faults, progress=not args.quiet,
                             waves=(out / "waves.fst").resolve() if args.waves else None,
-                            rtl_workers=args.rtl_workers)
+                            rtl_workers=args.rtl_workers, elf=elfs.get(spec.name))
         out.mkdir(parents=True, exist_ok=True)
         print(f"cosim {spec.name}: {spec.frames} frames at {spec.camera.width}x{spec.camera.height}, "
               f"{args.fpga} -> {args.dsp} -> pty -> HMI device, {spec.trials} trial(s)", flush=True)
-        s = cosim_scenario(spec, replace(opts), out)
+        s = cosim_scenario(spec, replace(opts), out, (digest, built if args.dsp == "qemu" else digest))
         summaries.append(s)
         print(_line(s), flush=True)
     root.mkdir(parents=True, exist_ok=True)
-    index = [{"scenario": s["scenario"], "passed": s["passed"], "report": str(root / s["scenario"])}
-             for s in summaries]
+    # scenarios of earlier commands into the same DIR stay in the index and the combined summary
+    old = json.loads((root / "index.json").read_text()) if (root / "index.json").is_file() else []
+    names = {s["scenario"] for s in summaries}
+    index = [e for e in old if e.get("scenario") not in names and (Path(e["report"]) / "summary.json").is_file()]
+    index += [{"scenario": s["scenario"], "passed": s["passed"], "report": str(root / s["scenario"])}
+              for s in summaries]
     (root / "index.json").write_text(json.dumps(index, indent=2) + "\n", encoding="utf-8")
-    (root / "summary.md").write_text(combined_markdown(summaries), encoding="utf-8")
+    every = [json.loads((Path(e["report"]) / "summary.json").read_text()) for e in index]
+    (root / "summary.md").write_text(combined_markdown(every), encoding="utf-8")
     failed = [s["scenario"] for s in summaries if not s["passed"]]
     print(f"report: {root}/summary.md, one folder per scenario; {len(summaries) - len(failed)} of "
           f"{len(summaries)} passed" + (f"; failed: {', '.join(failed)}" if failed else ""),
@@ -183,6 +200,10 @@ def combined_markdown(summaries: list[dict[str, Any]]) -> str:
             f"{'equal' if t['records']['equal'] else 'DIFFER'} ({t['records']['frames_compared']} frames) | "
             f"{w.get('total_ms')} ms (frame {w.get('frame')}; budget {lat['budget_ms']} ms) | "
             f"{s['timing']['elapsed_s']} s |")
+    mixed = [s["scenario"] for s in summaries if not s.get("sources", {}).get("build_consistent", True)]
+    if mixed:
+        lines += ["", f"**{', '.join(mixed)}: the sources changed between importing golden and building the "
+                  "firmware**: run again for a clean result."]
     if summaries:
         lat = summaries[0]["trials"][0]["latency"]
         lines += ["", f"FPGA clock: {lat['fpga_clock_mhz']} MHz, {lat['fpga_clock_source']}; firmware: "

@@ -49,10 +49,12 @@ wire [7:0] c0_b = p1_reg;
 
 // lb0 holds row y-1 (written with the pixel of one step ago), lb1 row y-2 (written with what lb0 held)
 pl_linebuf #(.DW(8), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb0 (
-    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(p1_reg), .q(c0_m)
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(p1_reg), .q(c0_m),
+    .q_mem(), .q_fwd(), .q_fwd_sel()
 );
 pl_linebuf #(.DW(8), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb1 (
-    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(c0_m), .q(c0_t)
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(c0_m), .q(c0_t),
+    .q_mem(), .q_fwd(), .q_fwd_sel()
 );
 
 always @(posedge clk) begin

@@ -19,7 +19,12 @@ module pl_linebuf #(
     input  wire [XW-1:0] rd_x,
     input  wire [XW-1:0] wr_x,
     input  wire [DW-1:0] wr_data,
-    output wire [DW-1:0] q
+    output wire [DW-1:0] q,
+    // q's parts, for a consumer that decodes the memory word and the forwarded word apart and selects after
+    // (the block-RAM output is the late one): q = q_fwd_sel ? q_fwd : q_mem
+    output wire [DW-1:0] q_mem,
+    output wire [DW-1:0] q_fwd,
+    output wire          q_fwd_sel
 );
 
 reg [DW-1:0] mem [0:DEPTH-1];
@@ -39,6 +44,9 @@ always @(posedge clk) begin
 end
 
 assign q = fwd ? fwd_q : mem_q;
+assign q_mem = mem_q;
+assign q_fwd = fwd_q;
+assign q_fwd_sel = fwd;
 
 endmodule
 

@@ -137,7 +137,8 @@ wire [3:0] hc_new = vok ? hc_inc : 4'd0;
 wire f_ok = (cfg_cols == 4'd0) || (vok && (hc_inc >= cfg_cols));
 
 pl_linebuf #(.DW(3), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
-    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(vc_new), .q(q)
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(vc_new), .q(q),
+    .q_mem(), .q_fwd(), .q_fwd_sel()
 );
 
 always @(posedge clk) begin
@@ -207,11 +208,14 @@ integer v;
 always @(posedge clk) begin
     for (v = 0; v < 16; v = v + 1) m_lt[v] <= (v + 1 < cfg_rows);
 end
-wire g = b1_reg ? (cfg_rows != 4'd0) : (!top && m_lt[q]);
+wire [3:0] q_mem, q_fwd;
+wire q_fwd_sel;
+wire g = b1_reg ? (cfg_rows != 4'd0) : (!top && (q_fwd_sel ? m_lt[q_fwd] : m_lt[q_mem]));
 wire [14:0] sr_new = {sr_reg, g};
 
 pl_linebuf #(.DW(4), .DEPTH(MAX_WIDTH), .AW(AW), .XW(XW)) lb (
-    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(d_new), .q(q)
+    .clk(clk), .ce(ce), .rd_x(in_x), .wr_x(x1_reg), .wr_data(d_new), .q(q),
+    .q_mem(q_mem), .q_fwd(q_fwd), .q_fwd_sel(q_fwd_sel)
 );
 
 // position being computed: a_r rows and a_c columns behind the input, plus the line-buffer read
@@ -238,16 +242,20 @@ wire [31:0] k_cols = {28'd0, cfg_cols};
 wire [31:0] a_cols = {28'd0, cfg_ac};
 wire [31:0] left_room = {27'd0, left_sat} + a_cols;
 wire [31:0] right_room = {27'd0, right_sat};
-reg any;
+// the columns to the left (sr_reg, registers) apart from the current one (g, after the line buffer): g
+// enters the result last
+reg any_left;
 integer j;
 always @(*) begin
-    any = 1'b0;
-    for (j = 0; j < 15; j = j + 1) begin
+    any_left = 1'b0;
+    for (j = 1; j < 15; j = j + 1) begin
         if (j < k_cols && j <= left_room && j + right_room >= a_cols && sr_new[j]) begin
-            any = 1'b1;
+            any_left = 1'b1;
         end
     end
 end
+wire use_here = (k_cols != 0) && (right_room >= a_cols);  // j = 0 (0 <= left_room always)
+wire any = any_left || (use_here && g);
 
 always @(posedge clk) begin
     if (clr) begin

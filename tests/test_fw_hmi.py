@@ -37,8 +37,6 @@ def first_diff(a: bytes, b: bytes) -> str:
 def test_table_agrees_with_golden_protocol() -> None:
     assert hq.VERSION == protocol.VERSION and hq.MAX_PAYLOAD == protocol.MAX_PAYLOAD
     assert TABLE.const("HMI_MAX_WIRE") == protocol.MAX_WIRE
-    assert hq.HEARTBEAT_PERIOD_MS == protocol.HEARTBEAT_PERIOD_MS
-    assert hq.ALERT_REPEAT_MS == protocol.ALERT_REPEAT_MS
     assert {v.name.upper(): v.value for v in TABLE.enum("hmi_type").values} == \
         {m.name: m.value for m in protocol.MsgType}
     assert {v.name.upper(): v.value for v in TABLE.enum("hmi_dsp_status").values} == \
@@ -245,5 +243,39 @@ def test_tie_order_heartbeat_before_repeat(c: ctypes.CDLL) -> None:
     assert got == want
     from golden.hmi.stream import FrameDecoder
     kinds = [f.msg.TYPE.name for f in FrameDecoder().feed(want)]  # type: ignore[union-attr]
-    assert kinds == ["CONFIG", "HEARTBEAT", "HEARTBEAT", "ALERT_STATE", "HEARTBEAT", "ALERT_STATE", "HEARTBEAT",
-                     "ALERT_STATE"]
+    n = hq.ALERT_COPIES  # CONFIG and the alert's change in copies, the repeats once
+    assert kinds == ["CONFIG"] * n + ["HEARTBEAT", "HEARTBEAT"] + ["ALERT_STATE"] * n + \
+        ["HEARTBEAT", "ALERT_STATE", "HEARTBEAT", "ALERT_STATE"]
+
+
+def test_changes_go_out_in_back_to_back_copies_with_one_seq(c: ctypes.CDLL) -> None:
+    """CONFIG, every FAULT and every ALERT_STATE change: HMI_ALERT_COPIES identical frames (one seq) in a row, as
+    reliable as transport.py's ACK + MAX_RETRIES without the return path; heartbeats and the alert's repeats once.
+    C == twin == golden HmiStream."""
+    assert hq.ALERT_COPIES == protocol.ALERT_COPIES == 1 + protocol.MAX_RETRIES
+    times = [33, 67, 133, 167, 233, 267, 401]
+    warns = [hq.HmiWarn(0), hq.HmiWarn(1, 1, True, True, 3000, 4000, 200, 1),
+             hq.HmiWarn(2, 1, True, True, 1500, 3000, 300, 1), hq.HmiWarn(2, 1, True, True, 1400, 2900, 300, 1),
+             hq.HmiWarn(3, 16), hq.HmiWarn(3, 17), hq.HmiWarn(0)]
+    got, _ = run_c(c, 0, times, warns)
+    want, _ = run_twin(0, times, warns)
+    assert got == want, first_diff(got, want)
+    assert run_golden(0, times, warns) == want
+    from golden.hmi.stream import FrameDecoder
+    frames = FrameDecoder().feed(want)
+    runs: list[tuple[str, int, int]] = []  # (type, seq, how many in a row)
+    for i, f in enumerate(frames):
+        assert isinstance(f, protocol.Frame)
+        if i and f.seq == runs[-1][1] and frames[i - 1] == f:
+            runs[-1] = (runs[-1][0], f.seq, runs[-1][2] + 1)
+        else:
+            runs.append((f.msg.TYPE.name, f.seq, 1))
+    assert [r[1] for r in runs] == list(range(len(runs)))  # one seq a frame, copies share it
+    n = hq.ALERT_COPIES
+    assert [(t, k) for t, _, k in runs] == [
+        ("CONFIG", n), ("HEARTBEAT", 1), ("ALERT_STATE", n),  # 33: NONE, the first state
+        ("ALERT_STATE", n), ("HEARTBEAT", 1), ("ALERT_STATE", n),  # 67 PRELIMINARY, 100 heartbeat, 133 COLLISION
+        ("HEARTBEAT", 1), ("ALERT_STATE", 1),  # 200 heartbeat, the repeat at 233 (only a measurement changed)
+        ("FAULT", n), ("ALERT_STATE", n),  # 233: FAULT NO_CAMERA_FRAMES, the alert ends (NONE)
+        ("FAULT", n), ("FAULT", n),  # 267: that fault cleared, FROZEN_FRAMES raised
+        ("HEARTBEAT", 1), ("HEARTBEAT", 1), ("FAULT", n)]  # 300, 400 heartbeats; 401 the fault cleared

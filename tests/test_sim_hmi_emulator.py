@@ -24,7 +24,12 @@ import numpy as np
 import pytest
 
 from golden.hmi.alarms import ALARMS, FLASH_PATTERNS, TONE_PATTERNS, Flash, Profile, Tone, VoicePrompt, WarningLevel
+from golden.formats import TABLE
 from golden.hmi.protocol import (
+    ALERT_COPIES,
+    HEARTBEAT_PERIOD_MS,
+    LINE_SILENCE_MS,
+    LINK_TIMEOUT_MS,
     Ack,
     AckResult,
     AlertState,
@@ -123,18 +128,22 @@ def test_alerts_produce_the_displays_and_prompts_of_the_profile(profile: Profile
     assert len(s.device_heartbeats) == pytest.approx(20, abs=1)  # the device beats every 100 ms too
 
 
-def test_heartbeats_stopping_give_the_fault_display_within_the_timeout_and_resuming_clears_it() -> None:
+def test_a_silent_line_gives_the_fault_display_after_the_line_silence_and_resuming_clears_it() -> None:
+    """No byte at all (a disconnect): link lost HMI_LINE_SILENCE_MS after the last byte, well before the valid-frame
+    timeout, and inside issue 8's 200 ms."""
+    assert LINE_SILENCE_MS == TABLE.const("HMI_LINE_SILENCE_MS") and HEARTBEAT_PERIOD_MS < LINE_SILENCE_MS < 200
     s = Script(HmiDevice(Profile.PAPER, link_timeout_s=0.3))
     s.run_until(0.5)
     s.send(AlertState.from_si(WarningLevel.COLLISION, Profile.PAPER, ttc_s=1.5))
     s.run_until(1.0)
     s.beating = False
     last_rx = s.dev.last_rx
-    assert last_rx is not None
+    assert last_rx is not None and s.dev.last_byte == last_rx
     s.run_until(2.0)
     lost = [e for e in s.events("link") if e["state"] == "lost"]
-    assert len(lost) == 1
-    assert 0.3 <= lost[0]["t"] - (last_rx - 100.0) <= 0.3 + 0.006  # one tick of the fake clock
+    assert len(lost) == 1 and lost[0]["cause"] == "line_silence"
+    silence = LINE_SILENCE_MS / 1000
+    assert silence <= lost[0]["t"] - (last_rx - 100.0) <= silence + 0.006  # one tick of the fake clock
     assert displays(s)[-1] == ("NONE", Flash.FAULT_STEADY.name, "OFF", True)  # the alert is gone, fault shown
     assert s.events("voice")[-1]["prompt"] == "SYSTEM_FAULT"
     assert s.device_heartbeats[-1].status & 0x01 and s.device_heartbeats[-1].status & 0x04
@@ -144,6 +153,52 @@ def test_heartbeats_stopping_give_the_fault_display_within_the_timeout_and_resum
     assert [e["state"] for e in s.events("link")] == ["up", "lost", "restored"]
     assert displays(s)[-1] == ("NONE", "OFF", "OFF", False)
     assert s.events("voice")[-1]["prompt"] == "SYSTEM_READY"
+
+
+def test_bytes_that_never_form_a_valid_frame_give_link_loss_after_the_link_timeout_not_the_silence() -> None:
+    """Line noise (bytes keep arriving, every frame rejected, as under heavy bit errors): the line is not silent,
+    so the device waits LINK_TIMEOUT_MS after the last valid frame."""
+    s = Script(HmiDevice(Profile.PAPER))
+    s.run_until(0.5)
+    s.beating = False
+    last_rx = s.dev.last_rx
+    assert last_rx is not None
+    bad = bytearray(encode(Heartbeat(600, 1), 77))
+    bad[-2] ^= 0x01  # a CRC byte: BAD_CRC
+    assert bad[-3] != 0x7D
+    while s.t < 1.2:
+        s.raw(bytes(bad))
+        s.run_until(s.t + 0.04)
+    lost = [e for e in s.events("link") if e["state"] == "lost"]
+    assert len(lost) == 1 and lost[0]["cause"] == "no_valid_frame"
+    assert LINK_TIMEOUT_MS / 1000 <= lost[0]["t"] - (last_rx - 100.0) <= LINK_TIMEOUT_MS / 1000 + 0.006
+    assert s.dev.counters["rx_bad_crc"] > 10 and displays(s)[-1][3] is True
+
+
+def test_the_streams_back_to_back_copies_act_once_and_each_is_acked() -> None:
+    """The DSP stream sends CONFIG, FAULT and an ALERT_STATE change ALERT_COPIES times with one seq: the device
+    acts on the first copy that arrives (a lost first copy: the second), ACKs every copy and shows, plays or
+    logs nothing twice."""
+    for lost_first in (False, True):
+        s = Script(HmiDevice(Profile.PAPER))
+        s.run_until(0.2)
+        frames = [encode(Config(Profile.FMVSS127), 50), encode(Fault(FaultCode.CAMERA_BLOCKED, True, 0), 51),
+                  encode(Fault(FaultCode.CAMERA_BLOCKED, False, 0), 52),
+                  encode(AlertState.from_si(WarningLevel.COLLISION, Profile.FMVSS127, ttc_s=1.2), 53)]
+        for f in frames:
+            for k in range(ALERT_COPIES):
+                s.raw(f[:len(f) // 2] if lost_first and k == 0 else f)  # a cut first copy: rejected
+            s.run_until(s.t + 0.02)
+        copies = ALERT_COPIES - lost_first
+        assert [(a.acked_seq, a.result) for a in s.acks if a.result == AckResult.OK] == \
+            [(q, AckResult.OK) for q in (50, 51, 52, 53) for _ in range(copies)]
+        assert len(s.events("duplicate")) == 4 * (copies - 1)
+        assert len(s.events("config")) == 1 and len(s.events("alert")) == 1
+        assert [(e["code"], e["active"]) for e in s.events("fault")] == [("CAMERA_BLOCKED", True),
+                                                                         ("CAMERA_BLOCKED", False)]
+        voices = [v["prompt"] for v in s.events("voice")]
+        assert voices == ["SYSTEM_READY", "SYSTEM_FAULT", "SYSTEM_READY"]  # fmvss127 COLLISION: tone, no voice
+        assert [d[:3] for d in displays(s)][-1] == ("COLLISION", "RED_STEADY", "FCW_PULSED")
 
 
 def test_a_device_that_never_hears_the_dsp_shows_the_fault_after_the_startup_timeout() -> None:
@@ -415,7 +470,9 @@ def pty_line() -> Iterator[tuple[str, str, list[bytes]]]:
 
 def test_emulator_and_link_over_a_pty_pair(tmp_path: Path) -> None:
     with pty_line() as (dev_path, dsp_path, noise):
-        dev = HmiDevice(Profile.PAPER, link_timeout_s=0.3)
+        # wall-clock threads on a loaded host: a line silence with more margin over the 100 ms heartbeat than the
+        # scenario-time chain needs
+        dev = HmiDevice(Profile.PAPER, link_timeout_s=0.3, line_silence_s=0.25)
         ready, stop = threading.Event(), threading.Event()
         th = threading.Thread(target=dev.serve, args=(dev_path,), kwargs={"stop": stop, "ready": ready})
         th.start()
@@ -447,10 +504,11 @@ def test_emulator_and_link_over_a_pty_pair(tmp_path: Path) -> None:
                            ("NONE", "OFF", "OFF")]
     assert sum(v for k, v in dev.counters.items() if k.startswith("rx_")) >= 1  # the noise was seen
     lost = [e for e in dev.events if e.kind == "link" and e.data["state"] == "lost"]
-    assert len(lost) == 1
-    # the last heartbeat went out at most one period before t_quiet; the fault follows it by the timeout
-    assert 0.3 - 0.1 <= dev.t0 + lost[0].t - t_quiet <= 0.3 + 0.1
-    assert 0.3 <= lost[0].data["silent_s"] <= 0.3 + 0.05
+    assert len(lost) == 1 and lost[0].data["cause"] == "line_silence"
+    # the last heartbeat went out at most one period before t_quiet; the fault follows it by the line silence
+    silence = dev.line_silence_s
+    assert silence - 0.1 <= dev.t0 + lost[0].t - t_quiet <= silence + 0.1
+    assert silence <= lost[0].data["silent_s"] <= silence + 0.05
     out = dev.write_outputs(tmp_path, voice="tones")
     assert Path(out["wav"]).stat().st_size > 44 and Path(out["plot"]).exists()
 

@@ -168,8 +168,8 @@ void pfcw_app_init(pfcw_app_t *a, uint8_t profile, uint32_t (*cycles)(void));
 /* Link bytes in, at local time now_ms. Returns at the first FRAME or STOP event (*consumed says how far it
  * got) or when everything is consumed (NONE). */
 pfcw_app_event_t pfcw_app_rx(pfcw_app_t *a, const uint8_t *data, uint32_t n, uint32_t now_ms, uint32_t *consumed);
-/* The watchdog and, while it holds a fault, the HMI timers (heartbeats go on). Call it when idle. Returns
- * FRAME when it produced HMI bytes. */
+/* The watchdog and the HMI timers: while the watchdog holds a fault, and with the TICK clock also before it trips
+ * (heartbeats go on between frames). Call it when idle. Returns FRAME when it produced HMI bytes. */
 pfcw_app_event_t pfcw_app_tick(pfcw_app_t *a, uint32_t now_ms);
 /* The pipeline for the frame in progress, run at its FRAME_END: one call per stage (see app.c). video, luma,
  * sig: FRAME_END's video status (link_video bits; 0, 0, 0: no frame monitor, no video checks). */

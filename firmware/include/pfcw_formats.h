@@ -1005,6 +1005,10 @@ typedef enum pfcw_stream_status {
 #define PFCW_HMI_HEARTBEAT_PERIOD_MS UINT32_C(100)
 /* ALERT_STATE repeated this often while level != NONE (golden.hmi.protocol.ALERT_REPEAT_MS: a change lost to a line error arrives with a copy 100 ms later) */
 #define PFCW_HMI_ALERT_REPEAT_MS UINT32_C(100)
+/* every ALERT_STATE change, FAULT and CONFIG frame goes out this many times back to back, same seq and bytes (the device takes a copy as a retransmission whose ACK was lost): forward redundancy for the ACK + 3 retries of golden/hmi/transport.py the stream cannot do (it reads no ACKs); a 25-byte frame is lost with p ~ 0.18 at 1e-3 bit errors, all 4 copies with p ~ 1.1e-3; 4 x 25 B take 8.7 ms at 115200 baud */
+#define PFCW_HMI_ALERT_COPIES UINT32_C(4)
+/* device: no byte at all for this long -> link lost (a disconnect); longer than the DSP's longest normal gap between bytes (the 100 ms heartbeat period) with margin for the device's tick and the frame-time granularity; the disconnect is shown within 150 ms + one tick of the last byte, inside issue 8's 200 ms. Bytes that arrive but never form a valid frame: golden.hmi.protocol.LINK_TIMEOUT_MS */
+#define PFCW_HMI_LINE_SILENCE_MS UINT32_C(150)
 /* HMI output buffer, drained by the caller after every call */
 #define PFCW_HMI_OUT_BYTES UINT32_C(2048)
 /* CONFIG sent at start: volume */

@@ -1,7 +1,8 @@
 /* The DSP end of the HMI serial protocol (docs/hmi-protocol.md): frame encoder and the send policy of
  * golden's HmiStream (sim/scenarios/hmi_stream.py): CONFIG at start, HEARTBEAT at k x 100 ms, ALERT_STATE
- * when its state changes and every 200 ms while the level is not NONE, FAULT on entering and leaving a fault;
- * one sequence counter over all frames. The ideal line: no ACK wait, no retransmission.
+ * when its state changes and every HMI_ALERT_REPEAT_MS while the level is not NONE, FAULT on entering and leaving
+ * a fault; one sequence counter over all frames. No ACK is read: CONFIG, FAULT and an ALERT_STATE change go out
+ * HMI_ALERT_COPIES times back to back (same seq, same bytes) in place of retransmissions.
  * Bit-true twin: golden/fixed/hmi_q.py (same names without pfcw_hmi_). Times are ms of frame time. */
 #ifndef PFCW_HMI_H
 #define PFCW_HMI_H
@@ -43,8 +44,8 @@ typedef struct pfcw_hmi_stream {
     uint64_t hb_k;        /* index of the next heartbeat, due at hb_k x period */
     uint64_t next_repeat_ms;
     uint8_t alert[PFCW_MSG_HMI_ALERT_STATE_BYTES]; /* payload of the current alert */
-    uint32_t frames_sent;
-    uint32_t frames_dropped;
+    uint32_t frames_sent;    /* frames that used a seq (copies count once) */
+    uint32_t frames_dropped; /* frames of which no copy fitted */
 } pfcw_hmi_stream_t;
 
 /* CRC-16/CCITT-FALSE (poly 0x1021, no reflection, no final xor), continuing from crc (0xFFFF to start). */

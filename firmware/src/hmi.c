@@ -16,7 +16,10 @@
 #define ALERT_TRACK 0x08u
 
 _Static_assert(2u * HMI_MAX_BODY + 2u == PFCW_HMI_MAX_WIRE, "HMI_MAX_WIRE must be the stuffed worst case");
-_Static_assert(PFCW_HMI_OUT_BYTES >= 8u * PFCW_HMI_MAX_WIRE, "HMI output buffer too small for one update");
+/* one update: CONFIG, two FAULTs and an alert change, each in copies, plus a heartbeat and a repeat */
+_Static_assert(PFCW_HMI_OUT_BYTES >= (4u * PFCW_HMI_ALERT_COPIES + 2u) * PFCW_HMI_MAX_WIRE,
+               "HMI output buffer too small for one update");
+_Static_assert(PFCW_HMI_ALERT_COPIES >= 1u, "at least one copy of a frame");
 
 static void put_u16(uint8_t *p, uint32_t v)
 {
@@ -196,6 +199,29 @@ static pfcw_hmi_status_t worse(pfcw_hmi_status_t a, pfcw_hmi_status_t b)
     return a != PFCW_HMI_STATUS_OK ? a : b;
 }
 
+/* A frame the device must not miss (CONFIG, FAULT, an ALERT_STATE change): HMI_ALERT_COPIES copies with one seq;
+ * the device acts on the first that arrives and takes the rest as retransmissions whose ACK was lost. The stream
+ * reads no ACKs, so the copies stand in for the retransmissions. A copy that does not fit is dropped (out->dropped);
+ * the seq is used when at least one went out. */
+static pfcw_hmi_status_t send_copies(pfcw_hmi_stream_t *s, pfcw_hmi_out_t *out, uint8_t type, const uint8_t *p,
+                                     uint32_t n)
+{
+    pfcw_hmi_status_t st = PFCW_HMI_STATUS_OK;
+    uint32_t sent = 0;
+    for (uint32_t i = 0; i < PFCW_HMI_ALERT_COPIES; i++) {
+        pfcw_hmi_status_t c = pfcw_hmi_put_frame(out, type, s->seq, p, n);
+        sent += c == PFCW_HMI_STATUS_OK ? 1u : 0u;
+        st = worse(st, c);
+    }
+    if (sent) {
+        s->seq = (uint8_t)(s->seq + 1u);
+        s->frames_sent++;
+    } else {
+        s->frames_dropped++;
+    }
+    return st;
+}
+
 pfcw_hmi_status_t pfcw_hmi_stream_timers(pfcw_hmi_stream_t *s, uint64_t until_ms, pfcw_hmi_out_t *out)
 {
     if (s->started == 0xFFu) {
@@ -262,7 +288,7 @@ pfcw_hmi_status_t pfcw_hmi_stream_update(pfcw_hmi_stream_t *s, uint64_t t_ms, co
         s->t_ms = t_ms;
         uint8_t p[PFCW_MSG_HMI_CONFIG_BYTES];
         pfcw_hmi_pack_config(p, s->profile);
-        st = worse(st, send(s, out, PFCW_HMI_TYPE_CONFIG, p, sizeof(p)));
+        st = worse(st, send_copies(s, out, PFCW_HMI_TYPE_CONFIG, p, sizeof(p)));
     }
     st = worse(st, pfcw_hmi_stream_timers(s, t_ms, out));
     s->t_ms = t_ms;
@@ -272,11 +298,11 @@ pfcw_hmi_status_t pfcw_hmi_stream_update(pfcw_hmi_stream_t *s, uint64_t t_ms, co
         uint8_t p[PFCW_MSG_HMI_FAULT_BYTES];
         if (s->fault) {
             pfcw_hmi_pack_fault(p, s->fault, 0, 0);
-            st = worse(st, send(s, out, PFCW_HMI_TYPE_FAULT, p, sizeof(p)));
+            st = worse(st, send_copies(s, out, PFCW_HMI_TYPE_FAULT, p, sizeof(p)));
         }
         if (fault) {
             pfcw_hmi_pack_fault(p, fault, 1, 0);
-            st = worse(st, send(s, out, PFCW_HMI_TYPE_FAULT, p, sizeof(p)));
+            st = worse(st, send_copies(s, out, PFCW_HMI_TYPE_FAULT, p, sizeof(p)));
         }
         s->fault = fault;
     }
@@ -300,7 +326,7 @@ pfcw_hmi_status_t pfcw_hmi_stream_update(pfcw_hmi_stream_t *s, uint64_t t_ms, co
     memcpy(s->alert, a, sizeof(a));
     s->have_alert = 1;
     if (changed) {
-        st = worse(st, send(s, out, PFCW_HMI_TYPE_ALERT_STATE, a, sizeof(a)));
+        st = worse(st, send_copies(s, out, PFCW_HMI_TYPE_ALERT_STATE, a, sizeof(a)));
         s->repeat_armed = level != PFCW_HMI_LEVEL_NONE;
         s->next_repeat_ms = t_ms + PFCW_HMI_ALERT_REPEAT_MS;
     } else if (level == PFCW_HMI_LEVEL_NONE) {

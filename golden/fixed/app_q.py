@@ -583,7 +583,16 @@ def tick(a: App, now_ms: int) -> int:
         return EVENT_NONE
     quiet = (local_ms(a, now_ms) - a.last_frame_local) & 0xFFFFFFFF
     if not a.watchdog_fault and quiet < WATCHDOG_MS:
-        return EVENT_NONE
+        if not a.have_tick:
+            return EVENT_NONE
+        # with the co-simulation clock the heartbeats keep their time between frames too: a camera dropout must
+        # not fall silent until the watchdog trips, or the device would take it for a dead line
+        # (HMI_LINE_SILENCE_MS). hmi_t stays: the frames' time line is the camera's.
+        before = len(a.hmi_out.buf)
+        dropped = a.hmi_out.dropped
+        H.stream_timers(a.hmi, a.frame_t + quiet, a.hmi_out)
+        a.count["hmi_dropped"] += a.hmi_out.dropped - dropped
+        return EVENT_FRAME if len(a.hmi_out.buf) != before else EVENT_NONE
     t = max(a.frame_t + quiet, a.hmi_t)  # the HMI time line goes on at the local clock's pace
     before = len(a.hmi_out.buf)
     if not a.watchdog_fault:

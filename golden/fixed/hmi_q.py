@@ -3,6 +3,8 @@
 The policy is golden's HmiStream (sim/scenarios/hmi_stream.py) in integer milliseconds: CONFIG at start,
 HEARTBEAT at k x HMI_HEARTBEAT_PERIOD_MS, ALERT_STATE when its state (level, alarm ids, flags) changes and every
 HMI_ALERT_REPEAT_MS while the level is not NONE, FAULT on entering and leaving a fault, one sequence counter.
+CONFIG, FAULT and an ALERT_STATE change go out HMI_ALERT_COPIES times back to back (same seq, same bytes): the
+stream reads no ACKs, so the copies stand in for the retransmissions.
 The frame bytes are golden/hmi/protocol.py's encode(); tests/test_fw_hmi.py checks both equalities.
 
 Measurements come in HMI units (ms, cm, cm/s) with validity flags; one outside its field's range is sent as not
@@ -32,6 +34,7 @@ VERSION = TABLE.const("HMI_VERSION")
 MAX_PAYLOAD = TABLE.const("HMI_MAX_PAYLOAD")
 HEARTBEAT_PERIOD_MS = TABLE.const("HMI_HEARTBEAT_PERIOD_MS")
 ALERT_REPEAT_MS = TABLE.const("HMI_ALERT_REPEAT_MS")
+ALERT_COPIES = TABLE.const("HMI_ALERT_COPIES")
 OUT_BYTES = TABLE.const("HMI_OUT_BYTES")
 PROFILE_PAPER, PROFILE_FMVSS127 = TABLE.const("HMI_PROFILE_PAPER"), TABLE.const("HMI_PROFILE_FMVSS127")
 FAULT_OF_REASON = {TABLE.const("HMI_REASON_NO_FRAMES"): TABLE.const("HMI_FAULT_NO_CAMERA_FRAMES"),
@@ -215,6 +218,23 @@ def _send(s: HmiStream, out: HmiOut, mtype: int, p: bytes) -> int:
     return st
 
 
+def _send_copies(s: HmiStream, out: HmiOut, mtype: int, p: bytes) -> int:
+    """A frame the device must not miss: ALERT_COPIES copies with one seq, so the device acts on the first that
+    arrives and takes the others as retransmissions whose ACK was lost. A copy that does not fit is dropped
+    (out.dropped); the seq is used when at least one went out (frames_sent counts frames, not copies)."""
+    st, sent = STATUS_OK, 0
+    for _ in range(ALERT_COPIES):
+        c = put_frame(out, mtype, s.seq, p)
+        sent += c == STATUS_OK
+        st = _worse(st, c)
+    if sent:
+        s.seq = (s.seq + 1) & 0xFF
+        s.frames_sent += 1
+    else:
+        s.frames_dropped += 1
+    return st
+
+
 def _worse(a: int, b: int) -> int:
     return a if a != STATUS_OK else b
 
@@ -247,15 +267,15 @@ def stream_update(s: HmiStream, t_ms: int, w: HmiWarn, out: HmiOut) -> int:
     if not s.started:
         s.started = 1
         s.t_ms = t_ms
-        st = _worse(st, _send(s, out, TYPE_CONFIG, pack_config(s.profile)))
+        st = _worse(st, _send_copies(s, out, TYPE_CONFIG, pack_config(s.profile)))
     st = _worse(st, stream_timers(s, t_ms, out))
     s.t_ms = t_ms
     fault = FAULT_OF_REASON.get(w.reason, 0) if w.level == LEVEL_FAULT else 0
     if fault != s.fault:
         if s.fault:
-            st = _worse(st, _send(s, out, TYPE_FAULT, pack_fault(s.fault, 0, 0)))
+            st = _worse(st, _send_copies(s, out, TYPE_FAULT, pack_fault(s.fault, 0, 0)))
         if fault:
-            st = _worse(st, _send(s, out, TYPE_FAULT, pack_fault(fault, 1, 0)))
+            st = _worse(st, _send_copies(s, out, TYPE_FAULT, pack_fault(fault, 1, 0)))
         s.fault = fault
     level = LEVEL_NONE if w.level == LEVEL_FAULT else w.level
     a = pack_alert(level, s.profile, w)
@@ -271,7 +291,7 @@ def stream_update(s: HmiStream, t_ms: int, w: HmiWarn, out: HmiOut) -> int:
     s.alert = a
     s.have_alert = True
     if changed:
-        st = _worse(st, _send(s, out, TYPE_ALERT_STATE, a))
+        st = _worse(st, _send_copies(s, out, TYPE_ALERT_STATE, a))
         s.repeat_armed = level != LEVEL_NONE
         s.next_repeat_ms = t_ms + ALERT_REPEAT_MS
     elif level == LEVEL_NONE:

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from enum import Enum, IntEnum, IntFlag
 from typing import Any, ClassVar
 
+from golden.formats import TABLE
 from golden.hmi.alarms import Flash, Profile, Tone, VoicePrompt, WarningLevel, alarm_for
 
 VERSION = 1
@@ -32,12 +33,18 @@ MAX_BODY = HEADER_LEN + MAX_PAYLOAD + CRC_LEN
 MAX_STUFFED = 2 * MAX_BODY
 MAX_WIRE = MAX_STUFFED + 2
 
-# timing (milliseconds), normative for both ends
-HEARTBEAT_PERIOD_MS = 100  # both ends send a HEARTBEAT this often
-LINK_TIMEOUT_MS = 300  # device: no valid frame for this long -> fault display
+# timing (milliseconds), normative for both ends; the values the DSP firmware shares come from the formats table
+HEARTBEAT_PERIOD_MS = TABLE.const("HMI_HEARTBEAT_PERIOD_MS")  # both ends send a HEARTBEAT this often
+LINK_TIMEOUT_MS = 300  # device: bytes arrive but no valid frame for this long -> fault display
+# device: no byte at all for this long -> link lost (a disconnect, seen sooner than LINK_TIMEOUT_MS)
+LINE_SILENCE_MS = TABLE.const("HMI_LINE_SILENCE_MS")
 STARTUP_TIMEOUT_MS = 2000  # device: no valid frame at all this long after power-up -> fault display
-ALERT_REPEAT_MS = 100  # DSP: repeat the current ALERT_STATE this often while level != NONE (100: a change lost
-# to a line error arrives with the next copy within 100 ms, two lost copies within the 200 ms of issue 8)
+# DSP: repeat the current ALERT_STATE this often while level != NONE (a change lost to a line error arrives with
+# the next repeat)
+ALERT_REPEAT_MS = TABLE.const("HMI_ALERT_REPEAT_MS")
+# DSP stream (no ACKs read): every ALERT_STATE change, FAULT and CONFIG goes out this many times back to back,
+# same seq and bytes, as reliable as the ACK + MAX_RETRIES of transport.py
+ALERT_COPIES = TABLE.const("HMI_ALERT_COPIES")
 ALERT_HOLD_MS = 1000  # device: an active alert with no ALERT_STATE for this long is dropped (stale)
 ACK_TIMEOUT_MS = 50  # DSP: a reliable frame not ACKed within this is retransmitted
 MAX_RETRIES = 3  # retransmissions after the first attempt; then the send has failed

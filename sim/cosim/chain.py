@@ -61,6 +61,7 @@ class ChainOptions:
     waves: Path | None = None  # FST of the first frame's RTL run
     progress: bool = True
     icount: bool = True  # QEMU -icount shift=0: instruction counts for the latency budget
+    elf: Path | None = None  # a target ELF built beforehand (DspQemu builds its own otherwise)
     rtl_batch: int = 6  # frames per harness process
     rtl_workers: int = 2  # harness processes at a time
     max_ahead: int = 36  # frames rendered ahead of the DSP (bounds the frames held in memory)
@@ -405,7 +406,7 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
     timing: dict[str, float] = {}
     t0 = time.perf_counter()
     if isinstance(dsp, D.DspQemu):
-        dsp.elf = D.build_target(cfg)
+        dsp.elf = opts.elf if opts.elf is not None else D.build_target(cfg)
     timing["dsp_build_s"] = time.perf_counter() - t0
     fpga: RtlSide | HlsSide | GoldenSide = RtlSide(work, opts.rtl_batch, opts.rtl_workers, opts.waves) \
         if opts.fpga == "rtl" else HlsSide() if opts.fpga == "hls" else GoldenSide()
@@ -587,6 +588,24 @@ def _golden_on(rgb: NDArray[np.uint8] | None, aborted: bool, st: LocatorState) -
         return None, st
     stages, new = locate_stages(rgb, None, st)
     return rec.pack(rec.FrameResult(stages.header, stages.records)), new
+
+
+SOURCE_GLOBS = ("firmware/src/*.c", "firmware/include/*.h", "firmware/port/*/*.[ch]", "golden/fixed/*.py",
+                "golden/formats/*.yaml", "golden/formats/dsp/*.yaml", "golden/hmi/*.py", "golden/locate/*.py",
+                "rtl/*.v", "rtl/*.vh", "sim/rtl/harness.cpp", "hls/*.c", "hls/*.h")
+
+
+def source_digest() -> str:
+    """A hash of the sources the chain and its golden reference are built from: when it changes during a run,
+    the firmware or harness built at one time meets a golden twin imported at another (a shared tree)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for g in SOURCE_GLOBS:
+        for p in sorted(REPO.glob(g)):
+            h.update(str(p.relative_to(REPO)).encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()[:16]
 
 
 def load_cosim_spec(arg: str) -> tuple[Any, tuple[Any, ...]]:

@@ -143,11 +143,11 @@ class DspTwin:
         self.app = None
 
 
-def build_target(cfg: A.AppConfig) -> Path:
+def build_target(cfg: A.AppConfig, out_dir: Path = COSIM_BUILD) -> Path:
     """The target ELF with the scenario's preset (as sim/fw/pipeline.build_preset_target), in its own folder."""
     from sim.fw import pipeline
 
-    return pipeline.build_preset_target(cfg, COSIM_BUILD, extra=WATCHDOG_EXTRA)
+    return pipeline.build_preset_target(cfg, out_dir, extra=WATCHDOG_EXTRA)
 
 
 def boost_io_thread(pid: int, nice: int = -5) -> bool:

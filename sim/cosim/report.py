@@ -273,8 +273,11 @@ def plot(path: Path, r: ChainResult) -> None:
     plt.close(fig)
 
 
-def write_report(results: list[ChainResult], out_dir: str | Path) -> dict[str, Any]:
-    """Every file of the report into out_dir (created); returns summary.json's content."""
+def write_report(results: list[ChainResult], out_dir: str | Path,
+                 sources: tuple[str, str, str] | None = None) -> dict[str, Any]:
+    """Every file of the report into out_dir (created); returns summary.json's content. sources: the source
+    digests (chain.source_digest) when golden was imported, when the firmware was built and at the end; when
+    the first two differ the report says the firmware and the twin may be two versions of the tree."""
     from sim.scenarios.report import write_report as scenario_report
 
     out = Path(out_dir)
@@ -297,6 +300,10 @@ def write_report(results: list[ChainResult], out_dir: str | Path) -> dict[str, A
     scenario_report(ScenarioResult(r0.spec, trials, sum(t.elapsed_s for t in trials)), out / "golden",
                     device_replay=False)
     summary["files"] = files
+    if sources is not None:
+        summary["sources"] = {"imported": sources[0], "built": sources[1], "end": sources[2],
+                              "build_consistent": sources[0] == sources[1],
+                              "changed_during_run": sources[1] != sources[2]}
     (out / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=False) + "\n", encoding="utf-8")
     (out / "summary.md").write_text(summary_markdown(summary), encoding="utf-8")
     return summary
@@ -316,6 +323,14 @@ def summary_markdown(s: dict[str, Any]) -> str:
         m = "-" if c["measured"] is None else f"{c['measured']:.3f} {c['unit']}"
         tag = "" if c.get("enforced", True) else " (informational)"
         lines.append(f"| {c['name']}{tag} | {c['required']} | {m} | {'yes' if c['passed'] else 'NO'} |")
+    src = s.get("sources", {})
+    if src and not src["build_consistent"]:
+        lines += ["", "**The sources changed between importing golden and building the firmware** (digest "
+                  f"{src['imported']} -> {src['built']}): the firmware and the twin may be two versions; run it "
+                  "again."]
+    elif src.get("changed_during_run"):
+        lines += ["", f"(Sources changed during the run, digest {src['built']} -> {src['end']}: the firmware and "
+                  "golden were loaded before; an RTL or HLS rebuild during the run would pick the change up.)"]
     lines += ["", "| run | verdict | onsets (trial 0) |", "|---|---|---|",
               f"| chain (HMI device on the pty) | {'passed' if s['passed'] else 'FAILED'} | "
               f"{_onset_text([o for o in s['warning_onsets'] if o['trial'] == 0])} |",

@@ -21,6 +21,7 @@ from golden.hmi.alarms import FAULT_ALARM, PROFILE_NAMES, PROMPT_TEXT, Flash, Pr
 from golden.hmi.protocol import (
     ALERT_HOLD_MS,
     HEARTBEAT_PERIOD_MS,
+    LINE_SILENCE_MS,
     LINK_TIMEOUT_MS,
     STARTUP_TIMEOUT_MS,
     Ack,
@@ -40,7 +41,7 @@ from golden.hmi.protocol import (
 )
 from golden.hmi.stream import FrameDecoder
 
-DUPLICATE_WINDOW_S = 1.0  # a retransmission arrives within (1 + MAX_RETRIES) * ACK_TIMEOUT: 0.2 s
+DUPLICATE_WINDOW_S = 1.0  # a retransmission arrives within (1 + MAX_RETRIES) * ACK_TIMEOUT: 0.2 s, a stream copy at once
 
 
 @dataclass
@@ -55,16 +56,20 @@ class Event:
 
 class HmiDevice:
     def __init__(self, profile: Profile | int = Profile.PAPER, *, link_timeout_s: float = LINK_TIMEOUT_MS / 1000,
+                 line_silence_s: float = LINE_SILENCE_MS / 1000,
                  startup_timeout_s: float = STARTUP_TIMEOUT_MS / 1000,
                  heartbeat_period_s: float = HEARTBEAT_PERIOD_MS / 1000,
                  alert_hold_s: float = ALERT_HOLD_MS / 1000, follow_dsp_status: bool = False) -> None:
-        if min(link_timeout_s, startup_timeout_s, heartbeat_period_s, alert_hold_s) <= 0:
+        if min(link_timeout_s, line_silence_s, startup_timeout_s, heartbeat_period_s, alert_hold_s) <= 0:
             raise ValueError("timeouts and periods must be > 0")
         self.profile = Profile(profile)
         self.volume_pct = 80
         self.brightness_pct = 100
         self.voice_enabled = True
         self.link_timeout_s = link_timeout_s
+        # a dead line (no byte at all) is seen sooner than a noisy one (bytes but no valid frame): the DSP's
+        # heartbeat keeps the line busy at least every HEARTBEAT_PERIOD_MS, bit errors do not silence it
+        self.line_silence_s = line_silence_s
         self.startup_timeout_s = startup_timeout_s
         self.heartbeat_period_s = heartbeat_period_s
         self.alert_hold_s = alert_hold_s
@@ -80,6 +85,7 @@ class HmiDevice:
         self.link = "waiting"  # waiting (no valid frame yet) | up | lost (fault display)
         self.link_lost_seen = False
         self.last_rx: float | None = None  # clock time of the last valid frame
+        self.last_byte: float | None = None  # clock time of the last byte of any kind
         self.alert: AlertState | None = None  # the active alert (level != NONE), if any
         self.last_alert_t = 0.0
         self.faults: dict[FaultCode, int] = {}  # active DSP faults -> detail
@@ -95,12 +101,14 @@ class HmiDevice:
         self.t0 = now
         self._next_hb = now
         self._event(now, "start", profile=PROFILE_NAMES[self.profile], link_timeout_s=self.link_timeout_s,
-                    startup_timeout_s=self.startup_timeout_s)
+                    line_silence_s=self.line_silence_s, startup_timeout_s=self.startup_timeout_s)
         self._update_display(now)
 
     def receive(self, data: bytes, now: float) -> bytes:
         """Feed bytes from the line; returns the ACKs to send."""
         self._require_started()
+        if data:
+            self.last_byte = now
         out = bytearray()
         for r in self.decoder.feed(data):
             if isinstance(r, FrameError):
@@ -120,10 +128,14 @@ class HmiDevice:
         """Run the timers; returns the heartbeat to send, if one is due."""
         self._require_started()
         assert self.t0 is not None
-        ref, limit = (self.last_rx, self.link_timeout_s) if self.last_rx is not None \
-            else (self.t0, self.startup_timeout_s)
-        if self.link != "lost" and now - ref >= limit:
-            self._link_lost(now, now - ref)
+        if self.link != "lost":
+            if self.last_rx is None:
+                if now - self.t0 >= self.startup_timeout_s:
+                    self._link_lost(now, now - self.t0, "startup")
+            elif self.last_byte is not None and now - self.last_byte >= self.line_silence_s:
+                self._link_lost(now, now - self.last_byte, "line_silence")
+            elif now - self.last_rx >= self.link_timeout_s:
+                self._link_lost(now, now - self.last_rx, "no_valid_frame")
         if self.alert is not None and now - self.last_alert_t >= self.alert_hold_s:
             self.alert = None
             self._event(now, "alert_stale", hold_s=self.alert_hold_s)
@@ -271,11 +283,13 @@ class HmiDevice:
                     brightness_pct=c.brightness_pct, voice_enabled=c.voice_enabled)
         self._update_display(now)
 
-    def _link_lost(self, now: float, silent_s: float) -> None:
+    def _link_lost(self, now: float, silent_s: float, cause: str) -> None:
+        """cause: "startup" (no valid frame since power-up), "line_silence" (no byte for line_silence_s),
+        "no_valid_frame" (bytes, but no valid frame for link_timeout_s); silent_s: the time since that reference."""
         was_fault = self.fault_display
         self.link = "lost"
         self.link_lost_seen = True
-        self._event(now, "link", state="lost", silent_s=round(silent_s, 6))
+        self._event(now, "link", state="lost", silent_s=round(silent_s, 6), cause=cause)
         if self.alert is not None:
             # a warning the DSP can no longer update or end would go stale: show the fault instead
             self.alert = None

@@ -5,7 +5,8 @@
                      frames cross a real serial line discipline, the device ACKs them, and its own log,
                      timeline and WAV come back (what `platefcw demo` shows).
 
-Both check the device's ACKs against the reliable frames sent (seq and type). Over the pty, a reliable frame
+Both check the device's ACKs against the reliable frames sent (seq and type; the stream's back-to-back copies of a
+frame count once). Over the pty, a reliable frame
 not ACKed within ACK_TIMEOUT_MS is sent again (same bytes) up to MAX_RETRIES times unless a newer frame of
 its type has superseded it, as golden.hmi.transport does.
 """
@@ -75,7 +76,7 @@ def replay_in_process(frames: Sequence[TimedFrame], profile: Profile, end_t: flo
             now += _TICK_S
             _match(tally, pending, dev.tick(now), dec)
         now = max(now, f.t_s)
-        if f.reliable:
+        if f.reliable and not f.copy:  # a copy is ACKed as a retransmission: one frame, one tally
             tally.reliable_sent += 1
             pending[f.seq] = f
         _match(tally, pending, dev.receive(f.wire, now) + dev.tick(now), dec)
@@ -144,7 +145,7 @@ def replay_over_pty(frames: Sequence[TimedFrame], out_dir: str | Path, profile: 
         for f in frames:
             service(t0 + f.t_s / speed)
             os.write(master, f.wire)
-            if f.reliable:
+            if f.reliable and not f.copy:  # copies stand in for retransmissions: one frame, one tally
                 tally.reliable_sent += 1
                 pending[f.seq] = f
                 retries[f.seq] = (time.monotonic() + ack_s, 1)

@@ -1,11 +1,12 @@
 """The DSP's side of the HMI link during a run, in simulated time: every frame it would put on the wire, with
 its send time (docs/hmi-protocol.md, section 3).
 
-CONFIG (the scenario's alarm profile) at start; HEARTBEAT every 100 ms; ALERT_STATE at once when its state
-(level, alarm ids, flags) changes and repeated every 200 ms while the level is not NONE; FAULT when the
-warning state machine enters or leaves FAULT. One sequence counter over all frames, as encode() expects.
-The link is taken as ideal here (no ACK waits, no retransmissions): the stream is what a perfect line
-carries, replayed later to a device (sim/scenarios/hmi_replay.py) or decoded for the report.
+CONFIG (the scenario's alarm profile) at start; HEARTBEAT every HEARTBEAT_PERIOD_MS; ALERT_STATE at once when its
+state (level, alarm ids, flags) changes and repeated every ALERT_REPEAT_MS while the level is not NONE; FAULT when
+the warning state machine enters or leaves FAULT. One sequence counter over all frames, as encode() expects.
+No ACK is read (the firmware's stream, golden/fixed/hmi_q.py, reads none): CONFIG, FAULT and an ALERT_STATE change
+go out ALERT_COPIES times back to back with one seq, which the device takes as retransmissions. The stream is
+replayed later to a device (sim/scenarios/hmi_replay.py) or decoded for the report.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from typing import Any
 
 from golden.hmi.alarms import Profile, WarningLevel
 from golden.hmi.protocol import (
+    ALERT_COPIES,
     ALERT_REPEAT_MS,
     HEARTBEAT_PERIOD_MS,
     RELIABLE_TYPES,
@@ -40,6 +42,7 @@ class TimedFrame:
     seq: int
     msg: Message
     wire: bytes
+    copy: int = 0  # 0: the frame; 1 .. ALERT_COPIES - 1: a copy sent right after it (same seq and bytes)
 
     @property
     def reliable(self) -> bool:
@@ -67,13 +70,14 @@ class HmiStream:
         self._status = int(DspStatus.CAMERA_OK)
         self._fault: FaultCode | None = None
 
-    def _send(self, t: float, msg: Message) -> None:
+    def _send(self, t: float, msg: Message, copies: int = 1) -> None:
         seq, self._seq = self._seq, (self._seq + 1) & 0xFF
-        self.frames.append(TimedFrame(t, seq, msg, encode(msg, seq)))
+        wire = encode(msg, seq)
+        self.frames.extend(TimedFrame(t, seq, msg, wire, k) for k in range(copies))
 
     def start(self, t: float = 0.0) -> None:
         self._started, self._t = True, t
-        self._send(t, Config(self.profile))
+        self._send(t, Config(self.profile), ALERT_COPIES)
 
     def _timers(self, until: float) -> None:
         """Heartbeats and alert repeats due up to `until`, in time order, with the state as last updated."""
@@ -99,9 +103,9 @@ class HmiStream:
         fault = _FAULT_OF_REASON.get(out.reason) if out.level == WarnLevel.FAULT else None
         if fault != self._fault:
             if self._fault is not None:
-                self._send(t, Fault(self._fault, False))
+                self._send(t, Fault(self._fault, False), ALERT_COPIES)
             if fault is not None:
-                self._send(t, Fault(fault, True))
+                self._send(t, Fault(fault, True), ALERT_COPIES)
             self._fault = fault
         level = WarningLevel(int(out.level)) if out.level != WarnLevel.FAULT else WarningLevel.NONE
         alert = AlertState.from_si(
@@ -120,7 +124,7 @@ class HmiStream:
         changed = self._alert is None or alert.state_key() != self._alert.state_key()
         self._alert = alert
         if changed:
-            self._send(t, alert)
+            self._send(t, alert, ALERT_COPIES)
             self._next_repeat = t + self.alert_repeat_s if level != WarningLevel.NONE else math.inf
         elif level == WarningLevel.NONE:
             self._next_repeat = math.inf

@@ -36,6 +36,8 @@ dsp_constants:
   - {name: HMI_MAX_WIRE, value: 76, meaning: "largest HMI wire frame (delimiters included)"}
   - {name: HMI_HEARTBEAT_PERIOD_MS, value: 100, meaning: "heartbeats at k x this (frame time)"}
   - {name: HMI_ALERT_REPEAT_MS, value: 100, meaning: "ALERT_STATE repeated this often while level != NONE (golden.hmi.protocol.ALERT_REPEAT_MS: a change lost to a line error arrives with a copy 100 ms later)"}
+  - {name: HMI_ALERT_COPIES, value: 4, meaning: "every ALERT_STATE change, FAULT and CONFIG frame goes out this many times back to back, same seq and bytes (the device takes a copy as a retransmission whose ACK was lost): forward redundancy for the ACK + 3 retries of golden/hmi/transport.py the stream cannot do (it reads no ACKs); a 25-byte frame is lost with p ~ 0.18 at 1e-3 bit errors, all 4 copies with p ~ 1.1e-3; 4 x 25 B take 8.7 ms at 115200 baud"}
+  - {name: HMI_LINE_SILENCE_MS, value: 150, meaning: "device: no byte at all for this long -> link lost (a disconnect); longer than the DSP's longest normal gap between bytes (the 100 ms heartbeat period) with margin for the device's tick and the frame-time granularity; the disconnect is shown within 150 ms + one tick of the last byte, inside issue 8's 200 ms. Bytes that arrive but never form a valid frame: golden.hmi.protocol.LINK_TIMEOUT_MS"}
   - {name: HMI_OUT_BYTES, value: 2048, meaning: "HMI output buffer, drained by the caller after every call"}
   - {name: HMI_CONFIG_VOLUME_PCT, value: 80, meaning: "CONFIG sent at start: volume"}
   - {name: HMI_CONFIG_BRIGHTNESS_PCT, value: 100, meaning: "CONFIG sent at start: brightness"}
