@@ -144,6 +144,29 @@ def _msg(mtype: int, payload: bytes, seq: int = 0) -> bytes:
     return L.put_frame(mtype, seq, payload)
 
 
+def _once(hmi: bytes) -> list[protocol.Frame]:
+    """The HMI frames with the stream's back-to-back copies (CONFIG, FAULT, ALERT_STATE changes: ALERT_COPIES of
+    one seq) taken once; any other number of copies fails."""
+    def copies_ok(f: protocol.Frame, n: int) -> bool:
+        t = f.msg.TYPE
+        if t == protocol.MsgType.ALERT_STATE:
+            return n in (1, protocol.ALERT_COPIES)  # a repeat goes out once
+        return n == (protocol.ALERT_COPIES if t in protocol.RELIABLE_TYPES else 1)
+
+    out: list[protocol.Frame] = []
+    n = 0
+    for f in FrameDecoder().feed(hmi):
+        assert isinstance(f, protocol.Frame), f
+        if out and f == out[-1]:
+            n += 1
+            continue
+        assert not out or copies_ok(out[-1], n), (out[-1], n)
+        out.append(f)
+        n = 1
+    assert not out or copies_ok(out[-1], n), (out[-1], n)
+    return out
+
+
 def test_frame_level_checks_are_counted() -> None:
     rng = np.random.default_rng(12)
     res = linkgen.random_records(rng, 5, 320, 240, 3)
@@ -177,7 +200,7 @@ def test_frame_level_checks_are_counted() -> None:
     assert all(a["status"] & A.F_NOT_CONFIGURED for a in acks)
     assert st[0] == A.F_ROI_REJECTED | A.F_INJECTED and st[1] == A.F_NUMBER_MISMATCH | A.F_NO_WARN
     assert st[2] == A.F_NO_RECORDS | A.F_NO_WARN | A.F_TIME_JUMP and st[3] == A.F_NO_RECORDS | A.F_NO_WARN
-    kinds = [f.msg.TYPE for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
+    kinds = [f.msg.TYPE for f in _once(hmi)]
     assert kinds[:2] == [protocol.MsgType.CONFIG, protocol.MsgType.HEARTBEAT]
 
 
@@ -208,7 +231,7 @@ def test_watchdog_fault_while_frames_stop_and_recovery() -> None:
     tail = [(t + stall, d) for t, d in tail]
     hmi, tx, count, _ = both(head + ticks + tail)
     assert count["watchdog_trips"] == 1
-    dec = [(f.seq, f.msg) for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
+    dec = [(f.seq, f.msg) for f in _once(hmi)]
     faults = [m for _, m in dec if isinstance(m, protocol.Fault) and m.code == protocol.FaultCode.NO_CAMERA_FRAMES]
     assert [f.active for f in faults] == [True, False]
     hb = [m.uptime_ms for _, m in dec if isinstance(m, protocol.Heartbeat)]
@@ -356,7 +379,7 @@ def _both_steps(steps: list[tuple[int, bytes]], cfg: A.AppConfig | None = None) 
 
 
 def _faults(hmi: bytes) -> list[tuple[protocol.FaultCode, bool]]:
-    return [(f.msg.code, f.msg.active) for f in FrameDecoder().feed(hmi)  # type: ignore[union-attr]
+    return [(f.msg.code, f.msg.active) for f in _once(hmi)  # type: ignore[union-attr]
             if isinstance(f.msg, protocol.Fault)]  # type: ignore[union-attr]
 
 
@@ -403,6 +426,24 @@ def test_tick_is_the_local_clock_the_watchdog_trips_after_exactly_its_time() -> 
     rng = np.random.default_rng(42)
     wild = [(int(rng.integers(0, 2**32)), d) for _, d in steps]
     assert _both_steps(wild)[0] == hmi
+
+
+def test_with_ticks_the_heartbeats_keep_their_time_through_a_dropout_before_the_watchdog_trips() -> None:
+    """The device takes HMI_LINE_SILENCE_MS without a byte for a dead line: with the TICK clock the DSP's heartbeats
+    go out within one TICK step of their time also while no frame comes (before and after the watchdog trips)."""
+    frames = _plain_frames(41, 40)
+    steps = _ticked(frames, set(range(20, 30)))
+    tick_ms = [L.read_tick(linkgen.split_messages(d)[0][1]) for _, d in steps]
+    hmi, _, _ = _both_steps(steps)
+    sent = [(tick_ms[k] - frames[0].time_ms, f.msg.uptime_ms) for k, h in enumerate(hmi) for f in _once(h)
+            if isinstance(f.msg, protocol.Heartbeat)]
+    assert [u for _, u in sent] == [k * protocol.HEARTBEAT_PERIOD_MS for k in range(len(sent))]
+    late = [t - u for t, u in sent]
+    assert min(late) >= 0 and max(late) < linkgen.TICK_STEP_MS, late
+    gaps = [b[0] - a[0] for a, b in zip(sent, sent[1:], strict=False)]
+    assert max(gaps) < protocol.LINE_SILENCE_MS, gaps
+    assert sum(frames[19].time_ms - frames[0].time_ms < u <= frames[30].time_ms - frames[0].time_ms
+               for _, u in sent) >= 3  # the dropout's heartbeats
 
 
 def test_tick_jumps_are_counted_and_do_not_flood_the_hmi() -> None:
