@@ -255,7 +255,17 @@ always @(*) begin
     end
 end
 wire use_here = (k_cols != 0) && (right_room >= a_cols);  // j = 0 (0 <= left_room always)
-wire any = any_left || (use_here && g);
+
+// one more register step before the output (the line buffer's block-RAM output goes into g, g into a
+// flip-flop, nothing more in that clock); the output lags one step more, its position travels with it
+wire a_g, a_left, a_here, a_inside, a_first;
+wire [XW-1:0] a_x;
+wire [YW-1:0] a_y;
+pl_stage_reg #(.DW(3), .XW(XW), .YW(YW)) win_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val({g, c_inside && any_left, c_inside && use_here}),
+    .in_x(cx), .in_y(cy), .in_inside(c_inside), .in_first(c_first),
+    .out_val({a_g, a_left, a_here}), .out_x(a_x), .out_y(a_y), .out_inside(a_inside), .out_first(a_first)
+);
 
 always @(posedge clk) begin
     if (clr) begin
@@ -274,8 +284,8 @@ always @(posedge clk) begin
 end
 
 pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) out_reg (
-    .clk(clk), .clr(clr), .ce(ce), .in_val(c_inside && any),
-    .in_x(cx), .in_y(cy), .in_inside(c_inside), .in_first(c_first),
+    .clk(clk), .clr(clr), .ce(ce), .in_val(a_left || (a_here && a_g)),
+    .in_x(a_x), .in_y(a_y), .in_inside(a_inside), .in_first(a_first),
     .out_val(out_bit), .out_x(out_x), .out_y(out_y), .out_inside(out_inside), .out_first(out_first)
 );
 

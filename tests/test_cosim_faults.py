@@ -2,11 +2,12 @@
 sees it: on the HMI device emulator's events (sim/hmi/emulator.py, on a real pty behind the scenario-time serial
 relay of sim/cosim/serial_link.py).
 
-Requirements, one test per fault kind: the fault reaches the HMI within 200 ms of its onset (scenario time); no
-fault causes a false collision warning (a far-lead variant, where no warning is due, catches every false alarm;
-on the warning scenario a collision shown while the fault-free run shows none is false); every alarm-state change
-of the fault-free run still reaches the HMI under 1e-3 serial bit errors; the chain recovers when the fault clears
-(fault display off within the stated time, the warning back where the fault-free run has one).
+Requirements, one test per fault kind: the fault reaches the HMI within 200 ms of its onset (scenario time; an HMI
+disconnect: the device shows link loss within 200 ms); no fault causes a false collision warning (a far-lead
+variant, where no warning is due, catches every false alarm; on the warning scenario a collision shown while the
+fault-free run shows none is false); every alarm-state change of the fault-free run still reaches the HMI under
+1e-3 serial bit errors; the chain recovers when the fault clears (fault display off within the stated time, the
+warning back where the fault-free run has one); only a dead line is taken for link loss.
 
 The chain here: one rendering per scenario variant (sim/fw/pipeline.record, golden's FPGA side), then per case
 the frames as the camera delivers them (sim/cosim/faults.FaultInjector), golden's locator on every frame a video
@@ -27,7 +28,7 @@ import pytest
 from numpy.typing import NDArray
 
 from golden.fixed import app_q as A
-from golden.hmi.protocol import Fault
+from golden.hmi.protocol import ALERT_COPIES, ALERT_REPEAT_MS, LINE_SILENCE_MS, Fault
 from golden.hmi.stream import FrameDecoder
 from golden.locate import frame_monitor as FM
 from golden.locate import records as rec
@@ -40,7 +41,6 @@ from sim.fw.linkgen import tick_times
 from sim.hmi.emulator import Event
 
 DEADLINE_S = 0.2  # issue 8: a fault reaches the HMI within 200 ms
-LINK_TIMEOUT_S = 0.3  # docs/hmi-protocol.md LINK_TIMEOUT_MS: how the device itself sees a dead line
 # the fault display is off again this long after the fault clears: APP_FAULT_CLEAR_FRAMES frames (+ one period);
 # frozen: golden's fault.recovery_s of healthy frames first
 CLEAR_S = {"frozen": 1.0 + 0.1}
@@ -246,6 +246,10 @@ def reference(variant: str) -> CaseRun:
     return run_case(variant, ())
 
 
+def link_losses(run: CaseRun) -> list[Event]:
+    return [e for e in run.events if e.kind == "link" and e.data["state"] == "lost"]
+
+
 def _fault(text: str) -> tuple[F.Fault, ...]:
     return (F.parse_fault(text),)
 
@@ -263,7 +267,9 @@ def _check_video_like(kind: str, extra: str = "") -> tuple[CaseRun, float, float
     c = clear_delay(far.tl, WINDOW[1])
     limit = CLEAR_S.get(kind, CLEAR_DEFAULT_S)
     assert c is not None and c <= limit, f"{text}: fault display off {c} s after the fault cleared (limit {limit})"
+    assert link_losses(far) == [], f"{text}: the device took a video fault for a dead line"
     lead = run_case("lead", _fault(text))
+    assert link_losses(lead) == [], f"{text} (warning scenario): the device took it for a dead line"
     ref = reference("lead").tl
     d2 = fault_delay(lead.tl, WINDOW[0])
     assert d2 is not None and d2 <= DEADLINE_S, f"{text} (warning scenario): fault shown after {d2} s"
@@ -305,28 +311,45 @@ def test_corrupted_link_frames_are_rejected_and_raise_link_error(rate: float) ->
     assert max(a["rx_errors"] for a in far.acks) > 0
 
 
-BER_WITHIN_S = 0.45  # a change arrives within two ALERT_REPEAT_MS periods (or heartbeats) of the clean run's
+# issue 8: every alarm-state change reaches the HMI; taken here as within the 200 ms deadline of a fault (a change
+# lost in all ALERT_COPIES copies comes with the next repeat or heartbeat, ALERT_REPEAT_MS later)
+BER_WITHIN_S = DEADLINE_S
+BER_SEEDS = range(40)  # every seed from 0, none picked: as many as the file's time budget takes (~0.4 s a run)
 
 
-@pytest.mark.parametrize("seed", [9, 13])
-def test_serial_bit_errors_every_alarm_state_change_still_arrives(seed: int) -> None:
-    """1e-3 bit errors over the whole run: the rises (repeated every ALERT_REPEAT_MS), and with a dropout in the
-    run also the fault, the alert's end and its return (a lost FAULT or NONE comes back with the next DSP
-    heartbeat's status bits, docs/hmi-protocol.md "Heartbeat state"). An ALERT_STATE is lost with p ~ 0.18 at
-    1e-3: a change lost twice in a row arrives 400 ms late, and one superseded before its third copy is never
-    shown (seed 5 here: the COLLISION onset, then the dropout's FAULT; docs/cosim.md "Faults")."""
+@pytest.mark.parametrize("base", ["clean", "dropout"])
+def test_serial_bit_errors_every_alarm_state_change_still_arrives(base: str) -> None:
+    """1e-3 bit errors over the whole run, seeds BER_SEEDS: every level change of the fault-free run (with the
+    dropout: also the fault, the alert's end and its return) is shown within BER_WITHIN_S; no false collision, no
+    link loss (bytes keep arriving: docs/hmi-protocol.md "Link loss"). A 25-byte frame is lost with p ~ 0.18 at
+    1e-3; a change goes out in ALERT_COPIES copies (p ~ 1e-3 that all are lost, then the next ALERT_REPEAT_MS
+    repeat or a heartbeat's status bits bring it: docs/hmi-protocol.md "Heartbeat state"). The by-hand run over
+    100 seeds is in docs/cosim.md "Faults"."""
+    assert ALERT_COPIES == 4 and ALERT_REPEAT_MS <= BER_WITHIN_S * 1000 / 2
     ber = F.parse_fault("serial_bit_errors@0-3:1e-3")
-    for base in ((), _fault(f"dropout@{WINDOW[0]}-{WINDOW[1]}")):
-        ref = reference("lead") if not base else run_case("lead", base)
-        run = run_case("lead", (*base, ber), seed=seed)
-        assert run.rx_errors() > 0, "1e-3 bit errors must corrupt some frames"
+    faults = () if base == "clean" else _fault(f"dropout@{WINDOW[0]}-{WINDOW[1]}")
+    ref = reference("lead") if not faults else run_case("lead", faults)
+    crc, worst, changes = 0, 0.0, 0
+    for seed in BER_SEEDS:
+        run = run_case("lead", (*faults, ber), seed=seed)
+        assert run.rx_errors() > 0, f"seed {seed}: 1e-3 bit errors must corrupt some frames"
         delays = change_delays(run.tl, ref.tl, within_s=BER_WITHIN_S)
-        assert None not in delays, f"changes {[(s.t, s.level, s.fault) for s in ref.tl]}: shown {delays}"
+        assert None not in delays, f"seed {seed}: changes {[(s.t, s.level, s.fault) for s in ref.tl]}: " \
+                                   f"shown {delays}"
         on = [s.t for s in run.tl if s.fault]
-        assert not base or (on and on[0] - WINDOW[0] <= DEADLINE_S and clear_delay(run.tl, WINDOW[1]) <= 0.1)
-        assert false_collisions(run.tl, ref.tl) == []
-    far = run_case("far", (ber,), seed=seed + 1)
-    assert warnings_shown(far.tl) == [] and far.rx_errors() > 0
+        assert not faults or (on and on[0] - WINDOW[0] <= DEADLINE_S and clear_delay(run.tl, WINDOW[1]) <= 0.1), \
+            f"seed {seed}: the dropout's fault display {on[:1]}"
+        assert false_collisions(run.tl, ref.tl) == [], f"seed {seed}"
+        assert link_losses(run) == [], f"seed {seed}: a noisy line taken for a dead one"
+        crc += run.relay.dev.counters["rx_bad_crc"]
+        worst = max(worst, *(d for d in delays if d is not None))
+        changes += len(delays)
+        if not faults:
+            far = run_case("far", (ber,), seed=seed + 1)
+            assert warnings_shown(far.tl) == [] and far.rx_errors() > 0 and link_losses(far) == [], f"seed {seed}"
+    assert crc > len(BER_SEEDS)  # the errors were there: frames rejected by their CRC
+    print(f"{base}: {len(BER_SEEDS)} seeds, {changes} changes all shown, worst {worst * 1000:.1f} ms late, "
+          f"{crc} frames rejected by the CRC")
 
 
 def test_serial_dropped_bytes_are_rejected_and_the_alarm_still_arrives() -> None:
@@ -340,9 +363,11 @@ def test_serial_dropped_bytes_are_rejected_and_the_alarm_still_arrives() -> None
 def test_hmi_disconnect_shows_link_loss_and_the_state_returns_on_reconnect() -> None:
     for variant in ("far", "lead"):
         run = run_case(variant, _fault(f"hmi_disconnect@{WINDOW[0]}-{WINDOW[1]}"))
-        lost = next(e.t for e in run.events if e.kind == "link" and e.data["state"] == "lost")
-        # the device alone sees a dead line: LINK_TIMEOUT_MS of silence after the last frame it got
-        assert WINDOW[0] <= lost <= WINDOW[0] + LINK_TIMEOUT_S
+        lost = link_losses(run)
+        # the device alone sees a dead line: HMI_LINE_SILENCE_MS without a byte, within the deadline of the
+        # disconnect (the last byte came at most at the disconnect)
+        assert len(lost) == 1 and lost[0].data["cause"] == "line_silence", lost
+        assert WINDOW[0] + LINE_SILENCE_MS / 1000 - 0.1 <= lost[0].t <= WINDOW[0] + DEADLINE_S, lost[0]
         back = next(e.t for e in run.events if e.kind == "link" and e.data["state"] == "restored")
         assert WINDOW[1] <= back <= WINDOW[1] + 0.1
         ref = reference(variant).tl

@@ -23,8 +23,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from golden.hmi.alarms import ALARMS, FLASH_PATTERNS, TONE_PATTERNS, Flash, Profile, Tone, VoicePrompt, WarningLevel
 from golden.formats import TABLE
+from golden.hmi.alarms import ALARMS, FLASH_PATTERNS, TONE_PATTERNS, Flash, Profile, Tone, VoicePrompt, WarningLevel
 from golden.hmi.protocol import (
     ALERT_COPIES,
     HEARTBEAT_PERIOD_MS,
@@ -166,7 +166,7 @@ def test_bytes_that_never_form_a_valid_frame_give_link_loss_after_the_link_timeo
     bad = bytearray(encode(Heartbeat(600, 1), 77))
     bad[-2] ^= 0x01  # a CRC byte: BAD_CRC
     assert bad[-3] != 0x7D
-    while s.t < 1.2:
+    while s.t < 0.5 + LINK_TIMEOUT_MS / 1000 + 0.2:
         s.raw(bytes(bad))
         s.run_until(s.t + 0.04)
     lost = [e for e in s.events("link") if e["state"] == "lost"]

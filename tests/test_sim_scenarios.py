@@ -17,7 +17,7 @@ import yaml
 
 from golden.camera import get_camera
 from golden.hmi.alarms import Profile, WarningLevel
-from golden.hmi.protocol import ALERT_REPEAT_MS, AlertState, Config, Frame, Heartbeat, MsgType
+from golden.hmi.protocol import ALERT_COPIES, ALERT_REPEAT_MS, AlertState, Config, Frame, Heartbeat, MsgType
 from golden.hmi.stream import FrameDecoder
 from golden.track import position_in_body
 from golden.warn import Reason, WarnLevel, WarnOutput
@@ -346,8 +346,12 @@ def test_hmi_bin_decodes_to_the_indexed_frames(lvs_result: Any, tmp_path: Path) 
     frames = [r for r in FrameDecoder().feed((tmp_path / "hmi.bin").read_bytes()) if isinstance(r, Frame)]
     index = [json.loads(line) for line in (tmp_path / "hmi_index.jsonl").read_text().splitlines()]
     assert len(frames) == len(index) == len(lvs_result.trials[0].hmi.frames)
-    assert isinstance(frames[0].msg, Config) and [f.seq for f in frames[:300]] == list(range(len(frames[:300])))
     assert [i["type"] for i in index] == [f.msg.TYPE.name for f in frames]
+    assert [i["seq"] for i in index] == [f.seq for f in frames]
+    # one seq a frame; the stream's back-to-back copies (ALERT_COPIES of a change) repeat it with the same bytes
+    once = [f for k, f in enumerate(frames) if not k or f != frames[k - 1]]
+    assert isinstance(frames[0].msg, Config) and frames[:ALERT_COPIES] == [frames[0]] * ALERT_COPIES
+    assert [f.seq for f in once[:300]] == list(range(len(once[:300])))
 
 
 # ---- HMI stream timing --------------------------------------------------------------------------------------
@@ -366,7 +370,9 @@ def test_hmi_stream_heartbeats_alerts_at_once_and_repeats_while_active() -> None
     s.finish(1.5)
     hb = [f.t_s for f in s.frames if isinstance(f.msg, Heartbeat)]
     assert hb == pytest.approx([0.1 * k for k in range(16)])
-    alerts = [(f.t_s, f.msg.level) for f in s.frames if isinstance(f.msg, AlertState)]
+    alerts = [(f.t_s, f.msg.level) for f in s.frames if isinstance(f.msg, AlertState) and not f.copy]
+    copies = [f.copy for f in s.frames if isinstance(f.msg, AlertState) and f.t_s in (0.0, 15 / fps, 30 / fps)]
+    assert copies == list(range(ALERT_COPIES)) * 3  # each change back to back in copies, the repeats once
     onset = 15 / fps  # the first frame at or after 0.5 s
     assert alerts[0] == (0.0, WarningLevel.NONE)
     assert alerts[1] == (pytest.approx(onset), WarningLevel.COLLISION)
@@ -374,7 +380,10 @@ def test_hmi_stream_heartbeats_alerts_at_once_and_repeats_while_active() -> None
     period = ALERT_REPEAT_MS / 1000  # repeated while active: the repeats due up to the frame that ends it (1.0 s)
     assert repeats == pytest.approx([onset + k * period for k in range(1, 10) if onset + k * period <= 1.0 + 1e-9])
     assert alerts[-1][1] == WarningLevel.NONE and alerts[-1][0] == pytest.approx(30 / fps)
-    assert [f.seq for f in s.frames] == [k & 0xFF for k in range(len(s.frames))]
+    once = [f for f in s.frames if not f.copy]
+    assert [f.seq for f in once] == [k & 0xFF for k in range(len(once))]
+    assert all(f.seq == s.frames[k - 1].seq and f.wire == s.frames[k - 1].wire
+               for k, f in enumerate(s.frames) if f.copy)
     assert s.frames[0].msg == Config(Profile.FMVSS127)
 
 
@@ -385,7 +394,8 @@ def test_the_stream_played_to_the_device_on_the_simulated_clock_is_acked_and_sho
         s.update(t, _out(t, WarnLevel.PRELIMINARY if t >= 0.5 else WarnLevel.NONE))
     s.finish(1.0)
     dev, tally = replay_in_process(s.frames, Profile.PAPER, 1.0)
-    assert tally.reliable_sent == sum(f.reliable for f in s.frames) and tally.acked == tally.reliable_sent
+    assert tally.reliable_sent == sum(f.reliable and not f.copy for f in s.frames) > 0
+    assert tally.acked == tally.reliable_sent
     assert dev.level == WarningLevel.PRELIMINARY and dev.link == "up"
 
 
@@ -393,7 +403,7 @@ def test_pty_path_to_the_hmi_emulator_in_another_process(lvs_result: Any, tmp_pa
     frames = lvs_result.trials[0].hmi.frames
     got = replay_over_pty(frames, tmp_path / "hmi", Profile.PAPER, speed=2.0)
     acks = got["acks"]
-    assert acks["reliable_sent"] == sum(f.reliable for f in frames) > 0
+    assert acks["reliable_sent"] == sum(f.reliable and not f.copy for f in frames) > 0
     assert acks["acked"] == acks["reliable_sent"] and acks["unanswered"] == 0 and acks["device_heartbeats"] > 0
     dev = got["device"]
     assert dev["end"] == "eof" and Path(dev["wav"]).stat().st_size > 0 and Path(dev["plot"]).exists()

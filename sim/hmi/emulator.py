@@ -41,7 +41,7 @@ from golden.hmi.protocol import (
 )
 from golden.hmi.stream import FrameDecoder
 
-DUPLICATE_WINDOW_S = 1.0  # a retransmission arrives within (1 + MAX_RETRIES) * ACK_TIMEOUT: 0.2 s, a stream copy at once
+DUPLICATE_WINDOW_S = 1.0  # a retransmission comes within (1 + MAX_RETRIES) * ACK_TIMEOUT (0.2 s), a copy at once
 
 
 @dataclass
