@@ -69,29 +69,49 @@ pl_pos #(.XW(XW), .YW(YW), .IW(RAW), .LW(XW+4), .REG(1)) pos_inst (
 wire q_last = q_inside && (q_xr == 0) && q_last_row;
 
 // each stream into its ring at its own raster index, all read back at q (registered with q's position)
-wire [3:0] r_col;
-wire [7:0] r_edge;
-wire r_open, r_gate;
+wire [3:0] m_col;
+wire [7:0] m_edge;
+wire m_open, m_gate;
 pl_ring #(.DW(4), .RAW(RAW)) ring_col (
-    .clk(clk), .clr(clr), .ce(ce), .in_first(col_first), .in_data(col_bits), .rd_addr(qi), .rd_data(r_col)
+    .clk(clk), .clr(clr), .ce(ce), .in_first(col_first), .in_data(col_bits), .rd_addr(qi), .rd_data(m_col)
 );
 pl_ring #(.DW(8), .RAW(RAW)) ring_edge (
-    .clk(clk), .clr(clr), .ce(ce), .in_first(edge_first), .in_data(edge_val), .rd_addr(qi), .rd_data(r_edge)
+    .clk(clk), .clr(clr), .ce(ce), .in_first(edge_first), .in_data(edge_val), .rd_addr(qi), .rd_data(m_edge)
 );
 pl_ring #(.DW(1), .RAW(RAW)) ring_open (
-    .clk(clk), .clr(clr), .ce(ce), .in_first(open_first), .in_data(open_bit), .rd_addr(qi), .rd_data(r_open)
+    .clk(clk), .clr(clr), .ce(ce), .in_first(open_first), .in_data(open_bit), .rd_addr(qi), .rd_data(m_open)
 );
 pl_ring #(.DW(1), .RAW(RAW)) ring_gate (
-    .clk(clk), .clr(clr), .ce(ce), .in_first(gate_first), .in_data(gate_bit), .rd_addr(qi), .rd_data(r_gate)
+    .clk(clk), .clr(clr), .ce(ce), .in_first(gate_first), .in_data(gate_bit), .rd_addr(qi), .rd_data(m_gate)
 );
 
+wire t_last, t_inside, t_first;
+wire [XW-1:0] t_x;
+wire [YW-1:0] t_y;
+pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) t_reg (
+    .clk(clk), .clr(clr), .ce(ce), .in_val(q_last), .in_x(qx), .in_y(qy), .in_inside(q_inside),
+    .in_first(q_first), .out_val(t_last), .out_x(t_x), .out_y(t_y), .out_inside(t_inside), .out_first(t_first)
+);
+// the rings' block-RAM outputs go into registers before any logic (their clock-to-out and the routing from
+// the blocks leave no time for the compares in the same clock); the position steps along
 wire r_last, r_inside, r_first;
 wire [XW-1:0] r_x;
 wire [YW-1:0] r_y;
 pl_stage_reg #(.DW(1), .XW(XW), .YW(YW)) r_reg (
-    .clk(clk), .clr(clr), .ce(ce), .in_val(q_last), .in_x(qx), .in_y(qy), .in_inside(q_inside),
-    .in_first(q_first), .out_val(r_last), .out_x(r_x), .out_y(r_y), .out_inside(r_inside), .out_first(r_first)
+    .clk(clk), .clr(clr), .ce(ce), .in_val(t_last), .in_x(t_x), .in_y(t_y), .in_inside(t_inside),
+    .in_first(t_first), .out_val(r_last), .out_x(r_x), .out_y(r_y), .out_inside(r_inside), .out_first(r_first)
 );
+reg [3:0] r_col = 4'd0;
+reg [7:0] r_edge = 8'd0;
+reg r_open = 1'b0, r_gate = 1'b0;
+always @(posedge clk) begin
+    if (ce) begin
+        r_col  <= m_col;
+        r_edge <= m_edge;
+        r_open <= m_open;
+        r_gate <= m_gate;
+    end
+end
 
 wire in_roi = ({{(XW-12){1'b0}}, cfg_roi_x0} <= r_x) && (r_x <= {{(XW-12){1'b0}}, cfg_roi_x1})
            && ({{(YW-12){1'b0}}, cfg_roi_y0} <= r_y) && (r_y <= {{(YW-12){1'b0}}, cfg_roi_y1});

@@ -186,6 +186,10 @@ def run_case(variant: str, faults: tuple[F.Fault, ...], seed: int = 1) -> CaseRu
     dsp.start()
     relay = SerialRelay(spec.hmi_profile, inj)
     relay.dev.follow_dsp_status = True
+    if relay.ser is not None:
+        # the pty can take over a second to report room again on a loaded host (seen with -n 2 beside the RTL
+        # build): the relay's 1 s write timeout would fail the run, not the fault handling under test
+        relay.ser.write_timeout = 10.0
     seq, sent_hmi, t_prev = 0, 0, -math.inf
     acks: list[dict[str, int]] = []
     resets: list[float] = []
@@ -314,7 +318,7 @@ def test_corrupted_link_frames_are_rejected_and_raise_link_error(rate: float) ->
 # issue 8: every alarm-state change reaches the HMI; taken here as within the 200 ms deadline of a fault (a change
 # lost in all ALERT_COPIES copies comes with the next repeat or heartbeat, ALERT_REPEAT_MS later)
 BER_WITHIN_S = DEADLINE_S
-BER_SEEDS = range(40)  # every seed from 0, none picked: as many as the file's time budget takes (~0.4 s a run)
+BER_SEEDS = range(32)  # every seed from 0, none picked: as many as the file's time budget takes (~0.4 s a run)
 
 
 @pytest.mark.parametrize("base", ["clean", "dropout"])

@@ -120,8 +120,9 @@ def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
         hmi, replies = q.hmi_bytes(), q.replies()
     msgs = [f.msg for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
     faults = [m for m in msgs if isinstance(m, protocol.Fault)]
-    assert [(f.code, f.active) for f in faults] == [(protocol.FaultCode.NO_CAMERA_FRAMES, True),
-                                                   (protocol.FaultCode.NO_CAMERA_FRAMES, False)]
+    n = protocol.ALERT_COPIES  # each FAULT in back-to-back copies (docs/hmi-protocol.md "Sending without ACKs")
+    assert [(f.code, f.active) for f in faults] == [(protocol.FaultCode.NO_CAMERA_FRAMES, True)] * n + \
+        [(protocol.FaultCode.NO_CAMERA_FRAMES, False)] * n
     hb = [m.uptime_ms for m in msgs if isinstance(m, protocol.Heartbeat)]
     assert all(b - a == 100 for a, b in zip(hb, hb[1:], strict=False))
     assert hb[-1] >= frames[-1].time_ms - frames[0].time_ms + A.WATCHDOG_MS - 100

@@ -493,6 +493,9 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
                             uint8_t luma, uint32_t sig)
 {
     pfcw_hmi_warn_t w;
+    /* FRAME_ACK.hmi_frames: this frame's own frames, not those of a TICK before it that the caller may or may
+     * not have drained yet (the heartbeats run at every TICK) */
+    uint32_t hmi_frames0 = a->hmi_out.frames;
     if (a->watchdog_fault) {
         a->watchdog_fault = 0;
         a->frame_status |= PFCW_APP_FRAME_WATCHDOG_RECOVERED;
@@ -536,7 +539,7 @@ void pfcw_app_process_frame(pfcw_app_t *a, uint32_t frame_number, uint32_t time_
     put_u32(p + PFCW_MSG_LINK_FRAME_ACK_CYCLES_OFFSET,
             PFCW_APP_BENCH_STAGE == PFCW_APP_CYCLES_TOTAL ? a->frame_cycles : a->stage_cycles[PFCW_APP_BENCH_STAGE]);
     put_u32(p + PFCW_MSG_LINK_FRAME_ACK_RX_ERRORS_OFFSET, a->rx.count.errors);
-    put_u16(p + PFCW_MSG_LINK_FRAME_ACK_HMI_FRAMES_OFFSET, a->hmi_out.frames & 0xFFFFu);
+    put_u16(p + PFCW_MSG_LINK_FRAME_ACK_HMI_FRAMES_OFFSET, (a->hmi_out.frames - hmi_frames0) & 0xFFFFu);
     put_u16(p + PFCW_MSG_LINK_FRAME_ACK_STATUS_OFFSET, a->frame_status);
     reply(a, PFCW_LINK_TYPE_FRAME_ACK, p, sizeof(p));
     a->frame_cycles = 0;

@@ -434,6 +434,9 @@ def _stage_fault(a: App, cause: int) -> None:
 
 def process_frame(a: App, frame_number: int, time_ms: int, now_ms: int, video: int = 0, luma: int = 0,
                   sig: int = 0) -> None:
+    # FRAME_ACK.hmi_frames: this frame's own frames, not those of a TICK before it that the caller may or may not
+    # have drained yet (the heartbeats run at every TICK)
+    hmi_frames0 = a.hmi_out.frames
     if a.watchdog_fault:
         a.watchdog_fault = False
         a.frame_status |= F_WATCHDOG_RECOVERED
@@ -457,7 +460,7 @@ def process_frame(a: App, frame_number: int, time_ms: int, now_ms: int, video: i
     a.count["frames"] += 1
     _reply(a, L.T_FRAME_ACK, L.pack(L.FRAME_ACK, frame_number=frame_number, cycles=0,
                                      rx_errors=a.rx.count.errors & 0xFFFFFFFF,
-                                     hmi_frames=a.hmi_out.frames & 0xFFFF, status=a.frame_status))
+                                     hmi_frames=(a.hmi_out.frames - hmi_frames0) & 0xFFFF, status=a.frame_status))
     _reset_frame(a)
 
 

@@ -36,7 +36,7 @@ MAX_WIRE = MAX_STUFFED + 2
 # timing (milliseconds), normative for both ends; the values the DSP firmware shares come from the formats table
 HEARTBEAT_PERIOD_MS = TABLE.const("HMI_HEARTBEAT_PERIOD_MS")  # both ends send a HEARTBEAT this often
 # device: bytes arrive but no valid frame for this long -> fault display. Not 300: at 1e-3 bit errors a heartbeat
-# is lost with p ~ 0.13, three in a row (300 ms with no alert on) in ~6 % of 3 s runs; ten in a row: p ~ 1e-9. A dead
+# is lost with p ~ 0.13, three in a row (300 ms with no alert on) in a few % of 3 s runs; ten in a row: p ~ 1e-9. A dead
 # line (the disconnect) is seen by LINE_SILENCE_MS.
 LINK_TIMEOUT_MS = 1000
 # device: no byte at all for this long -> link lost (a disconnect, seen sooner than LINK_TIMEOUT_MS)
