@@ -54,10 +54,11 @@ def _frame_acks(replies: list[tuple[int, int, dict[str, int]] | None]) -> list[d
     return [r[2] for r in replies if r is not None and r[0] == L.T_FRAME_ACK]
 
 
-class DspHost:
-    """The host build of the firmware (the same C, compiled for this machine): no cycle counts."""
+class _InProcessDsp:
+    """A DSP run in this process (host build or twin): the frame loop is the same, only the app differs.
+    Subclasses boot the app in _boot() and say how to feed it and drain its UARTs."""
 
-    name = "host"
+    name = "in-process"
 
     def __init__(self, cfg: A.AppConfig, profile: int = 0) -> None:
         self.cfg = cfg
@@ -66,7 +67,51 @@ class DspHost:
         self.hmi = bytearray()
         self.tx = bytearray()
 
+    def _boot(self) -> None:
+        raise NotImplementedError
+
+    def _rx(self, chunk: bytes, t_ms: int, pos: int) -> int:
+        raise NotImplementedError
+
+    def _hmi_drain(self) -> bytes:
+        raise NotImplementedError
+
+    def _tx_drain(self) -> bytes:
+        raise NotImplementedError
+
     def start(self) -> dict[str, int]:
+        self._boot()
+        self.tx += self._tx_drain()
+        return {}
+
+    def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None:
+        pos, before = 0, len(_frame_acks(L.split_replies(bytes(self.tx))))
+        while pos < len(chunk):
+            pos += self._rx(chunk, t_ms, pos)
+        self.hmi += self._hmi_drain()
+        self.tx += self._tx_drain()
+        acks = _frame_acks(L.split_replies(bytes(self.tx)))
+        return acks[-1] if len(acks) > before else None
+
+    def hmi_bytes_so_far(self) -> bytes:
+        return bytes(self.hmi)
+
+    def reset(self) -> None:
+        self.start()
+
+    def stop(self) -> int:
+        return 0
+
+    def close(self) -> None:
+        self.app = None
+
+
+class DspHost(_InProcessDsp):
+    """The host build of the firmware (the same C, compiled for this machine): no cycle counts."""
+
+    name = "host"
+
+    def _boot(self) -> None:
         from sim.fw import api
         from sim.fw.host import library
 
@@ -74,73 +119,36 @@ class DspHost:
         st = self.app.configure(self.cfg.to_bytes())
         if st != A.CFG_OK:
             raise DspError(f"pfcw_app_configure refused the scenario's configuration: status {st}")
-        self.tx += self.app.tx_drain()
-        return {}
 
-    def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None:
-        pos, before = 0, len(_frame_acks(L.split_replies(bytes(self.tx))))
-        while pos < len(chunk):
-            _, n = self.app.rx(chunk, t_ms, pos)
-            pos += n
-        self.hmi += self.app.hmi_drain()
-        self.tx += self.app.tx_drain()
-        acks = _frame_acks(L.split_replies(bytes(self.tx)))
-        return acks[-1] if len(acks) > before else None
+    def _rx(self, chunk: bytes, t_ms: int, pos: int) -> int:
+        return int(self.app.rx(chunk, t_ms, pos)[1])
 
-    def hmi_bytes_so_far(self) -> bytes:
-        return bytes(self.hmi)
+    def _hmi_drain(self) -> bytes:
+        return bytes(self.app.hmi_drain())
 
-    def reset(self) -> None:
-        self.start()
-
-    def stop(self) -> int:
-        return 0
-
-    def close(self) -> None:
-        self.app = None
+    def _tx_drain(self) -> bytes:
+        return bytes(self.app.tx_drain())
 
 
-class DspTwin:
+class DspTwin(_InProcessDsp):
     """Golden's bit-true DSP twin (golden/fixed/app_q.py), the firmware's specification, as the DSP."""
 
     name = "twin"
 
-    def __init__(self, cfg: A.AppConfig, profile: int = 0) -> None:
-        self.cfg = cfg
-        self.profile = profile
-        self.app: Any = None
-        self.hmi = bytearray()
-        self.tx = bytearray()
-
-    def start(self) -> dict[str, int]:
+    def _boot(self) -> None:
         self.app = A.App()
         A.init(self.app, self.profile)
         if A.configure(self.app, self.cfg) != A.CFG_OK:
             raise DspError("the twin refused the scenario's configuration")
-        self.tx += A.tx_drain(self.app)
-        return {}
 
-    def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None:
-        pos, before = 0, len(_frame_acks(L.split_replies(bytes(self.tx))))
-        while pos < len(chunk):
-            _, n = A.rx(self.app, chunk, t_ms, pos)
-            pos += n
-        self.hmi += A.hmi_drain(self.app)
-        self.tx += A.tx_drain(self.app)
-        acks = _frame_acks(L.split_replies(bytes(self.tx)))
-        return acks[-1] if len(acks) > before else None
+    def _rx(self, chunk: bytes, t_ms: int, pos: int) -> int:
+        return int(A.rx(self.app, chunk, t_ms, pos)[1])
 
-    def hmi_bytes_so_far(self) -> bytes:
-        return bytes(self.hmi)
+    def _hmi_drain(self) -> bytes:
+        return bytes(A.hmi_drain(self.app))
 
-    def reset(self) -> None:
-        self.start()
-
-    def stop(self) -> int:
-        return 0
-
-    def close(self) -> None:
-        self.app = None
+    def _tx_drain(self) -> bytes:
+        return bytes(A.tx_drain(self.app))
 
 
 def build_target(cfg: A.AppConfig, out_dir: Path = COSIM_BUILD) -> Path:
