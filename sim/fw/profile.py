@@ -1,0 +1,136 @@
+"""Where the firmware's instructions go on the Cortex-M4F: the bench's link stream (sim/fw/bench.py: 24
+one-candidate frames, then 18 four-candidate frames) through the target in QEMU with `-singlestep -d
+exec,nochain`, so every logged TB is one guest instruction; the log's program counters are folded per function
+(the ELF's symbol table) over the frames asked for.
+
+A frame's window runs from one entry of pfcw_app_process_frame to the next: that frame's pipeline plus the next
+frame's link parsing, so the link bytes are counted once a frame on average. Idle polling in the port's main
+loop is shown apart (`port idle`) and left out of the per-frame figures.
+
+    python -m sim.fw.profile                       # frames 30-41 (four candidates), top 40 functions
+    python -m sim.fw.profile --frames 10-23 --top 60 --json build/bench/fw-profile.json
+
+The trace is large (about 40 bytes per instruction, ~1.5 GB for the whole stream); it is written under
+--workdir and deleted afterwards unless --keep.
+"""
+
+from __future__ import annotations
+
+import argparse
+import bisect
+import collections
+import json
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+from sim.fw import bench, pipeline
+from sim.fw import qemu as Q
+
+REPO = Path(__file__).resolve().parents[2]
+PORT_IDLE = {"main", "pfcw_port_clock_init", "pfcw_usart_rx_ready", "pfcw_usart_read", "pfcw_port_ms",
+             "pfcw_usart_write", "pfcw_port_cycles", "pfcw_systick_handler"}
+
+
+def symbols(elf: Path) -> tuple[list[int], list[tuple[int, int, str]]]:
+    out = subprocess.run(["arm-none-eabi-nm", "-S", "--defined-only", str(elf)], capture_output=True, text=True,
+                         check=True).stdout
+    syms = []
+    for line in out.splitlines():
+        p = line.split()
+        if len(p) == 4 and p[2] in "tTwW":
+            syms.append((int(p[0], 16) & ~1, int(p[1], 16), p[3]))
+    syms.sort()
+    return [s[0] for s in syms], syms
+
+
+def fold(log: Path, elf: Path, first: int, last: int) -> tuple[collections.Counter[str], int]:
+    """Instructions per function between entries `first` and `last + 1` of pfcw_app_process_frame."""
+    starts, syms = symbols(elf)
+    entry = next(s[0] for s in syms if s[2] == "pfcw_app_process_frame")
+    names: dict[int, str] = {}
+
+    def name(pc: int) -> str:
+        n = names.get(pc)
+        if n is None:
+            i = bisect.bisect_right(starts, pc) - 1
+            n = syms[i][2] if i >= 0 and pc < syms[i][0] + syms[i][1] else f"0x{pc:08x}"
+            names[pc] = n
+        return n
+
+    counts: collections.Counter[int] = collections.Counter()
+    frame = -1
+    with open(log, "rb") as f:
+        for line in f:
+            if not line.startswith(b"Trace"):
+                continue
+            pc = int(line.split(b"/", 2)[1], 16)
+            if pc == entry:
+                frame += 1
+                if frame > last:
+                    break
+            if first <= frame <= last:
+                counts[pc] += 1
+    per_fn: collections.Counter[str] = collections.Counter()
+    for pc, n in counts.items():
+        per_fn[name(pc)] += n
+    return per_fn, last - first + 1
+
+
+def trace(elf: Path, log: Path) -> None:
+    r, _spec = bench.bench_recording()
+    chunks, seq = [], 0
+    for fr in r.frames:
+        c, seq = pipeline.pack_frame(fr, seq, tick=True)
+        chunks.append(c)
+    popen = Q.subprocess.Popen
+
+    def traced(cmd: list[str], *a: Any, **k: Any) -> Any:
+        return popen([*cmd, "-singlestep", "-d", "exec,nochain", "-D", str(log)], *a, **k)
+
+    Q.subprocess.Popen = traced  # type: ignore[assignment]
+    try:
+        with Q.QemuFirmware(elf, icount=True, build=False, timeout_s=1800.0) as q:
+            q.wait_ready(120.0)
+            q.send_frames(chunks, window=1)
+            q.stop(seq)
+    finally:
+        Q.subprocess.Popen = popen  # type: ignore[assignment]
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("--frames", default="30-41", help="first-last frame of the bench stream (default 30-41)")
+    ap.add_argument("--top", type=int, default=40, help="functions to list")
+    ap.add_argument("--json", help="also write the whole table here")
+    ap.add_argument("--workdir", default=str(REPO / "build" / "fw" / "profile"))
+    ap.add_argument("--keep", action="store_true", help="keep the trace")
+    a = ap.parse_args(argv)
+    lo, hi = (int(x) for x in a.frames.split("-"))
+    work = Path(a.workdir)
+    r, spec = bench.bench_recording()
+    elf = pipeline.build_preset_target(pipeline.spec_config(spec), work / "elf")
+    log = work / "trace.log"
+    print(f"tracing {elf} (every instruction; a few minutes)", file=sys.stderr)
+    trace(elf, log)
+    per_fn, n = fold(log, elf, lo, hi)
+    if not a.keep:
+        log.unlink()
+    idle = sum(v for k, v in per_fn.items() if k in PORT_IDLE)
+    work_fns = {k: v for k, v in per_fn.items() if k not in PORT_IDLE}
+    total = sum(work_fns.values())
+    print(f"frames {lo}-{hi}: {total / n:,.0f} instructions a frame ({total / n / 168e3:.3f} ms at 168 MHz, CPI 1);"
+          f" port idle {idle / n:,.0f} a frame, not counted")
+    print(f"{'per frame':>12} {'share':>6}  function")
+    for k, v in sorted(work_fns.items(), key=lambda kv: -kv[1])[:a.top]:
+        print(f"{v / n:12,.0f} {100 * v / total:5.1f}%  {k}")
+    if a.json:
+        Path(a.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(a.json).write_text(json.dumps({"frames": [lo, hi], "per_frame_total": total / n,
+                                            "per_frame": {k: v / n for k, v in work_fns.items()}}, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()
