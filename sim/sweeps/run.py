@@ -172,7 +172,8 @@ def _run_dask(pending: list[TrialPlan], fn: TrialFn, col: _Collector, stats: Run
         client.wait_for_workers(1, timeout=120)
         stats.mode = f"scheduler {scheduler}"
     else:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+        # dashboard on a free port: None still binds 8787 (and warns when another cluster holds it)
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                                silence_logs=logging.ERROR)
         client = Client(cluster)
         stats.mode = f"LocalCluster ({workers} worker processes, 1 thread each)"
