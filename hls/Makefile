@@ -11,7 +11,7 @@ VECT   := -fvect-cost-model=dynamic
 WARN   := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 CFLAGS := -std=c11 -O2 $(VECT) $(WARN) -fPIC -I$(ROOT)/firmware/include -MMD -MP
 
-KERNEL := config grey colour edges morph components records pl_top
+KERNEL := config grey colour edges morph components records frame_monitor pl_top
 OBJ    := $(addprefix $(BUILD)/obj/,$(addsuffix .o,$(KERNEL) pl_sim))
 
 .PHONY: all clean

@@ -5,7 +5,8 @@
  *
  * regs.txt: the register image, one 32-bit word per register in address order (decimal or 0x hex,
  * separated by white space; '#' starts a comment). --state: the state before the frame, "reset" (default)
- * or FRAME:MEAN with MEAN = none or 0..255; the state after it goes to DIR/state.txt in the same form.
+ * or FRAME:MEAN with MEAN = none or 0..255; the state after it goes to DIR/state.txt in the same form, the
+ * frame monitor's status to DIR/monitor.txt (the MONITOR and SIGNATURE register words, hex).
  * Exit status: 0 done, 1 bad input data (file size, registers), 2 bad usage. */
 #include <errno.h>
 #include <stdarg.h>
@@ -228,6 +229,11 @@ int main(int argc, char **argv) {
     char state[64];
     snprintf(state, sizeof state, "%u:%d\n", frame_out, prev_out);
     ok &= write_file(out_dir, "state.txt", state, (const uint8_t *)"", 0);
+    uint32_t mon_word, sig_word;
+    pl_sim_monitor_words(&mon_word, &sig_word);
+    char mon[64];
+    snprintf(mon, sizeof mon, "0x%08x 0x%08x\n", mon_word, sig_word);
+    ok &= write_file(out_dir, "monitor.txt", mon, (const uint8_t *)"", 0);
     free(taps);
     free(msg);
     if (!ok) return fail(1, "cannot write the outputs under %s", out_dir);

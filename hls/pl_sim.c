@@ -23,6 +23,13 @@ static const char *const TAP_FILES[PL_TAP_COUNT] = {
     [PL_TAP_CANDIDATE] = "candidate.pbm",
 };
 
+/* the monitor's registers: reset status at load, as after a hardware reset */
+static pl_mon_status_t sim_mon;
+
+void pl_sim_monitor_words(uint32_t *monitor, uint32_t *signature) { pl_mon_words(&sim_mon, monitor, signature); }
+
+void pl_sim_monitor_reset(void) { pl_mon_reset(&sim_mon); }
+
 uint32_t pl_sim_tap_count(void) { return PL_TAP_COUNT; }
 
 const char *pl_sim_tap_file(uint32_t tap) { return tap < PL_TAP_COUNT ? TAP_FILES[tap] : 0; }
@@ -76,7 +83,7 @@ int pl_sim_run(const uint8_t *rgb, uint32_t width, uint32_t height, const uint32
     pl_config_error_t ce;
     uint32_t n = 0;
     pl_set_taps(taps);
-    pl_status_t s = pl_top((const pl_rgb_t *)rgb, width, height, regs, &st, words, &n, &ce);
+    pl_status_t s = pl_top((const pl_rgb_t *)rgb, width, height, regs, &st, words, &n, &ce, &sim_mon);
     pl_set_taps(0);
     if (s == PL_BAD_SIZE) {
         snprintf(err, err_cap, "frame size %u x %u outside 1..%u x 1..%u (MAX_WIDTH x MAX_HEIGHT)", width, height,

@@ -22,6 +22,12 @@ int pl_sim_run(const uint8_t *rgb, uint32_t width, uint32_t height, const uint32
                uint32_t frame_in, int32_t prev_in, uint32_t *frame_out, int32_t *prev_out, uint8_t *taps,
                uint8_t *msg, uint32_t msg_cap, uint32_t *msg_len, char *err, uint32_t err_cap);
 
+/* The frame monitor's status after the last pl_sim_run that reached the core (a frame, or one it refused for
+ * its size or registers) as the MONITOR and SIGNATURE register words; kept across runs like the hardware's
+ * registers, back to the reset status by pl_sim_monitor_reset. */
+void pl_sim_monitor_words(uint32_t *monitor, uint32_t *signature);
+void pl_sim_monitor_reset(void);
+
 uint32_t pl_sim_tap_count(void);
 /* the vector file name of tap i (golden/vectors.py), e.g. "grey.pgm", "colour_blue.pbm" */
 const char *pl_sim_tap_file(uint32_t tap);

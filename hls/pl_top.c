@@ -18,6 +18,7 @@
 #include "colour.h"
 #include "components.h"
 #include "edges.h"
+#include "frame_monitor.h"
 #include "grey.h"
 #include "morph.h"
 #include "records.h"
@@ -43,25 +44,34 @@ static void tap_colour_row(uint32_t y, const uint8_t *colour, uint32_t w, uint32
 #endif
 
 /* Stage 1 and 2 at row step t: read row t from the pixel stream (one pixel per iteration) and give its
- * grey, colour words and plate-colour bits. */
+ * grey, colour words and plate-colour bits; the frame monitor beside the grey stage takes the row's pixels
+ * and greys into its running sums. */
 static void input_row(const pl_rgb_t *pixels, uint32_t t, uint32_t w, uint32_t h, const pl_config_t *cfg,
-                      uint8_t *grey, uint8_t *colour, uint8_t *plate) {
+                      uint8_t *grey, uint8_t *colour, uint8_t *plate, pl_mon_acc_t *mon_acc) {
     /* the R, G, B planes of one row: in hardware the three bytes of each pixel as it passes */
     static uint8_t r[PFCW_MAX_WIDTH], g[PFCW_MAX_WIDTH], b[PFCW_MAX_WIDTH];
     if (t >= h) return;
     pl_split_row(pixels + (size_t)t * w, r, g, b, w);
     pl_grey_row(r, g, b, grey, w);
     pl_colour_row(r, g, b, cfg, colour, plate, w);
+    pl_mon_row(r, g, b, grey, w, mon_acc);
 }
 
 pl_status_t pl_top(const pl_rgb_t pixels[], uint32_t width, uint32_t height, const uint32_t regs[PL_REG_WORDS],
                    pl_state_t *state, uint32_t msg[PL_MSG_WORDS_MAX], uint32_t *msg_words,
-                   pl_config_error_t *cfg_err) {
+                   pl_config_error_t *cfg_err, pl_mon_status_t *mon) {
     *msg_words = 0;
-    if (width < 1 || width > PFCW_MAX_WIDTH || height < 1 || height > PFCW_MAX_HEIGHT) return PL_BAD_SIZE;
+    /* a frame refused at its start is an aborted frame to the monitor, as in the RTL (err_frame_size) */
+    if (width < 1 || width > PFCW_MAX_WIDTH || height < 1 || height > PFCW_MAX_HEIGHT) {
+        pl_mon_abort(mon);
+        return PL_BAD_SIZE;
+    }
     /* registers are sampled once, at the first pixel */
     pl_config_t cfg;
-    if (pl_config_unpack(regs, &cfg, cfg_err) != PL_CFG_OK) return PL_BAD_REGISTERS;
+    if (pl_config_unpack(regs, &cfg, cfg_err) != PL_CFG_OK) {
+        pl_mon_abort(mon);
+        return PL_BAD_REGISTERS;
+    }
 
     const uint32_t w = width, h = height;
     const uint32_t lag = pl_candidate_lag(cfg.open_h, cfg.colour_dil);
@@ -74,12 +84,14 @@ pl_status_t pl_top(const pl_rgb_t pixels[], uint32_t width, uint32_t height, con
     static uint8_t edge_row[PFCW_MAX_WIDTH], bin_row[PFCW_MAX_WIDTH], closed_row[PFCW_MAX_WIDTH];
     static uint8_t opened_row[PFCW_MAX_WIDTH], gate_row[PFCW_MAX_WIDTH], cand_row[PFCW_MAX_WIDTH];
 
+    pl_mon_acc_t mon_acc;
+    pl_mon_clear(&mon_acc);
     pl_components_begin();
 rows:
     for (uint32_t t = 0; t < h + lag; t++) {
 #pragma HLS LOOP_TRIPCOUNT min = 2 max = PFCW_MAX_HEIGHT + PFCW_MAX_OPEN_H
 #pragma HLS DATAFLOW
-        input_row(pixels, t, w, h, &cfg, grey_row, colour_row, plate_row);
+        input_row(pixels, t, w, h, &cfg, grey_row, colour_row, plate_row, &mon_acc);
         pl_edges_row(grey_row, t, w, h, thr, edge_row, bin_row, &edge_sum);
         pl_close_row(bin_row, w, cfg.close_gap, closed_row);
         int opened = pl_open_row(closed_row, t, w, h, cfg.open_h, cfg.open_w, opened_row);
@@ -104,7 +116,8 @@ rows:
 #endif
     }
 
-    /* the frame's message, in the blanking after the last row */
+    /* the monitor's divide and latch, and the frame's message, in the blanking after the last row */
+    pl_mon_end(&mon_acc, mon);
     pl_frame_info_t info;
     info.frame_number = state->frame_number;
     info.width = w;

@@ -21,7 +21,7 @@ if {$target ni {xc7 ecp5}} { error "target must be xc7 or ecp5: $target" }
 open_project -reset [file join $root build hls vitis]
 set_top pl_top
 set cflags "-std=c11 -I[file join $root firmware include] -I$hls_dir"
-foreach stage {config grey colour edges morph components records pl_top} {
+foreach stage {config grey colour edges morph components records frame_monitor pl_top} {
     add_files [file join $hls_dir $stage.c] -cflags $cflags
 }
 add_files -tb [list [file join $hls_dir pl_sim.c] [file join $hls_dir pl_csim.c]] -cflags $cflags

@@ -422,6 +422,49 @@ localparam [31:0] PL_FRAME_HEIGHT_MASK = 32'h1FFF0000;
 localparam [31:0] PL_FRAME_HEIGHT_RESET = 32'h00000000;
 localparam [31:0] PL_FRAME_HEIGHT_MIN = 32'd0;
 localparam [31:0] PL_FRAME_HEIGHT_MAX = 32'd4096;
+// MONITOR: frame monitor: video status of the last frame (read only; cleared by reset only)
+localparam [31:0] PL_REG_MONITOR_OFFSET = 32'd84;
+// MONITOR reset word
+localparam [31:0] PL_REG_MONITOR_RESET = 32'h00000000;
+// MONITOR[0:0] mon_valid (ro): 1: the monitor fields hold the last frame's status (0 from reset until a frame ends or is aborted)
+localparam [31:0] PL_MON_VALID_LSB = 32'd0;
+localparam [31:0] PL_MON_VALID_WIDTH = 32'd1;
+localparam [31:0] PL_MON_VALID_MASK = 32'h00000001;
+localparam [31:0] PL_MON_VALID_RESET = 32'h00000000;
+localparam [31:0] PL_MON_VALID_MIN = 32'd0;
+localparam [31:0] PL_MON_VALID_MAX = 32'd1;
+// MONITOR[1:1] mon_aborted (ro): the last frame was aborted (ERRORS gives the cause): mon_luma and SIGNATURE are 0
+localparam [31:0] PL_MON_ABORTED_LSB = 32'd1;
+localparam [31:0] PL_MON_ABORTED_WIDTH = 32'd1;
+localparam [31:0] PL_MON_ABORTED_MASK = 32'h00000002;
+localparam [31:0] PL_MON_ABORTED_RESET = 32'h00000000;
+localparam [31:0] PL_MON_ABORTED_MIN = 32'd0;
+localparam [31:0] PL_MON_ABORTED_MAX = 32'd1;
+// MONITOR[15:8] mon_luma (ro): floor(sum of grey / (W * H)) of the last frame: a covered lens or a dark sensor reads low
+localparam [31:0] PL_MON_LUMA_LSB = 32'd8;
+localparam [31:0] PL_MON_LUMA_WIDTH = 32'd8;
+localparam [31:0] PL_MON_LUMA_MASK = 32'h0000FF00;
+localparam [31:0] PL_MON_LUMA_RESET = 32'h00000000;
+localparam [31:0] PL_MON_LUMA_MIN = 32'd0;
+localparam [31:0] PL_MON_LUMA_MAX = 32'd255;
+// MONITOR[31:16] mon_frames (ro): frames monitored since reset, ended or aborted (wraps): a change says a new status is latched
+localparam [31:0] PL_MON_FRAMES_LSB = 32'd16;
+localparam [31:0] PL_MON_FRAMES_WIDTH = 32'd16;
+localparam [31:0] PL_MON_FRAMES_MASK = 32'hFFFF0000;
+localparam [31:0] PL_MON_FRAMES_RESET = 32'h00000000;
+localparam [31:0] PL_MON_FRAMES_MIN = 32'd0;
+localparam [31:0] PL_MON_FRAMES_MAX = 32'd65535;
+// SIGNATURE: frame monitor: signature of the last frame (read only; latched with MONITOR)
+localparam [31:0] PL_REG_SIGNATURE_OFFSET = 32'd88;
+// SIGNATURE reset word
+localparam [31:0] PL_REG_SIGNATURE_RESET = 32'h00000000;
+// SIGNATURE[31:0] mon_signature (ro): CRC-32 (zlib) of the last frame's RGB888 bytes, row by row: a frozen camera repeats it; 0 if aborted
+localparam [31:0] PL_MON_SIGNATURE_LSB = 32'd0;
+localparam [31:0] PL_MON_SIGNATURE_WIDTH = 32'd32;
+localparam [31:0] PL_MON_SIGNATURE_MASK = 32'hFFFFFFFF;
+localparam [31:0] PL_MON_SIGNATURE_RESET = 32'h00000000;
+localparam [31:0] PL_MON_SIGNATURE_MIN = 32'd0;
+localparam [31:0] PL_MON_SIGNATURE_MAX = 32'd4294967295;
 // record stream version
 localparam [31:0] PL_STREAM_VERSION = 32'd1;
 // header magic, bytes 'PFCL'

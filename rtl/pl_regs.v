@@ -29,7 +29,12 @@ module pl_regs #(
     input  wire [7:0]    st_records,
     input  wire [31:0]   st_frame_count,
     input  wire [7:0]    st_err_flags,  // ERRORS bits 7:0, already in the table's bit positions
-    input  wire [15:0]   st_err_aborts
+    input  wire [15:0]   st_err_aborts,
+    input  wire          st_mon_valid,  // the frame monitor (MONITOR, SIGNATURE)
+    input  wire          st_mon_aborted,
+    input  wire [7:0]    st_mon_luma,
+    input  wire [15:0]   st_mon_frames,
+    input  wire [31:0]   st_mon_signature
 );
 
 `include "pl_params.vh"
@@ -86,6 +91,9 @@ wire [31:0] id_word = (PL_ID_VERSION_RESET << PL_ID_VERSION_LSB) | (PL_ID_MAGIC_
 wire [31:0] status_word = ({24'd0, st_flags} << PL_STATUS_FLAGS_LSB) | ({24'd0, st_thr} << PL_STATUS_THR_LSB)
                         | ({24'd0, st_records} << PL_STATUS_RECORDS_LSB);
 wire [31:0] errors_word = {24'd0, st_err_flags} | ({16'd0, st_err_aborts} << PL_ERR_ABORTS_LSB);
+wire [31:0] monitor_word = ({31'd0, st_mon_valid} << PL_MON_VALID_LSB) | ({31'd0, st_mon_aborted} << PL_MON_ABORTED_LSB)
+                         | ({24'd0, st_mon_luma} << PL_MON_LUMA_LSB) | ({16'd0, st_mon_frames} << PL_MON_FRAMES_LSB);
+wire [31:0] signature_word = st_mon_signature << PL_MON_SIGNATURE_LSB;
 wire [31:0] addr32 = {24'd0, bus_addr};
 
 always @(posedge clk) begin
@@ -111,6 +119,8 @@ always @(posedge clk) begin
         if (addr32 == PL_REG_FRAME_COUNT_OFFSET) bus_rdata <= st_frame_count;
         if (addr32 == PL_REG_ERRORS_OFFSET) bus_rdata <= errors_word;
         if (addr32 == PL_REG_FRAME_SIZE_OFFSET) bus_rdata <= frame_size_reg;
+        if (addr32 == PL_REG_MONITOR_OFFSET) bus_rdata <= monitor_word;
+        if (addr32 == PL_REG_SIGNATURE_OFFSET) bus_rdata <= signature_word;
     end
 end
 

@@ -118,13 +118,18 @@ reg  [7:0] st_flags_reg = 8'd0, st_thr_reg = 8'd0, st_records_reg = 8'd0;
 reg  [31:0] frame_count_reg = 32'd0;
 reg  [7:0] err_flags_reg = 8'd0;
 reg  [15:0] err_aborts_reg = 16'd0;
+wire mon_valid, mon_aborted;  // the frame monitor's latched status (pl_frame_monitor, beside the grey stage)
+wire [7:0] mon_luma;
+wire [15:0] mon_frames;
+wire [31:0] mon_signature;
 
 pl_regs #(.N(IMG_WORDS)) regs_inst (
     .clk(clk), .rst(rst), .bus_valid(bus_valid), .bus_write(bus_write), .bus_addr(bus_addr),
     .bus_wdata(bus_wdata), .bus_rdata(bus_rdata), .bus_rvalid(bus_rvalid), .cfg_image(img),
     .cfg_frame_width(fs_w), .cfg_frame_height(fs_h), .st_flags(st_flags_reg), .st_thr(st_thr_reg),
     .st_records(st_records_reg), .st_frame_count(frame_count_reg), .st_err_flags(err_flags_reg),
-    .st_err_aborts(err_aborts_reg)
+    .st_err_aborts(err_aborts_reg), .st_mon_valid(mon_valid), .st_mon_aborted(mon_aborted),
+    .st_mon_luma(mon_luma), .st_mon_frames(mon_frames), .st_mon_signature(mon_signature)
 );
 
 // the register image sampled at the start of a frame; a field is read at its table position
@@ -367,6 +372,15 @@ wire g_in, g_first;
 pl_grey #(.XW(XW), .YW(YW)) grey_inst (
     .clk(clk), .clr(clr), .ce(ce), .in_rgb(in_rgb), .in_x(in_px), .in_y(in_py), .in_inside(in_inside), .in_first(in_first),
     .out_grey(g_grey), .out_x(g_x), .out_y(g_y), .out_inside(g_in), .out_first(g_first)
+);
+
+// the frame monitor: the pixel entering the grey stage (signature) and the grey leaving it (luma); every
+// abort cause, a refused frame size included, gives an aborted status
+pl_frame_monitor #(.MAX_WIDTH(MW), .MAX_HEIGHT(MH), .XW(XW), .YW(YW)) monitor_inst (
+    .clk(clk), .rst(rst), .clr(clr), .ce(ce), .width(width), .height(height),
+    .in_rgb(in_rgb), .in_inside(in_inside), .grey(g_grey), .grey_x(g_x), .grey_y(g_y), .grey_inside(g_in),
+    .in_abort(abort), .mon_valid(mon_valid), .mon_aborted(mon_aborted), .mon_luma(mon_luma),
+    .mon_frames(mon_frames), .mon_signature(mon_signature)
 );
 
 wire [3:0] c_col;

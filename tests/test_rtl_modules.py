@@ -1,6 +1,7 @@
 """Each stage module of rtl/ against its golden stage (golden/locate/*), byte-identical on small random
-frames, through cocotb (sim/rtl/tb_<stage>.py) on Icarus and Verilator. The modules sit side by side in one
-wrapper (sim/rtl/pl_stages_tb.v) so each simulator builds once."""
+frames (the frame monitor: its status against golden/locate/frame_monitor.py), through cocotb
+(sim/rtl/tb_<stage>.py) on Icarus and Verilator. The modules sit side by side in one wrapper
+(sim/rtl/pl_stages_tb.v) so each simulator builds once."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from sim.rtl.stage_bench import WRAPPER
 
 pytestmark = pytest.mark.slow
 
-BENCHES = ["grey", "colour", "edges", "binarise", "morph", "candidate", "components", "records"]
+BENCHES = ["grey", "colour", "edges", "binarise", "morph", "candidate", "components", "records", "monitor"]
 
 
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])

@@ -425,6 +425,49 @@
 #define PFCW_FRAME_HEIGHT_RESET UINT32_C(0x0)
 #define PFCW_FRAME_HEIGHT_MIN UINT32_C(0)
 #define PFCW_FRAME_HEIGHT_MAX UINT32_C(4096)
+/* MONITOR: frame monitor: video status of the last frame (read only; cleared by reset only) */
+#define PFCW_REG_MONITOR_OFFSET UINT32_C(84)
+/* MONITOR reset word */
+#define PFCW_REG_MONITOR_RESET UINT32_C(0x0)
+/* MONITOR[0:0] mon_valid (ro): 1: the monitor fields hold the last frame's status (0 from reset until a frame ends or is aborted) */
+#define PFCW_MON_VALID_LSB UINT32_C(0)
+#define PFCW_MON_VALID_WIDTH UINT32_C(1)
+#define PFCW_MON_VALID_MASK UINT32_C(0x1)
+#define PFCW_MON_VALID_RESET UINT32_C(0x0)
+#define PFCW_MON_VALID_MIN UINT32_C(0)
+#define PFCW_MON_VALID_MAX UINT32_C(1)
+/* MONITOR[1:1] mon_aborted (ro): the last frame was aborted (ERRORS gives the cause): mon_luma and SIGNATURE are 0 */
+#define PFCW_MON_ABORTED_LSB UINT32_C(1)
+#define PFCW_MON_ABORTED_WIDTH UINT32_C(1)
+#define PFCW_MON_ABORTED_MASK UINT32_C(0x2)
+#define PFCW_MON_ABORTED_RESET UINT32_C(0x0)
+#define PFCW_MON_ABORTED_MIN UINT32_C(0)
+#define PFCW_MON_ABORTED_MAX UINT32_C(1)
+/* MONITOR[15:8] mon_luma (ro): floor(sum of grey / (W * H)) of the last frame: a covered lens or a dark sensor reads low */
+#define PFCW_MON_LUMA_LSB UINT32_C(8)
+#define PFCW_MON_LUMA_WIDTH UINT32_C(8)
+#define PFCW_MON_LUMA_MASK UINT32_C(0xff00)
+#define PFCW_MON_LUMA_RESET UINT32_C(0x0)
+#define PFCW_MON_LUMA_MIN UINT32_C(0)
+#define PFCW_MON_LUMA_MAX UINT32_C(255)
+/* MONITOR[31:16] mon_frames (ro): frames monitored since reset, ended or aborted (wraps): a change says a new status is latched */
+#define PFCW_MON_FRAMES_LSB UINT32_C(16)
+#define PFCW_MON_FRAMES_WIDTH UINT32_C(16)
+#define PFCW_MON_FRAMES_MASK UINT32_C(0xffff0000)
+#define PFCW_MON_FRAMES_RESET UINT32_C(0x0)
+#define PFCW_MON_FRAMES_MIN UINT32_C(0)
+#define PFCW_MON_FRAMES_MAX UINT32_C(65535)
+/* SIGNATURE: frame monitor: signature of the last frame (read only; latched with MONITOR) */
+#define PFCW_REG_SIGNATURE_OFFSET UINT32_C(88)
+/* SIGNATURE reset word */
+#define PFCW_REG_SIGNATURE_RESET UINT32_C(0x0)
+/* SIGNATURE[31:0] mon_signature (ro): CRC-32 (zlib) of the last frame's RGB888 bytes, row by row: a frozen camera repeats it; 0 if aborted */
+#define PFCW_MON_SIGNATURE_LSB UINT32_C(0)
+#define PFCW_MON_SIGNATURE_WIDTH UINT32_C(32)
+#define PFCW_MON_SIGNATURE_MASK UINT32_C(0xffffffff)
+#define PFCW_MON_SIGNATURE_RESET UINT32_C(0x0)
+#define PFCW_MON_SIGNATURE_MIN UINT32_C(0)
+#define PFCW_MON_SIGNATURE_MAX UINT32_C(4294967295)
 /* record stream version */
 #define PFCW_STREAM_VERSION UINT32_C(1)
 /* header magic, bytes 'PFCL' */

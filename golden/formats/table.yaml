@@ -183,6 +183,28 @@ registers:
          meaning: "W; 0 (the reset value): every frame is refused until the DSP writes the size"}
       - {name: frame_height, lsb: 16, width: 13, reset: 0, access: rw, min: 0, max: 4096,
          meaning: "H; 0: every frame is refused"}
+  # The frame monitor (rtl/pl_frame_monitor.v, golden/locate/frame_monitor.py): the video status of the last
+  # frame that ended or was aborted, latched together when its mean is divided out (a few clocks after the
+  # frame's last pixel, long before its message ends). Bits 1..0 are the link_video bits of FRAME_END; a
+  # register map without the monitor reads 0 here (a hole), which is "no monitor". Cleared by reset only.
+  - name: MONITOR
+    offset: 0x54
+    meaning: "frame monitor: video status of the last frame (read only; cleared by reset only)"
+    fields:
+      - {name: mon_valid, lsb: 0, width: 1, reset: 0, access: ro, min: 0, max: 1,
+         meaning: "1: the monitor fields hold the last frame's status (0 from reset until a frame ends or is aborted)"}
+      - {name: mon_aborted, lsb: 1, width: 1, reset: 0, access: ro, min: 0, max: 1,
+         meaning: "the last frame was aborted (ERRORS gives the cause): mon_luma and SIGNATURE are 0"}
+      - {name: mon_luma, lsb: 8, width: 8, reset: 0, access: ro, min: 0, max: 255,
+         meaning: "floor(sum of grey / (W * H)) of the last frame: a covered lens or a dark sensor reads low"}
+      - {name: mon_frames, lsb: 16, width: 16, reset: 0, access: ro, min: 0, max: 65535,
+         meaning: "frames monitored since reset, ended or aborted (wraps): a change says a new status is latched"}
+  - name: SIGNATURE
+    offset: 0x58
+    meaning: "frame monitor: signature of the last frame (read only; latched with MONITOR)"
+    fields:
+      - {name: mon_signature, lsb: 0, width: 32, reset: 0, access: ro, min: 0, max: 4294967295,
+         meaning: "CRC-32 (zlib) of the last frame's RGB888 bytes, row by row: a frozen camera repeats it; 0 if aborted"}
 
 stream:
   version: 1

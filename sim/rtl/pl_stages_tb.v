@@ -11,6 +11,7 @@
 
 module pl_stages_tb #(
     parameter MAX_WIDTH = 32,
+    parameter MAX_HEIGHT = 64,  // the frame monitor's sums are sized for MAX_WIDTH x MAX_HEIGHT
     parameter AW = 5,       // clog2(MAX_WIDTH)
     parameter RAW = 9,      // ring address bits: 2^RAW > 7 MAX_WIDTH + 128
     parameter LABELS = 16,  // a small label table, so that a small frame can overflow it
@@ -41,6 +42,13 @@ module pl_stages_tb #(
     output wire [12:0]   colour_x,
     output wire [15:0]   colour_y,
     output wire          colour_inside,
+    // ---- pl_frame_monitor: rgb as it enters pl_grey, the grey as it leaves (grey_*)
+    input  wire          mon_abort,
+    output wire          mon_valid,
+    output wire          mon_aborted,
+    output wire [7:0]    mon_luma,
+    output wire [15:0]   mon_frames,
+    output wire [31:0]   mon_signature,
     // ---- pl_edges
     input  wire [7:0]    edges_in,
     output wire [7:0]    edges_val,
@@ -144,6 +152,13 @@ pl_grey grey_inst (
     .clk(clk), .clr(clr), .ce(ce), .in_rgb(rgb), .in_x(in_x), .in_y(in_y), .in_inside(in_inside),
     .in_first(in_first), .out_grey(grey_val), .out_x(grey_x), .out_y(grey_y), .out_inside(grey_inside),
     .out_first()
+);
+
+pl_frame_monitor #(.MAX_WIDTH(MAX_WIDTH), .MAX_HEIGHT(MAX_HEIGHT)) monitor_inst (
+    .clk(clk), .rst(rst), .clr(clr), .ce(ce), .width(width), .height(height), .in_rgb(rgb),
+    .in_inside(in_inside), .grey(grey_val), .grey_x(grey_x), .grey_y(grey_y), .grey_inside(grey_inside),
+    .in_abort(mon_abort), .mon_valid(mon_valid), .mon_aborted(mon_aborted), .mon_luma(mon_luma),
+    .mon_frames(mon_frames), .mon_signature(mon_signature)
 );
 
 pl_colour colour_inst (
