@@ -10,6 +10,8 @@
 // the frame's start) aborts the frame: no message, the state and frame number stay, ERRORS shows the cause
 // and counts the abort, and the core waits for the next tuser. Pixels outside a frame are dropped (the
 // ERRORS orphan bit).
+// Beside the grey stage the frame monitor (pl_frame_monitor) keeps each frame's mean grey and CRC-32 signature,
+// or an aborted status, for the registers MONITOR and SIGNATURE.
 // The t_* ports are the stage taps (each a stream position and its value, valid in a clock with ce = 1 and
 // t_*_inside = 1) for the test benches; leave them open in a product.
 `resetall

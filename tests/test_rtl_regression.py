@@ -1,7 +1,9 @@
 """Whole-frame regression of rtl/pl_top.v on the vector suite (sim/vectors.py) through the file-driven Verilator
 harness (sim/rtl/harness.cpp): every stage tap and records.bin byte-identical with golden; the first mismatch
-is reported by case, stage and pixel. The harness is built once with MAX_WIDTH = 4096 (so the max-width case
-is included) and every case runs in one harness process."""
+is reported by case, stage and pixel; the frame monitor's registers (MONITOR, SIGNATURE) after each case equal
+golden's monitor() (golden/locate/frame_monitor.py), and golden's aborted status after malformed frames. The
+harness is built once with MAX_WIDTH = 4096 (so the max-width case is included) and every case runs in one
+harness process."""
 
 from __future__ import annotations
 
@@ -12,9 +14,10 @@ import numpy as np
 import pytest
 
 from golden.locate.config import LocatorConfig
-from golden.locate.pipeline import LocatorState, locate_stages
+from golden.locate.frame_monitor import ABORTED_FRAME, monitor
+from golden.locate.pipeline import LocatorState, locate_stages, records_bytes
 from golden.vectors import VectorCase, write_vectors
-from sim.rtl.engine import Job, compare_case, read_stats, run_jobs, run_rtl_locator
+from sim.rtl.engine import Job, compare_case, read_monitor, read_stats, run_jobs, run_rtl_locator
 from sim.vectors import default_suite
 
 pytestmark = pytest.mark.slow
@@ -32,6 +35,11 @@ def _jobs(root: Path, out: Path, manifest: dict) -> list[Job]:
                 LocatorState(c["state"]["frame_number"], c["state"]["prev_mean_edge"])) for c in manifest["cases"]]
 
 
+def _rgb(root: Path, case: dict) -> np.ndarray:
+    raw = (root / case["name"] / "input.rgb").read_bytes()
+    return np.frombuffer(raw, np.uint8).reshape(case["height"], case["width"], 3)
+
+
 def test_vector_suite_bit_exact(suite: tuple[Path, dict], tmp_path: Path) -> None:
     root, manifest = suite
     run_jobs(_jobs(root, tmp_path, manifest))
@@ -40,9 +48,45 @@ def test_vector_suite_bit_exact(suite: tuple[Path, dict], tmp_path: Path) -> Non
         mism = compare_case(root / c["name"], tmp_path / c["name"])
         if mism:
             failures.append(f"{c['name']}: {mism[0]}")
+        got, want = read_monitor(tmp_path / c["name"]), monitor(_rgb(root, c))
+        if got != want:
+            failures.append(f"{c['name']}: frame monitor {got}, golden {want}")
         stats = read_stats(tmp_path / c["name"])
         assert stats["frame_count"] == (c["state"]["frame_number"] + 1) % 2**32
     assert not failures, f"{len(failures)} of {len(manifest['cases'])} cases differ:\n" + "\n".join(failures)
+
+
+def test_frame_monitor_after_rendered_and_malformed_frames(suite: tuple[Path, dict], tmp_path: Path) -> None:
+    """Rendered frames in one harness run, well formed and with the camera's line packets damaged (a short
+    line, a long line, as sim/cosim/faults.py sends them): golden's monitor() and records for the good ones,
+    golden's aborted status (luma and signature 0), no records and the ERRORS cause for the damaged ones."""
+    root, manifest = suite
+    cases = {c["name"]: c for c in manifest["cases"]}
+    plan = [("render-near", None), ("render-near", "short"), ("render-night", "long"), ("render-night", None),
+            ("render-far", "short")]
+    jobs = []
+    for k, (name, damage) in enumerate(plan):
+        c = cases[name]
+        w, h = c["width"], c["height"]
+        lines = None
+        if damage:
+            n = [w] * h
+            n[h // 3] = w - 5 if damage == "short" else w + 7
+            lines = tuple(n)
+        jobs.append(Job(root / name / "input.rgb", tmp_path / f"{k}-{name}", w, h, manifest["config_words"],
+                        LocatorState(), line_lengths=lines))
+    run_jobs(jobs)
+    for (name, damage), j in zip(plan, jobs, strict=True):
+        rgb = _rgb(root, cases[name])
+        stats = read_stats(j.out_dir)
+        records = (j.out_dir / "records.bin").read_bytes()
+        if damage is None:
+            assert read_monitor(j.out_dir) == monitor(rgb), name
+            assert records == records_bytes(rgb, LocatorConfig.from_words(manifest["config_words"]))[0], name
+        else:
+            assert read_monitor(j.out_dir) == ABORTED_FRAME, f"{name} {damage} line"
+            assert records == b"" and stats["err_frames"] == 1, f"{name} {damage} line"
+            assert stats["err_flags"] & (2 if damage == "short" else 1), f"{name} {damage} line: {stats}"
 
 
 def test_vector_suite_backpressure(suite: tuple[Path, dict], tmp_path: Path) -> None:

@@ -1,7 +1,8 @@
 """RTL top (rtl/pl_top_axil.v: pl_top with its registers on AXI4-Lite) through cocotb and cocotbext-axi on
 Icarus and Verilator, MAX_WIDTH = 64, MAX_HEIGHT = 128: small frames byte-identical with golden under the
-idle x backpressure matrix, malformed input, reset mid-frame and mid-message, the label-table overflow
-(sim/rtl/tb_top.py), and the register map over AXI4-Lite with stalls on every channel (sim/rtl/tb_axil.py)."""
+idle x backpressure matrix, malformed input, reset mid-frame and mid-message, the label-table overflow, the
+frame monitor's registers after rendered and aborted frames (sim/rtl/tb_top.py), and the register map over
+AXI4-Lite with stalls on every channel (sim/rtl/tb_axil.py)."""
 
 from __future__ import annotations
 

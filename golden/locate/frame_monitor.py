@@ -8,9 +8,13 @@
 - signature: CRC-32 (zlib, the link's CRC) of the frame's RGB888 bytes row by row: a frozen camera or a stuck
   frame buffer repeats it exactly, any changed pixel changes it (sensor noise makes two live frames differ).
 
-In hardware both are running sums beside the grey stage (a 32-bit adder, a CRC-32 over three bytes a pixel);
-the RTL does not implement the monitor yet (docs/cosim.md "Faults"): the co-simulation's packer computes it
-with this function for every FPGA engine.
+This is the specification of the FPGA side's monitor, which the RTL and the HLS C implement bit for bit:
+rtl/pl_frame_monitor.v beside the grey stage of rtl/pl_top.v (a luma adder and a pixel counter, a CRC-32 over
+the three bytes of a pixel per clock, an 8-step divide for the mean at the frame's end) and
+hls/frame_monitor.c in the HLS top, with the status in the read-only registers MONITOR and SIGNATURE
+(docs/registers.md; MONITOR's bits 1..0 are the link_video bits). sim/rtl/engine.read_monitor gives the RTL's
+status per harness frame as a VideoStatus. The co-simulation's packer (sim/cosim/chain.py) still calls this
+function for every FPGA engine until it takes the engine's status instead (docs/cosim.md "Faults").
 """
 
 from __future__ import annotations

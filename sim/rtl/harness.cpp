@@ -10,7 +10,9 @@
 // no records: the job ends DRAIN_CYCLES after the last beat (stats: err_flags, err_frames).
 // Every frame starts from a reset core with the state preset (st_load), so each case stands alone.
 // OUTDIR gets grey.pgm edge.pgm colour_{blue,yellow,green,white}.pbm plate_colour.pbm edge_bin.pbm
-// closed.pbm opened.pbm candidate.pbm records.bin and stats.txt (cycles, latency, state after the frame).
+// closed.pbm opened.pbm candidate.pbm records.bin and stats.txt (cycles, latency, state after the frame, and the
+// frame monitor's registers read over the bus after the frame: monitor_word = MONITOR, signature_word =
+// SIGNATURE, raw words for sim/rtl/engine.read_monitor to decode with the table).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +23,7 @@
 #include <vector>
 #include <chrono>
 #include "Vpl_top.h"
+#include "pfcw_formats.h"
 #include "verilated.h"
 #if VM_TRACE
 #include "verilated_fst_c.h"
@@ -91,6 +94,16 @@ static void bus_write(uint8_t addr, uint32_t data) {
     tick();
     top->bus_valid = 0;
     top->bus_write = 0;
+}
+
+// the simple bus answers a read one clock later (bus_rvalid, bus_rdata)
+static uint32_t bus_read(uint8_t addr) {
+    top->bus_valid = 1;
+    top->bus_write = 0;
+    top->bus_addr = addr;
+    tick();
+    top->bus_valid = 0;
+    return top->bus_rdata;
 }
 
 int main(int argc, char** argv) {
@@ -242,6 +255,9 @@ int main(int argc, char** argv) {
             }
         }
         for (int i = 0; i < 4; i++) tick();
+        const uint64_t c_end = cycles;  // the register reads below are not part of the frame's cycles
+        const uint32_t monitor_word = bus_read((uint8_t)PFCW_REG_MONITOR_OFFSET);
+        const uint32_t signature_word = bus_read((uint8_t)PFCW_REG_SIGNATURE_OFFSET);
         std::string o = outdir + "/";
         write_pgm(o + "grey.pgm", grey);
         write_pgm(o + "edge.pgm", edge);
@@ -259,13 +275,14 @@ int main(int argc, char** argv) {
         {
             std::ofstream f(o + "stats.txt");
             if (rec.empty()) c_last_rec = c_last_pix;  // an aborted frame: no records, no latency
-            f << "cycles " << (cycles - c_start) << "\nlast_pixel " << (c_last_pix - c_start)
+            f << "cycles " << (c_end - c_start) << "\nlast_pixel " << (c_last_pix - c_start)
               << "\nlast_record " << (c_last_rec - c_start) << "\nlatency " << (c_last_rec - c_last_pix)
               << "\nframe_count " << top->frame_count << "\nhas_prev " << (int)top->state_has_prev
               << "\nprev_mean " << (int)top->state_prev_mean << "\nerr_flags " << (int)top->err_flags
-              << "\nerr_frames " << top->err_frames << "\n";
+              << "\nerr_frames " << top->err_frames << "\nmonitor_word " << monitor_word
+              << "\nsignature_word " << signature_word << "\n";
         }
-        total_cycles += cycles - c_start;
+        total_cycles += c_end - c_start;
     }
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fprintf(stderr, "harness: %llu cycles in %.2f s (%.0f cycles/s)\n", (unsigned long long)total_cycles, secs,

@@ -12,8 +12,8 @@ import cocotb
 import numpy as np
 from cocotb.triggers import ClockCycles, FallingEdge
 
-from golden.locate.frame_monitor import ABORTED_FRAME, NONE, VideoStatus, monitor
 from golden.locate.frame_monitor import ABORTED as V_ABORTED
+from golden.locate.frame_monitor import ABORTED_FRAME, NONE, VideoStatus, monitor
 from golden.locate.frame_monitor import MONITOR as V_MONITOR
 from sim.rtl.stage_bench import StageBench, Tap
 from sim.rtl.tb_grey import rgb24

@@ -1,5 +1,6 @@
 """cocotb bench for the locator top (rtl/pl_top_axil.v: pl_top with AXI4-Lite registers), video in and
-records out through cocotbext-axi, every message checked byte for byte against golden (records_bytes).
+records out through cocotbext-axi, every message checked byte for byte against golden (records_bytes), and the
+frame monitor's registers after each frame against golden's monitor() (golden/locate/frame_monitor.py).
 Run from tests/test_rtl_top.py on Icarus and Verilator, MAX_WIDTH = 64, MAX_HEIGHT = 128.
 
 Each test ends with LocatorEnv.finish: the scoreboard matched and the sink holds nothing more.
@@ -12,10 +13,13 @@ import numpy as np
 from cocotb.triggers import ClockCycles, RisingEdge
 from cocotbext.axi import AxiStreamFrame
 
+from golden.camera import preset
+from golden.locate import frame_monitor as FM
 from golden.locate.config import LocatorConfig
 from golden.locate.pipeline import LocatorState, locate_stages, records_bytes
 from golden.locate.records import FrameFlag
 from sim.rtl.axi_env import REG, LocatorEnv, field_value, frame_size_word, line_packets
+from sim.scene import Effects, Scene, Vehicle, render
 
 
 def small_plate(w: int = 33, h: int = 17, seed: int = 3) -> np.ndarray:
@@ -206,4 +210,63 @@ async def test_label_table_overflow_is_flagged_as_golden_says(dut):
     assert field_value(status, "status_flags") == out.header.flags
     assert field_value(status, "status_records") == out.header.record_count
     assert field_value(status, "status_thr") == out.header.threshold
+    await env.finish()
+
+
+# ------------------------------------------------------------------------------------- frame monitor
+def rendered_crops(w: int = 64, h: int = 48) -> list[np.ndarray]:
+    """w x h windows around the plate of rendered frames (eyeq3; the instance takes 64 x 128 at most): a day
+    scene, a night scene, an overexposed one."""
+    out = []
+    for range_m, seed, effects in ((15.0, 1, {}), (20.0, 2, {"night": True}), (12.0, 3, {"exposure_gain": 2.5})):
+        fr = render(Scene(camera=preset("eyeq3"), vehicles=(Vehicle(range_m, plate_text="A123456"),),
+                          effects=Effects(noise_sigma=2.0, **effects), seed=seed))
+        cx, cy = np.mean(fr.truth.to_dict()["vehicles"][0]["corners_px"], axis=0).round().astype(int)
+        x0, y0 = cx - w // 2, cy - h // 2
+        out.append(np.ascontiguousarray(fr.image[y0:y0 + h, x0:x0 + w]))
+    return out
+
+
+async def read_monitor(env: LocatorEnv) -> tuple[FM.VideoStatus, int]:
+    """MONITOR and SIGNATURE over AXI4-Lite, as FRAME_END's video fields, and mon_frames."""
+    mon, sig = await env.read(REG["MONITOR"]), await env.read(REG["SIGNATURE"])
+    video = (FM.MONITOR if field_value(mon, "mon_valid") else 0) | (FM.ABORTED if field_value(mon, "mon_aborted")
+                                                                     else 0)
+    return FM.VideoStatus(video, field_value(mon, "mon_luma"), field_value(sig, "mon_signature")), \
+        field_value(mon, "mon_frames")
+
+
+@cocotb.test()
+async def test_monitor_registers_are_golden_after_each_frame(dut):
+    """After each rendered frame MONITOR and SIGNATURE hold golden's monitor() of it; a short line, a frame
+    refused for its size: golden's aborted status (ERRORS gives the cause); a repeated frame repeats its
+    signature; mon_frames counts every frame that ended or was aborted."""
+    env = LocatorEnv(dut, 13)
+    await env.reset()
+    env.set_patterns("random30", "random30", seed=13)
+    assert await read_monitor(env) == (FM.NONE, 0), "reset: no status"
+    cfg = small_config()
+    crops = rendered_crops()
+    state = LocatorState()
+    n = 0
+    for k, f in enumerate(crops):
+        state = await run_frames(env, cfg, [f], state)
+        n += 1
+        assert await read_monitor(env) == (FM.monitor(f), n), f"rendered frame {k}"
+    f = crops[0]
+    h, w = f.shape[:2]
+    await env.send(malformed("short line", line_packets(f), w))
+    n += 1
+    assert await read_monitor(env) == (FM.ABORTED_FRAME, n), "short line"
+    assert field_value(await env.read(REG["ERRORS"]), "err_short_line") == 1
+    state = await run_frames(env, cfg, [f], state)  # the next frame is monitored again
+    n += 1
+    assert await read_monitor(env) == (FM.monitor(f), n), "after the abort"
+    assert await env.write(REG["FRAME_SIZE"], 0) == 0
+    await env.send_frame(f)
+    n += 1
+    assert await read_monitor(env) == (FM.ABORTED_FRAME, n), "frame size 0"
+    await run_frames(env, cfg, [f, f], state)  # frozen: the same signature twice
+    n += 2
+    assert await read_monitor(env) == (FM.monitor(f), n), "repeated frame"
     await env.finish()
