@@ -91,8 +91,10 @@ wire [31:0] id_word = (PL_ID_VERSION_RESET << PL_ID_VERSION_LSB) | (PL_ID_MAGIC_
 wire [31:0] status_word = ({24'd0, st_flags} << PL_STATUS_FLAGS_LSB) | ({24'd0, st_thr} << PL_STATUS_THR_LSB)
                         | ({24'd0, st_records} << PL_STATUS_RECORDS_LSB);
 wire [31:0] errors_word = {24'd0, st_err_flags} | ({16'd0, st_err_aborts} << PL_ERR_ABORTS_LSB);
-wire [31:0] monitor_word = ({31'd0, st_mon_valid} << PL_MON_VALID_LSB) | ({31'd0, st_mon_aborted} << PL_MON_ABORTED_LSB)
-                         | ({24'd0, st_mon_luma} << PL_MON_LUMA_LSB) | ({16'd0, st_mon_frames} << PL_MON_FRAMES_LSB);
+wire [31:0] monitor_word = ({31'd0, st_mon_valid} << PL_MON_VALID_LSB)
+                         | ({31'd0, st_mon_aborted} << PL_MON_ABORTED_LSB)
+                         | ({24'd0, st_mon_luma} << PL_MON_LUMA_LSB)
+                         | ({16'd0, st_mon_frames} << PL_MON_FRAMES_LSB);
 wire [31:0] signature_word = st_mon_signature << PL_MON_SIGNATURE_LSB;
 wire [31:0] addr32 = {24'd0, bus_addr};
 

@@ -129,8 +129,9 @@ async def test_writes_golden_refuses_are_slverr_and_change_nothing(dut):
 
 @cocotb.test()
 async def test_read_only_registers_ignore_writes(dut):
-    """After a frame and an aborted frame (so STATUS, FRAME_COUNT and ERRORS are not zero) a write of any
-    value to ID, STATUS, FRAME_COUNT or ERRORS is SLVERR and the register reads as before."""
+    """After a frame and an aborted frame (so STATUS, FRAME_COUNT, ERRORS, MONITOR and SIGNATURE are not zero)
+    a write of any value to a read-only register (ID, STATUS, FRAME_COUNT, ERRORS, MONITOR, SIGNATURE) is
+    SLVERR and the register reads as before."""
     env = await started(dut, 4)
     f = small_plate(33, 17, 4)
     await env.configure(small_config(), 33, 17)
