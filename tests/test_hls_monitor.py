@@ -117,3 +117,15 @@ def test_refused_frame_is_an_aborted_frame(lib: ctypes.CDLL) -> None:
     hls_records_bytes(f)
     hls_records_bytes(f)
     assert status(lib) == (FM.monitor(f), 4)
+
+
+def test_engine_read_monitor_is_golden_after_the_fast_path() -> None:
+    """What the co-simulation's HLS engine reads after each frame (no taps) is golden's status."""
+    from sim.hls import engine as E
+    rng = np.random.default_rng(7)
+    E.reset_monitor()
+    assert E.read_monitor() == FM.NONE
+    for shape in ((48, 64, 3), (1, 1, 3), (30, 17, 3)):
+        f = rng.integers(0, 256, shape, dtype=np.uint8)
+        E.hls_records_bytes(f)
+        assert E.read_monitor() == FM.monitor(f), shape

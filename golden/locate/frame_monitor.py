@@ -55,3 +55,15 @@ def monitor(rgb: NDArray[np.uint8]) -> VideoStatus:
     h, w = rgb.shape[:2]
     luma = int(grey(rgb).sum(dtype=np.uint64)) // (h * w)
     return VideoStatus(MONITOR, luma, zlib.crc32(np.ascontiguousarray(rgb).data))
+
+
+def from_registers(monitor_word: int, signature_word: int) -> VideoStatus:
+    """The status the RTL and HLS monitors latch in their MONITOR and SIGNATURE registers, as FRAME_END's
+    fields (MONITOR's mon_valid and mon_aborted are the link_video bits)."""
+    def field(word: int, name: str) -> int:
+        f = TABLE.field(name)
+        return (word & f.mask) >> f.lsb
+
+    valid, aborted = field(monitor_word, "mon_valid"), field(monitor_word, "mon_aborted")
+    video = (MONITOR if valid else 0) | (ABORTED if aborted else 0)
+    return VideoStatus(video, field(monitor_word, "mon_luma"), field(signature_word, "mon_signature"))

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from golden.locate import frame_monitor as FM
 from golden.locate.config import LocatorConfig
 from golden.locate.pipeline import LocatorState, check_frame
 
@@ -78,6 +79,10 @@ def _library() -> ctypes.CDLL:
                                ctypes.c_int32, u32p, i32p, u8p, u8p, ctypes.c_uint32, u32p, ctypes.c_char_p,
                                ctypes.c_uint32]
     lib.pl_sim_run.restype = ctypes.c_int
+    lib.pl_sim_monitor_words.argtypes = [u32p, u32p]
+    lib.pl_sim_monitor_words.restype = None
+    lib.pl_sim_monitor_reset.argtypes = []
+    lib.pl_sim_monitor_reset.restype = None
     for name in ("pl_sim_tap_file", "pl_sim_field_name"):
         getattr(lib, name).argtypes = [ctypes.c_uint32]
         getattr(lib, name).restype = ctypes.c_char_p
@@ -159,3 +164,16 @@ def hls_records_bytes(rgb: NDArray[np.uint8], config: LocatorConfig | None = Non
     rgb = check_frame(rgb)
     regs = (LocatorConfig() if config is None else config).to_words() if words is None else list(words)
     return _run(rgb, regs, LocatorState() if state is None else state, None)
+
+
+def read_monitor() -> FM.VideoStatus:
+    """The HLS frame monitor's status after the last frame run in this process (its MONITOR and SIGNATURE
+    registers), as FRAME_END's video fields; NONE before any frame ended or was aborted since reset_monitor."""
+    mon, sig = ctypes.c_uint32(), ctypes.c_uint32()
+    _library().pl_sim_monitor_words(ctypes.byref(mon), ctypes.byref(sig))
+    return FM.from_registers(mon.value, sig.value)
+
+
+def reset_monitor() -> None:
+    """The monitor's reset (a new camera stream in this process)."""
+    _library().pl_sim_monitor_reset()

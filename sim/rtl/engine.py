@@ -28,7 +28,6 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from golden.formats import TABLE
 from golden.locate import frame_monitor as FM
 from golden.locate.config import LocatorConfig
 from golden.locate.pipeline import LocatorState
@@ -131,19 +130,12 @@ def read_stats(out_dir: Path) -> dict[str, int]:
     return {k: int(v) for k, v in (ln.split() for ln in (out_dir / "stats.txt").read_text().splitlines())}
 
 
-def _field(word: int, name: str) -> int:
-    f = TABLE.field(name)
-    return (word & f.mask) >> f.lsb
-
-
 def read_monitor(out_dir: Path) -> FM.VideoStatus:
     """The frame monitor's status after a job (the registers MONITOR and SIGNATURE) as FRAME_END's video
     fields: golden's monitor(rgb) for a frame that ended, ABORTED_FRAME for an aborted one, NONE if no frame
     ended or was aborted since the core's reset."""
     s = read_stats(out_dir)
-    mon, sig = s["monitor_word"], s["signature_word"]
-    video = (FM.MONITOR if _field(mon, "mon_valid") else 0) | (FM.ABORTED if _field(mon, "mon_aborted") else 0)
-    return FM.VideoStatus(video, _field(mon, "mon_luma"), _field(sig, "mon_signature"))
+    return FM.from_registers(s["monitor_word"], s["signature_word"])
 
 
 @dataclass
