@@ -6,17 +6,23 @@
 
 #define CHUNK 256u
 #define BAUD 115200u
+/* the HMI and reply bytes go out in pieces: a copy of the whole HMI buffer (2 KB) would break the RAM budget,
+ * and the blocking USART write is the bottleneck, not the app's memmove of what is left */
+#define OUT_PIECE 64u
 
 static pfcw_app_t app;
 static uint8_t chunk[CHUNK];
-static uint8_t out[PFCW_HMI_OUT_BYTES];
+static uint8_t out[OUT_PIECE];
 
 static void drain(void)
 {
-    uint32_t n = pfcw_app_hmi_drain(&app, out, sizeof(out));
-    pfcw_usart_write(PFCW_USART2, out, n);
-    n = pfcw_app_tx_drain(&app, out, sizeof(out));
-    pfcw_usart_write(PFCW_USART1, out, n);
+    uint32_t n;
+    while ((n = pfcw_app_hmi_drain(&app, out, sizeof(out))) > 0) {
+        pfcw_usart_write(PFCW_USART2, out, n);
+    }
+    while ((n = pfcw_app_tx_drain(&app, out, sizeof(out))) > 0) {
+        pfcw_usart_write(PFCW_USART1, out, n);
+    }
 }
 
 static int flush(uint32_t n)
