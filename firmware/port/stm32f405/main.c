@@ -51,6 +51,8 @@ int main(void)
 
     uint32_t n = 0;
     uint32_t last_rx = pfcw_port_ms();
+    uint32_t last_tick = last_rx - 1u;
+    int flushed = 0;
     for (;;) {
         if (pfcw_usart_rx_ready(PFCW_USART1)) {
             uint8_t b = pfcw_usart_read(PFCW_USART1);
@@ -61,6 +63,7 @@ int main(void)
                     break;
                 }
                 n = 0;
+                flushed = 1;
             }
             continue;
         }
@@ -69,9 +72,17 @@ int main(void)
                 break;
             }
             n = 0;
+            flushed = 1;
         }
-        if (pfcw_app_tick(&app, pfcw_port_ms()) == PFCW_APP_EVENT_FRAME) {
-            drain();
+        /* a tick after each flush (a TICK message moves the app's clock) and otherwise once per ms (the timers'
+         * resolution): the idle loop stays out of the app's cycle counts */
+        uint32_t now = pfcw_port_ms();
+        if (now != last_tick || flushed) {
+            last_tick = now;
+            flushed = 0;
+            if (pfcw_app_tick(&app, now) == PFCW_APP_EVENT_FRAME) {
+                drain();
+            }
         }
     }
     pfcw_port_exit(app.selftest);
