@@ -273,3 +273,110 @@ def test_roi_rule_c_equals_twin(c: ctypes.CDLL) -> None:
             assert tuple(o.value for o in out) == want
             rx0, ry0, w, h = want
             assert rx0 <= x0 and ry0 <= y0 and rx0 + w - 1 >= x1 and ry0 + h - 1 >= y1 and rx0 + w <= W
+
+
+# ------------------------------------------------------------------ the buffer feed against the byte feed
+
+def _events_per_byte(c: ctypes.CDLL, data: bytes) -> tuple[list[tuple[int, int, int, bytes, int]], api.LinkRx]:
+    """pfcw_link_feed one byte at a time (the state machine pfcw_link_feed_n must equal)."""
+    rx = api.LinkRx()
+    c.pfcw_link_rx_init(ctypes.byref(rx))
+    out = []
+    for b in data:
+        st = c.pfcw_link_feed(ctypes.byref(rx), b)
+        if st != L.PENDING:
+            out.append((st, rx.msg.type, rx.msg.seq, rx.payload() if st in (L.OK, L.BAD_STREAM) else b"",
+                        rx.msg.stream_status))
+    return out, rx
+
+
+def _events_chunked(c: ctypes.CDLL, data: bytes, rng: np.random.Generator,
+                    sizes: tuple[int, ...]) -> tuple[list[tuple[int, int, int, bytes, int]], api.LinkRx]:
+    """pfcw_link_feed_n over chunks cut at random (sizes drawn from `sizes`, 0 meaning all that is left)."""
+    rx = api.LinkRx()
+    c.pfcw_link_rx_init(ctypes.byref(rx))
+    out, pos, used = [], 0, ctypes.c_uint32(0)
+    cuts = iter(rng.choice(sizes, len(data)).tolist())
+    while pos < len(data):
+        m = next(cuts)
+        chunk = data[pos:pos + m] if m else data[pos:]
+        st = c.pfcw_link_feed_n(ctypes.byref(rx), chunk, len(chunk), ctypes.byref(used))
+        # every byte up to and including the one that ends a candidate, all of them when none does
+        assert 1 <= used.value <= len(chunk) and (st != L.PENDING or used.value == len(chunk))
+        pos += used.value
+        if st != L.PENDING:
+            out.append((st, rx.msg.type, rx.msg.seq, rx.payload() if st in (L.OK, L.BAD_STREAM) else b"",
+                        rx.msg.stream_status))
+    return out, rx
+
+
+def _state(rx: api.LinkRx) -> tuple[object, ...]:
+    return (rx.count.as_dict(), rx.len, rx.synced, rx.esc, rx.framing, rx.overflow, rx.have_seq, rx.next_seq,
+            bytes(rx.buf[:min(rx.len, len(rx.buf))]))
+
+
+def _corrupt(rng: np.random.Generator, data: bytes, n_ops: int) -> bytes:
+    """Bit flips, dropped, inserted and cut bytes, and the bytes the unstuffing turns on (delimiters, escapes,
+    the two escaped values and illegal ones) put in anywhere."""
+    d = bytearray(data)
+    specials = [b"\x00", b"\x7d", b"\x7d\x20", b"\x7d\x5d", b"\x7d\x00", b"\x7d\x7d", b"\x7d\x41", b"\x20", b"\x5d"]
+    for _ in range(n_ops):
+        i = int(rng.integers(0, len(d) + 1))
+        op = int(rng.integers(0, 5))
+        if op == 0 and i < len(d):
+            d[i] ^= 1 << int(rng.integers(0, 8))
+        elif op == 1:
+            del d[i:i + int(rng.integers(1, 3))]
+        elif op == 2:
+            d[i:i] = bytes([int(rng.integers(0, 256))])
+        elif op == 3:
+            del d[i:i + int(rng.integers(1, 400))]
+        else:
+            d[i:i] = specials[int(rng.integers(0, len(specials)))]
+    return bytes(d)
+
+
+def _edge_streams() -> list[bytes]:
+    """Candidates that end at, just before and just after the buffer's end with an escape pair or an escape
+    there; an unsynced start with escapes; escapes before delimiters; runs of escaped zeros of every phase."""
+    fe = L.put_frame(L.T_FRAME_END, 3, L.pack(L.FRAME_END, frame_number=0x7D00, time_ms=0x7D7D0000))
+    out = [b"\x7d\x20\x7d\x5d\x12\x7d" + fe, b"\x00\x7d\x00\x7d" + fe, b"\x00\x01\x02\x7d" + fe + b"\x7d"]
+    for n in (L.MAX_BODY - 1, L.MAX_BODY, L.MAX_BODY + 1):
+        for tail in (b"", b"\x7d\x5d", b"\x7d", b"\x7d\x41"):
+            out.append(b"\x00" + b"\x55" * n + tail + fe)
+            out.append(b"\x00" + b"\x7d\x20" * n + tail + fe)
+    for k in range(9):
+        out.append(b"\x00" + b"\x11" * k + b"\x7d\x20" * (k + 3) + b"\x22" * (9 - k) + b"\x7d\x5d" + fe)
+    return out
+
+
+def _same(c: ctypes.CDLL, streams: list[bytes], rng: np.random.Generator, sizes: tuple[int, ...]) -> None:
+    for k, data in enumerate(streams):
+        want, rx_byte = _events_per_byte(c, data)
+        got, rx_chunk = _events_chunked(c, data, rng, sizes)
+        assert got == want, f"stream {k}: events differ"
+        assert _state(rx_chunk) == _state(rx_byte), f"stream {k}: state differs"
+        twin = L.LinkRx()
+        events = L.feed_bytes(twin, data)
+        assert [e[0] for e in got] == [st for st, _ in events], f"stream {k}: statuses differ from the twin"
+        assert rx_chunk.count.as_dict() == vars(twin.count), f"stream {k}: counters differ from the twin"
+
+
+@pytest.mark.parametrize("sizes", [(1, 2, 3), (4, 5, 7, 8, 9), (1, 16, 200, 256, 0), (600, 5000, 0)],
+                         ids=["tiny", "words", "port", "large"])
+def test_buffer_feed_equals_byte_feed_and_twin(c: ctypes.CDLL, sizes: tuple[int, ...]) -> None:
+    """pfcw_link_feed_n, whose runs of ordinary bytes and escape pairs skip the state machine, against
+    pfcw_link_feed byte by byte and against the twin: clean, corrupted and random streams cut into chunks at
+    random; every event, counter and the parser's state the same."""
+    rng = np.random.default_rng(11)
+    clean = linkgen.wire(linkgen.random_frames(12, 12, max_records=8, max_rois=4), stop=True)
+    streams = [clean] + [_corrupt(rng, clean, int(rng.integers(3, 80))) for _ in range(5)]
+    alphabet = np.array([0x00, 0x7D, 0x20, 0x5D, 0x41, 0x55, 0xFF], dtype=np.uint8)
+    for _ in range(3):  # random bytes, rich in the special ones
+        streams.append(alphabet[rng.integers(0, len(alphabet), 6000)].tobytes())
+    _same(c, streams, rng, sizes)
+
+
+def test_buffer_feed_at_the_buffer_end(c: ctypes.CDLL) -> None:
+    """The same at the edges: a full buffer reached by an ordinary byte, an escape pair or a lone escape."""
+    _same(c, _edge_streams(), np.random.default_rng(12), (1, 2, 3, 4, 5, 7, 8, 9, 200, 0))

@@ -81,16 +81,17 @@ uint16_t pfcw_app_selftest(pfcw_app_t *scratch)
                                                 fe, sizeof(fe), &n);
     pfcw_link_rx_init(&scratch->rx);
     pfcw_link_status_t got = PFCW_LINK_STATUS_PENDING;
-    for (uint32_t i = 0; st == PFCW_LINK_STATUS_OK && i < n; i++) {
-        pfcw_link_status_t s = pfcw_link_feed(&scratch->rx, scratch->tx[i]);
-        got = s != PFCW_LINK_STATUS_PENDING ? s : got;
+    uint32_t used = 0;
+    if (st == PFCW_LINK_STATUS_OK) { /* the frame whole, as pfcw_app_rx takes it: OK at its last byte */
+        got = pfcw_link_feed_n(&scratch->rx, scratch->tx, n, &used);
     }
     uint32_t fn = 0;
     uint32_t t = 0;
     if (got == PFCW_LINK_STATUS_OK) {
         pfcw_link_read_frame_end(scratch->rx.msg.payload, &fn, &t);
     }
-    if (got != PFCW_LINK_STATUS_OK || scratch->rx.msg.seq != 0x7D || fn != 0x3412007Du || t != 0x017D7D00u) {
+    if (got != PFCW_LINK_STATUS_OK || used != n || scratch->rx.msg.seq != 0x7D || fn != 0x3412007Du ||
+        t != 0x017D7D00u) {
         fail |= PFCW_APP_SELFTEST_LINK_LOOPBACK;
     }
 
@@ -710,7 +711,10 @@ pfcw_app_event_t pfcw_app_rx(pfcw_app_t *a, const uint8_t *data, uint32_t n, uin
     pfcw_app_event_t ev = PFCW_APP_EVENT_NONE;
     uint32_t i = 0;
     while (i < n && ev == PFCW_APP_EVENT_NONE) {
-        pfcw_link_status_t st = pfcw_link_feed(&a->rx, data[i++]);
+        /* up to and including the byte that ends a candidate, as pfcw_link_feed byte by byte (the twin's rx) */
+        uint32_t used = 0;
+        pfcw_link_status_t st = pfcw_link_feed_n(&a->rx, data + i, n - i, &used);
+        i += used;
         if (st == PFCW_LINK_STATUS_OK) {
             ev = on_message(a, now_ms);
         } else if (st == PFCW_LINK_STATUS_BAD_STREAM) {

@@ -55,19 +55,91 @@ static void put_u32(uint8_t *p, uint32_t v)
     put_u16(p + 2, v >> 16);
 }
 
+/* The word-wise loops below read and write the link bytes as uint32_t through a 4-byte memcpy at any alignment:
+ * the builtin, which -ffreestanding does not imply, so that it is one unaligned LDR/STR on the Cortex-M4 and not a
+ * call. The CRC takes such a word as four bytes low byte first: the byte order of both builds (x86-64 host,
+ * Cortex-M4). */
+#if !defined(__BYTE_ORDER__) || __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "link.c reads the CRC's words little-endian"
+#endif
+
+static uint32_t load_word(const uint8_t *p)
+{
+    uint32_t w;
+    __builtin_memcpy(&w, p, sizeof(w));
+    return w;
+}
+
+static void store_word(uint8_t *p, uint32_t w)
+{
+    __builtin_memcpy(p, &w, sizeof(w));
+}
+
+#ifdef PFCW_LINK_CRC_NIBBLE
 /* reflected 0x04C11DB7 (0xEDB88320), four bits at a time: a 64-byte table instead of 1 KB */
 static const uint32_t crc_nibble[16] = {
     0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u, 0x4DB26158u, 0x5005713Cu,
     0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu, 0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu,
 };
+#define CRC_STEP(c) ((c) = ((c) >> 4) ^ crc_nibble[(c) & 0xFu], (c) = ((c) >> 4) ^ crc_nibble[(c) & 0xFu])
+#else
+/* reflected 0x04C11DB7 (0xEDB88320), eight bits at a time: entry i is i shifted through eight steps */
+static const uint32_t crc_table[256] = {
+    0x00000000u, 0x77073096u, 0xEE0E612Cu, 0x990951BAu, 0x076DC419u, 0x706AF48Fu, 0xE963A535u, 0x9E6495A3u,
+    0x0EDB8832u, 0x79DCB8A4u, 0xE0D5E91Eu, 0x97D2D988u, 0x09B64C2Bu, 0x7EB17CBDu, 0xE7B82D07u, 0x90BF1D91u,
+    0x1DB71064u, 0x6AB020F2u, 0xF3B97148u, 0x84BE41DEu, 0x1ADAD47Du, 0x6DDDE4EBu, 0xF4D4B551u, 0x83D385C7u,
+    0x136C9856u, 0x646BA8C0u, 0xFD62F97Au, 0x8A65C9ECu, 0x14015C4Fu, 0x63066CD9u, 0xFA0F3D63u, 0x8D080DF5u,
+    0x3B6E20C8u, 0x4C69105Eu, 0xD56041E4u, 0xA2677172u, 0x3C03E4D1u, 0x4B04D447u, 0xD20D85FDu, 0xA50AB56Bu,
+    0x35B5A8FAu, 0x42B2986Cu, 0xDBBBC9D6u, 0xACBCF940u, 0x32D86CE3u, 0x45DF5C75u, 0xDCD60DCFu, 0xABD13D59u,
+    0x26D930ACu, 0x51DE003Au, 0xC8D75180u, 0xBFD06116u, 0x21B4F4B5u, 0x56B3C423u, 0xCFBA9599u, 0xB8BDA50Fu,
+    0x2802B89Eu, 0x5F058808u, 0xC60CD9B2u, 0xB10BE924u, 0x2F6F7C87u, 0x58684C11u, 0xC1611DABu, 0xB6662D3Du,
+    0x76DC4190u, 0x01DB7106u, 0x98D220BCu, 0xEFD5102Au, 0x71B18589u, 0x06B6B51Fu, 0x9FBFE4A5u, 0xE8B8D433u,
+    0x7807C9A2u, 0x0F00F934u, 0x9609A88Eu, 0xE10E9818u, 0x7F6A0DBBu, 0x086D3D2Du, 0x91646C97u, 0xE6635C01u,
+    0x6B6B51F4u, 0x1C6C6162u, 0x856530D8u, 0xF262004Eu, 0x6C0695EDu, 0x1B01A57Bu, 0x8208F4C1u, 0xF50FC457u,
+    0x65B0D9C6u, 0x12B7E950u, 0x8BBEB8EAu, 0xFCB9887Cu, 0x62DD1DDFu, 0x15DA2D49u, 0x8CD37CF3u, 0xFBD44C65u,
+    0x4DB26158u, 0x3AB551CEu, 0xA3BC0074u, 0xD4BB30E2u, 0x4ADFA541u, 0x3DD895D7u, 0xA4D1C46Du, 0xD3D6F4FBu,
+    0x4369E96Au, 0x346ED9FCu, 0xAD678846u, 0xDA60B8D0u, 0x44042D73u, 0x33031DE5u, 0xAA0A4C5Fu, 0xDD0D7CC9u,
+    0x5005713Cu, 0x270241AAu, 0xBE0B1010u, 0xC90C2086u, 0x5768B525u, 0x206F85B3u, 0xB966D409u, 0xCE61E49Fu,
+    0x5EDEF90Eu, 0x29D9C998u, 0xB0D09822u, 0xC7D7A8B4u, 0x59B33D17u, 0x2EB40D81u, 0xB7BD5C3Bu, 0xC0BA6CADu,
+    0xEDB88320u, 0x9ABFB3B6u, 0x03B6E20Cu, 0x74B1D29Au, 0xEAD54739u, 0x9DD277AFu, 0x04DB2615u, 0x73DC1683u,
+    0xE3630B12u, 0x94643B84u, 0x0D6D6A3Eu, 0x7A6A5AA8u, 0xE40ECF0Bu, 0x9309FF9Du, 0x0A00AE27u, 0x7D079EB1u,
+    0xF00F9344u, 0x8708A3D2u, 0x1E01F268u, 0x6906C2FEu, 0xF762575Du, 0x806567CBu, 0x196C3671u, 0x6E6B06E7u,
+    0xFED41B76u, 0x89D32BE0u, 0x10DA7A5Au, 0x67DD4ACCu, 0xF9B9DF6Fu, 0x8EBEEFF9u, 0x17B7BE43u, 0x60B08ED5u,
+    0xD6D6A3E8u, 0xA1D1937Eu, 0x38D8C2C4u, 0x4FDFF252u, 0xD1BB67F1u, 0xA6BC5767u, 0x3FB506DDu, 0x48B2364Bu,
+    0xD80D2BDAu, 0xAF0A1B4Cu, 0x36034AF6u, 0x41047A60u, 0xDF60EFC3u, 0xA867DF55u, 0x316E8EEFu, 0x4669BE79u,
+    0xCB61B38Cu, 0xBC66831Au, 0x256FD2A0u, 0x5268E236u, 0xCC0C7795u, 0xBB0B4703u, 0x220216B9u, 0x5505262Fu,
+    0xC5BA3BBEu, 0xB2BD0B28u, 0x2BB45A92u, 0x5CB36A04u, 0xC2D7FFA7u, 0xB5D0CF31u, 0x2CD99E8Bu, 0x5BDEAE1Du,
+    0x9B64C2B0u, 0xEC63F226u, 0x756AA39Cu, 0x026D930Au, 0x9C0906A9u, 0xEB0E363Fu, 0x72076785u, 0x05005713u,
+    0x95BF4A82u, 0xE2B87A14u, 0x7BB12BAEu, 0x0CB61B38u, 0x92D28E9Bu, 0xE5D5BE0Du, 0x7CDCEFB7u, 0x0BDBDF21u,
+    0x86D3D2D4u, 0xF1D4E242u, 0x68DDB3F8u, 0x1FDA836Eu, 0x81BE16CDu, 0xF6B9265Bu, 0x6FB077E1u, 0x18B74777u,
+    0x88085AE6u, 0xFF0F6A70u, 0x66063BCAu, 0x11010B5Cu, 0x8F659EFFu, 0xF862AE69u, 0x616BFFD3u, 0x166CCF45u,
+    0xA00AE278u, 0xD70DD2EEu, 0x4E048354u, 0x3903B3C2u, 0xA7672661u, 0xD06016F7u, 0x4969474Du, 0x3E6E77DBu,
+    0xAED16A4Au, 0xD9D65ADCu, 0x40DF0B66u, 0x37D83BF0u, 0xA9BCAE53u, 0xDEBB9EC5u, 0x47B2CF7Fu, 0x30B5FFE9u,
+    0xBDBDF21Cu, 0xCABAC28Au, 0x53B39330u, 0x24B4A3A6u, 0xBAD03605u, 0xCDD70693u, 0x54DE5729u, 0x23D967BFu,
+    0xB3667A2Eu, 0xC4614AB8u, 0x5D681B02u, 0x2A6F2B94u, 0xB40BBE37u, 0xC30C8EA1u, 0x5A05DF1Bu, 0x2D02EF8Du,
+};
+#define CRC_STEP(c) ((c) = ((c) >> 8) ^ crc_table[(c) & 0xFFu])
+#endif
 
 uint32_t pfcw_link_crc32(const uint8_t *data, uint32_t n, uint32_t crc)
 {
     uint32_t c = ~crc;
-    for (uint32_t i = 0; i < n; i++) {
-        c ^= data[i];
-        c = (c >> 4) ^ crc_nibble[c & 0xFu];
-        c = (c >> 4) ^ crc_nibble[c & 0xFu];
+    const uint8_t *p = data;
+    /* four bytes a step: xor-ing the word into the register low byte first is four byte steps' xors at once */
+    uint32_t k = n >> 2;
+    if (k != 0) {
+        do { /* a test at the bottom: -Os keeps the loop as written */
+            c ^= load_word(p);
+            p += 4;
+            CRC_STEP(c);
+            CRC_STEP(c);
+            CRC_STEP(c);
+            CRC_STEP(c);
+        } while (--k != 0);
+    }
+    for (k = n & 3u; k != 0; k--) {
+        c ^= *p++;
+        CRC_STEP(c);
     }
     return ~c;
 }
@@ -446,13 +518,123 @@ pfcw_link_status_t pfcw_link_feed(pfcw_link_rx_t *rx, uint8_t byte)
     return PFCW_LINK_STATUS_PENDING;
 }
 
+/* Nonzero when one of the word's four bytes is a delimiter (0x00) or an escape (0x7D), i.e. when w or
+ * w ^ 0x7D7D7D7D has a zero byte. */
+#if defined(__ARM_FEATURE_SIMD32)
+#include <arm_acle.h>
+static uint32_t has_special(uint32_t w)
+{
+    /* UQSUB8 per byte: 1 - x saturated at 0 is 1 exactly where x is 0 */
+    return __uqsub8(0x01010101u, w) | __uqsub8(0x01010101u, w ^ 0x7D7D7D7Du);
+}
+#else
+static uint32_t has_special(uint32_t w)
+{
+    /* (x - 0x01010101) & ~x & 0x80808080 is nonzero exactly when a byte of x is 0: a borrow only starts at a
+     * zero byte */
+    uint32_t e = w ^ 0x7D7D7D7Du;
+    return (((w - 0x01010101u) & ~w) | ((e - 0x01010101u) & ~e)) & 0x80808080u;
+}
+#endif
+
+/* The two legal escape pairs as the little-endian u16 of their bytes (ESC first), and two escaped zeros as a u32 */
+#define PAIR_DELIM (LINK_ESC | ((LINK_DELIM ^ LINK_ESC_XOR) << 8))
+#define PAIR_ESC (LINK_ESC | ((LINK_ESC ^ LINK_ESC_XOR) << 8))
+#define PAIRS_DELIM (PAIR_DELIM | (PAIR_DELIM << 16))
+
+/* What pfcw_link_feed does to a candidate's ordinary bytes and legal escape pairs, without its per-byte state:
+ * unstuffs src[n] into dst until a delimiter, an illegal escape or an escape cut off by the end, which it leaves
+ * to pfcw_link_feed. n must be at most the room left in the buffer: a wire byte gives at most one body byte, so
+ * the body bytes always fit and none of them can overflow. Returns the wire bytes taken, *got the body bytes.
+ * The loops count down in do-while form: -Os keeps them as written (a test at the bottom, no jump back to a
+ * test at the top). */
+__attribute__((noinline)) static uint32_t unstuff_run(const uint8_t *src, uint32_t n, uint8_t *dst, uint32_t *got)
+{
+    const uint8_t *s = src;
+    const uint8_t *const end = src + n;
+    uint8_t *d = dst;
+    for (;;) {
+        /* ordinary bytes four at a time: the ROI pixels are long runs of them */
+        uint32_t k = (uint32_t)(end - s) >> 2;
+        if (k != 0) {
+            do {
+                uint32_t w = load_word(s);
+                if (has_special(w)) {
+                    break;
+                }
+                store_word(d, w);
+                s += 4;
+                d += 4;
+            } while (--k != 0);
+        }
+        /* the rest of the run byte by byte */
+        while (s != end && *s != LINK_DELIM && *s != LINK_ESC) {
+            *d++ = *s++;
+        }
+        /* escaped zeros two at a time, then any legal pair: the RECORDS stream's zero bytes come in runs */
+        k = (uint32_t)(end - s) >> 2;
+        if (k != 0) {
+            do {
+                if (load_word(s) != PAIRS_DELIM) {
+                    break;
+                }
+                d[0] = LINK_DELIM;
+                d[1] = LINK_DELIM;
+                s += 4;
+                d += 2;
+            } while (--k != 0);
+        }
+        k = (uint32_t)(end - s) >> 1;
+        if (k != 0) {
+            do {
+                uint32_t pair = (uint32_t)s[0] | ((uint32_t)s[1] << 8);
+                if (pair != PAIR_DELIM && pair != PAIR_ESC) {
+                    break;
+                }
+                *d++ = (uint8_t)((pair >> 8) ^ LINK_ESC_XOR);
+                s += 2;
+            } while (--k != 0);
+        }
+        /* a delimiter, an illegal or a cut escape: the state machine's */
+        if (s == end || *s == LINK_DELIM || *s == LINK_ESC) {
+            break;
+        }
+    }
+    *got = (uint32_t)(d - dst);
+    return (uint32_t)(s - src);
+}
+
 pfcw_link_status_t pfcw_link_feed_n(pfcw_link_rx_t *rx, const uint8_t *data, uint32_t n, uint32_t *consumed)
 {
-    for (uint32_t i = 0; i < n; i++) {
-        pfcw_link_status_t st = pfcw_link_feed(rx, data[i]);
-        if (st != PFCW_LINK_STATUS_PENDING) {
-            *consumed = i + 1u;
-            return st;
+    /* pfcw_link_feed's result byte for byte: runs of bytes that only count (before the first delimiter, in a
+     * candidate lost already) or only unstuff into the buffer are taken in bulk; every delimiter, every escape
+     * the run leaves and the byte that finds the buffer full go through pfcw_link_feed itself */
+    uint32_t i = 0;
+    while (i < n) {
+        const uint8_t *p = data + i;
+        uint32_t left = n - i;
+        uint32_t k = 0;
+        if (!rx->synced || rx->overflow || rx->framing) {
+            while (k < left && p[k] != LINK_DELIM) {
+                k++;
+            }
+            if (!rx->synced) {
+                rx->count.unsynced_bytes += k;
+            }
+        } else if (!rx->esc) {
+            uint32_t room = PFCW_LINK_MAX_BODY - rx->len;
+            uint32_t got = 0;
+            k = unstuff_run(p, left < room ? left : room, rx->buf + rx->len, &got);
+            rx->len += got;
+        }
+        rx->count.bytes_in += k;
+        i += k;
+        if (i < n) {
+            pfcw_link_status_t st = pfcw_link_feed(rx, data[i++]);
+            if (st != PFCW_LINK_STATUS_PENDING) {
+                *consumed = i;
+                return st;
+            }
         }
     }
     *consumed = n;
