@@ -88,7 +88,9 @@ void pfcw_link_rx_init(pfcw_link_rx_t *rx);
 /* One byte in. PENDING until a delimiter ends a non-empty candidate; then OK (rx->msg is the message) or the
  * error, counted. Resynchronisation: every 0x00 starts a new candidate. */
 pfcw_link_status_t pfcw_link_feed(pfcw_link_rx_t *rx, uint8_t byte);
-/* pfcw_link_feed over data[n] until a status other than PENDING (or the end): *consumed bytes were taken. */
+/* pfcw_link_feed over data[n] until a status other than PENDING (or the end): *consumed bytes were taken. The
+ * same statuses, messages, counters and state as byte by byte, for any cut of the stream into calls; runs of
+ * ordinary bytes and escape pairs inside a candidate are unstuffed in bulk (the receive path of pfcw_app_rx). */
 pfcw_link_status_t pfcw_link_feed_n(pfcw_link_rx_t *rx, const uint8_t *data, uint32_t n, uint32_t *consumed);
 /* The checks of an unstuffed body in order (docs/dsp-link.md); fills *msg; counts nothing. */
 pfcw_link_status_t pfcw_link_decode_body(const uint8_t *body, uint32_t n, pfcw_link_msg_t *msg);

@@ -71,15 +71,9 @@ static void store_word(uint8_t *p, uint32_t w)
     __builtin_memcpy(p, &w, sizeof(w));
 }
 
-#ifdef PFCW_LINK_CRC_NIBBLE
-/* reflected 0x04C11DB7 (0xEDB88320), four bits at a time: a 64-byte table instead of 1 KB */
-static const uint32_t crc_nibble[16] = {
-    0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u, 0x4DB26158u, 0x5005713Cu,
-    0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu, 0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu,
-};
-#define CRC_STEP(c) ((c) = ((c) >> 4) ^ crc_nibble[(c) & 0xFu], (c) = ((c) >> 4) ^ crc_nibble[(c) & 0xFu])
-#else
-/* reflected 0x04C11DB7 (0xEDB88320), eight bits at a time: entry i is i shifted through eight steps */
+/* reflected 0x04C11DB7 (0xEDB88320), eight bits at a time: entry i is i shifted through eight steps. Against the
+ * 64-byte four-bit table: +888 B of image for about half the instructions (the link CRC and the RECORDS stream
+ * CRC, ~9.6 KB a four-candidate frame: 38.6k instead of 69.9k instructions a frame on the M4) */
 static const uint32_t crc_table[256] = {
     0x00000000u, 0x77073096u, 0xEE0E612Cu, 0x990951BAu, 0x076DC419u, 0x706AF48Fu, 0xE963A535u, 0x9E6495A3u,
     0x0EDB8832u, 0x79DCB8A4u, 0xE0D5E91Eu, 0x97D2D988u, 0x09B64C2Bu, 0x7EB17CBDu, 0xE7B82D07u, 0x90BF1D91u,
@@ -115,7 +109,6 @@ static const uint32_t crc_table[256] = {
     0xB3667A2Eu, 0xC4614AB8u, 0x5D681B02u, 0x2A6F2B94u, 0xB40BBE37u, 0xC30C8EA1u, 0x5A05DF1Bu, 0x2D02EF8Du,
 };
 #define CRC_STEP(c) ((c) = ((c) >> 8) ^ crc_table[(c) & 0xFFu])
-#endif
 
 uint32_t pfcw_link_crc32(const uint8_t *data, uint32_t n, uint32_t crc)
 {
@@ -473,6 +466,7 @@ static pfcw_link_status_t end_candidate(pfcw_link_rx_t *rx)
     } else {
         st = pfcw_link_decode_body(rx->buf, rx->len, &rx->msg);
     }
+    _Static_assert(PFCW_LINK_STATUS_BAD_STREAM >= PFCW_LINK_STATUS_BAD_LENGTH, "BAD_STREAM is a trusted frame");
     if (st == PFCW_LINK_STATUS_OK || st >= PFCW_LINK_STATUS_BAD_LENGTH) {
         /* CRC and version passed: the seq can be trusted (a gap of 0 adds nothing); a RECORDS frame that reached
          * the stream checks (OK or BAD_STREAM, both in here) counts their status */
@@ -551,17 +545,17 @@ static uint32_t has_special(uint32_t w)
 }
 #endif
 
-/* The two legal escape pairs as the little-endian u16 of their bytes (ESC first), and two escaped zeros as a u32 */
+/* The two legal escape pairs as the little-endian u16 of their bytes (ESC first) */
 #define PAIR_DELIM (LINK_ESC | ((LINK_DELIM ^ LINK_ESC_XOR) << 8))
 #define PAIR_ESC (LINK_ESC | ((LINK_ESC ^ LINK_ESC_XOR) << 8))
-#define PAIRS_DELIM (PAIR_DELIM | (PAIR_DELIM << 16))
 
 /* What pfcw_link_feed does to a candidate's ordinary bytes and legal escape pairs, without its per-byte state:
  * unstuffs src[n] into dst until a delimiter, an illegal escape or an escape cut off by the end, which it leaves
  * to pfcw_link_feed. n must be at most the room left in the buffer: a wire byte gives at most one body byte, so
  * the body bytes always fit and none of them can overflow. Returns the wire bytes taken, *got the body bytes.
  * The loops count down in do-while form: -Os keeps them as written (a test at the bottom, no jump back to a
- * test at the top). */
+ * test at the top). Not inlined: inside pfcw_link_feed_n -Os runs out of registers and spills the loop bounds
+ * (4.5k instructions a four-candidate frame more). */
 __attribute__((noinline)) static uint32_t unstuff_run(const uint8_t *src, uint32_t n, uint8_t *dst, uint32_t *got)
 {
     const uint8_t *s = src;
