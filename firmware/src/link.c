@@ -1,6 +1,7 @@
 /* FPGA/host -> DSP link parser and record stream checks; see pfcw_link.h and the twin golden/fixed/link_q.py. */
 #include "pfcw_link.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include "pfcw_corners.h" /* the ROI rule */
@@ -31,11 +32,6 @@ static uint32_t get_u32(const uint8_t *p)
     return get_u16(p) | (get_u16(p + 2) << 16);
 }
 
-static uint64_t get_u64(const uint8_t *p)
-{
-    return (uint64_t)get_u32(p) | ((uint64_t)get_u32(p + 4) << 32);
-}
-
 static int16_t get_s16(const uint8_t *p)
 {
     uint32_t v = get_u16(p);
@@ -55,19 +51,84 @@ static void put_u32(uint8_t *p, uint32_t v)
     put_u16(p + 2, v >> 16);
 }
 
-/* reflected 0x04C11DB7 (0xEDB88320), four bits at a time: a 64-byte table instead of 1 KB */
-static const uint32_t crc_nibble[16] = {
-    0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u, 0x4DB26158u, 0x5005713Cu,
-    0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu, 0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu,
+/* The word-wise loops below read and write the link bytes as uint32_t through a 4-byte memcpy at any alignment:
+ * the builtin, which -ffreestanding does not imply, so that it is one unaligned LDR/STR on the Cortex-M4 and not a
+ * call. The CRC takes such a word as four bytes low byte first: the byte order of both builds (x86-64 host,
+ * Cortex-M4). */
+#if !defined(__BYTE_ORDER__) || __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "link.c reads the CRC's words little-endian"
+#endif
+
+static uint32_t load_word(const uint8_t *p)
+{
+    uint32_t w;
+    __builtin_memcpy(&w, p, sizeof(w));
+    return w;
+}
+
+static void store_word(uint8_t *p, uint32_t w)
+{
+    __builtin_memcpy(p, &w, sizeof(w));
+}
+
+/* reflected 0x04C11DB7 (0xEDB88320), eight bits at a time: entry i is i shifted through eight steps. Against the
+ * 64-byte four-bit table: +888 B of image for about half the instructions (the link CRC and the RECORDS stream
+ * CRC, ~9.6 KB a four-candidate frame: 38.6k instead of 69.9k instructions a frame on the M4) */
+static const uint32_t crc_table[256] = {
+    0x00000000u, 0x77073096u, 0xEE0E612Cu, 0x990951BAu, 0x076DC419u, 0x706AF48Fu, 0xE963A535u, 0x9E6495A3u,
+    0x0EDB8832u, 0x79DCB8A4u, 0xE0D5E91Eu, 0x97D2D988u, 0x09B64C2Bu, 0x7EB17CBDu, 0xE7B82D07u, 0x90BF1D91u,
+    0x1DB71064u, 0x6AB020F2u, 0xF3B97148u, 0x84BE41DEu, 0x1ADAD47Du, 0x6DDDE4EBu, 0xF4D4B551u, 0x83D385C7u,
+    0x136C9856u, 0x646BA8C0u, 0xFD62F97Au, 0x8A65C9ECu, 0x14015C4Fu, 0x63066CD9u, 0xFA0F3D63u, 0x8D080DF5u,
+    0x3B6E20C8u, 0x4C69105Eu, 0xD56041E4u, 0xA2677172u, 0x3C03E4D1u, 0x4B04D447u, 0xD20D85FDu, 0xA50AB56Bu,
+    0x35B5A8FAu, 0x42B2986Cu, 0xDBBBC9D6u, 0xACBCF940u, 0x32D86CE3u, 0x45DF5C75u, 0xDCD60DCFu, 0xABD13D59u,
+    0x26D930ACu, 0x51DE003Au, 0xC8D75180u, 0xBFD06116u, 0x21B4F4B5u, 0x56B3C423u, 0xCFBA9599u, 0xB8BDA50Fu,
+    0x2802B89Eu, 0x5F058808u, 0xC60CD9B2u, 0xB10BE924u, 0x2F6F7C87u, 0x58684C11u, 0xC1611DABu, 0xB6662D3Du,
+    0x76DC4190u, 0x01DB7106u, 0x98D220BCu, 0xEFD5102Au, 0x71B18589u, 0x06B6B51Fu, 0x9FBFE4A5u, 0xE8B8D433u,
+    0x7807C9A2u, 0x0F00F934u, 0x9609A88Eu, 0xE10E9818u, 0x7F6A0DBBu, 0x086D3D2Du, 0x91646C97u, 0xE6635C01u,
+    0x6B6B51F4u, 0x1C6C6162u, 0x856530D8u, 0xF262004Eu, 0x6C0695EDu, 0x1B01A57Bu, 0x8208F4C1u, 0xF50FC457u,
+    0x65B0D9C6u, 0x12B7E950u, 0x8BBEB8EAu, 0xFCB9887Cu, 0x62DD1DDFu, 0x15DA2D49u, 0x8CD37CF3u, 0xFBD44C65u,
+    0x4DB26158u, 0x3AB551CEu, 0xA3BC0074u, 0xD4BB30E2u, 0x4ADFA541u, 0x3DD895D7u, 0xA4D1C46Du, 0xD3D6F4FBu,
+    0x4369E96Au, 0x346ED9FCu, 0xAD678846u, 0xDA60B8D0u, 0x44042D73u, 0x33031DE5u, 0xAA0A4C5Fu, 0xDD0D7CC9u,
+    0x5005713Cu, 0x270241AAu, 0xBE0B1010u, 0xC90C2086u, 0x5768B525u, 0x206F85B3u, 0xB966D409u, 0xCE61E49Fu,
+    0x5EDEF90Eu, 0x29D9C998u, 0xB0D09822u, 0xC7D7A8B4u, 0x59B33D17u, 0x2EB40D81u, 0xB7BD5C3Bu, 0xC0BA6CADu,
+    0xEDB88320u, 0x9ABFB3B6u, 0x03B6E20Cu, 0x74B1D29Au, 0xEAD54739u, 0x9DD277AFu, 0x04DB2615u, 0x73DC1683u,
+    0xE3630B12u, 0x94643B84u, 0x0D6D6A3Eu, 0x7A6A5AA8u, 0xE40ECF0Bu, 0x9309FF9Du, 0x0A00AE27u, 0x7D079EB1u,
+    0xF00F9344u, 0x8708A3D2u, 0x1E01F268u, 0x6906C2FEu, 0xF762575Du, 0x806567CBu, 0x196C3671u, 0x6E6B06E7u,
+    0xFED41B76u, 0x89D32BE0u, 0x10DA7A5Au, 0x67DD4ACCu, 0xF9B9DF6Fu, 0x8EBEEFF9u, 0x17B7BE43u, 0x60B08ED5u,
+    0xD6D6A3E8u, 0xA1D1937Eu, 0x38D8C2C4u, 0x4FDFF252u, 0xD1BB67F1u, 0xA6BC5767u, 0x3FB506DDu, 0x48B2364Bu,
+    0xD80D2BDAu, 0xAF0A1B4Cu, 0x36034AF6u, 0x41047A60u, 0xDF60EFC3u, 0xA867DF55u, 0x316E8EEFu, 0x4669BE79u,
+    0xCB61B38Cu, 0xBC66831Au, 0x256FD2A0u, 0x5268E236u, 0xCC0C7795u, 0xBB0B4703u, 0x220216B9u, 0x5505262Fu,
+    0xC5BA3BBEu, 0xB2BD0B28u, 0x2BB45A92u, 0x5CB36A04u, 0xC2D7FFA7u, 0xB5D0CF31u, 0x2CD99E8Bu, 0x5BDEAE1Du,
+    0x9B64C2B0u, 0xEC63F226u, 0x756AA39Cu, 0x026D930Au, 0x9C0906A9u, 0xEB0E363Fu, 0x72076785u, 0x05005713u,
+    0x95BF4A82u, 0xE2B87A14u, 0x7BB12BAEu, 0x0CB61B38u, 0x92D28E9Bu, 0xE5D5BE0Du, 0x7CDCEFB7u, 0x0BDBDF21u,
+    0x86D3D2D4u, 0xF1D4E242u, 0x68DDB3F8u, 0x1FDA836Eu, 0x81BE16CDu, 0xF6B9265Bu, 0x6FB077E1u, 0x18B74777u,
+    0x88085AE6u, 0xFF0F6A70u, 0x66063BCAu, 0x11010B5Cu, 0x8F659EFFu, 0xF862AE69u, 0x616BFFD3u, 0x166CCF45u,
+    0xA00AE278u, 0xD70DD2EEu, 0x4E048354u, 0x3903B3C2u, 0xA7672661u, 0xD06016F7u, 0x4969474Du, 0x3E6E77DBu,
+    0xAED16A4Au, 0xD9D65ADCu, 0x40DF0B66u, 0x37D83BF0u, 0xA9BCAE53u, 0xDEBB9EC5u, 0x47B2CF7Fu, 0x30B5FFE9u,
+    0xBDBDF21Cu, 0xCABAC28Au, 0x53B39330u, 0x24B4A3A6u, 0xBAD03605u, 0xCDD70693u, 0x54DE5729u, 0x23D967BFu,
+    0xB3667A2Eu, 0xC4614AB8u, 0x5D681B02u, 0x2A6F2B94u, 0xB40BBE37u, 0xC30C8EA1u, 0x5A05DF1Bu, 0x2D02EF8Du,
 };
+#define CRC_STEP(c) ((c) = ((c) >> 8) ^ crc_table[(c) & 0xFFu])
 
 uint32_t pfcw_link_crc32(const uint8_t *data, uint32_t n, uint32_t crc)
 {
     uint32_t c = ~crc;
-    for (uint32_t i = 0; i < n; i++) {
-        c ^= data[i];
-        c = (c >> 4) ^ crc_nibble[c & 0xFu];
-        c = (c >> 4) ^ crc_nibble[c & 0xFu];
+    const uint8_t *p = data;
+    /* four bytes a step: xor-ing the word into the register low byte first is four byte steps' xors at once */
+    uint32_t k = n >> 2;
+    if (k != 0) {
+        do { /* a test at the bottom: -Os keeps the loop as written */
+            c ^= load_word(p);
+            p += 4;
+            CRC_STEP(c);
+            CRC_STEP(c);
+            CRC_STEP(c);
+            CRC_STEP(c);
+        } while (--k != 0);
+    }
+    for (k = n & 3u; k != 0; k--) {
+        c ^= *p++;
+        CRC_STEP(c);
     }
     return ~c;
 }
@@ -157,45 +218,61 @@ pfcw_stream_status_t pfcw_link_records_check(const uint8_t *p, uint32_t n)
     return PFCW_STREAM_OK;
 }
 
+/* pfcw_frame_header_t is the header's bytes after its magic, pfcw_record_t a record's bytes, field by field in
+ * the stream's order and sizes with no padding, and both builds are little-endian as the stream (asserted above):
+ * one memcpy reads them (190 + 68 bytes of field-by-field code less on the target). */
+#define HDR_FIELD(f, F)                                                                                  \
+    _Static_assert(offsetof(pfcw_frame_header_t, f) + PFCW_HDR_VERSION_OFFSET == PFCW_HDR_##F##_OFFSET && \
+                       sizeof(((pfcw_frame_header_t *)0)->f) == PFCW_HDR_##F##_SIZE,                    \
+                   "pfcw_frame_header_t is the header's bytes")
+#define REC_FIELD(f, F)                                                                                      \
+    _Static_assert(offsetof(pfcw_record_t, f) == PFCW_REC_##F##_OFFSET &&                                    \
+                       sizeof(((pfcw_record_t *)0)->f) == PFCW_REC_##F##_SIZE,                              \
+                   "pfcw_record_t is the record's bytes")
+_Static_assert(PFCW_HDR_MAGIC_OFFSET == 0 && PFCW_HDR_VERSION_OFFSET == PFCW_HDR_MAGIC_SIZE, "magic, then the fields");
+_Static_assert(sizeof(pfcw_frame_header_t) == PFCW_HDR_BYTES - PFCW_HDR_VERSION_OFFSET, "no padding");
+HDR_FIELD(version, VERSION);
+HDR_FIELD(header_bytes, HEADER_BYTES);
+HDR_FIELD(record_bytes, RECORD_BYTES);
+HDR_FIELD(flags, FLAGS);
+HDR_FIELD(frame_number, FRAME_NUMBER);
+HDR_FIELD(width, WIDTH);
+HDR_FIELD(height, HEIGHT);
+HDR_FIELD(record_count, RECORD_COUNT);
+HDR_FIELD(passed_count, PASSED_COUNT);
+HDR_FIELD(component_count, COMPONENT_COUNT);
+HDR_FIELD(threshold, THRESHOLD);
+HDR_FIELD(mean_edge, MEAN_EDGE);
+HDR_FIELD(top_runs, TOP_RUNS);
+_Static_assert(sizeof(pfcw_record_t) == PFCW_REC_BYTES, "no padding");
+REC_FIELD(x0, X0);
+REC_FIELD(y0, Y0);
+REC_FIELD(x1, X1);
+REC_FIELD(y1, Y1);
+REC_FIELD(first_x, FIRST_X);
+REC_FIELD(top_run_count, TOP_RUN_COUNT);
+REC_FIELD(area, AREA);
+REC_FIELD(run_count, RUN_COUNT);
+REC_FIELD(edge_count, EDGE_COUNT);
+REC_FIELD(edge_sum, EDGE_SUM);
+REC_FIELD(transitions, TRANSITIONS);
+REC_FIELD(blue_count, BLUE_COUNT);
+REC_FIELD(yellow_count, YELLOW_COUNT);
+REC_FIELD(green_count, GREEN_COUNT);
+REC_FIELD(white_count, WHITE_COUNT);
+REC_FIELD(colour_count, COLOUR_COUNT);
+REC_FIELD(reserved, RESERVED);
+REC_FIELD(sum_x, SUM_X);
+REC_FIELD(sum_y, SUM_Y);
+
 void pfcw_link_records_header(const uint8_t *p, pfcw_frame_header_t *h)
 {
-    h->version = (uint16_t)get_u16(p + PFCW_HDR_VERSION_OFFSET);
-    h->header_bytes = (uint16_t)get_u16(p + PFCW_HDR_HEADER_BYTES_OFFSET);
-    h->record_bytes = (uint16_t)get_u16(p + PFCW_HDR_RECORD_BYTES_OFFSET);
-    h->flags = (uint16_t)get_u16(p + PFCW_HDR_FLAGS_OFFSET);
-    h->frame_number = get_u32(p + PFCW_HDR_FRAME_NUMBER_OFFSET);
-    h->width = (uint16_t)get_u16(p + PFCW_HDR_WIDTH_OFFSET);
-    h->height = (uint16_t)get_u16(p + PFCW_HDR_HEIGHT_OFFSET);
-    h->record_count = (uint16_t)get_u16(p + PFCW_HDR_RECORD_COUNT_OFFSET);
-    h->passed_count = (uint16_t)get_u16(p + PFCW_HDR_PASSED_COUNT_OFFSET);
-    h->component_count = (uint16_t)get_u16(p + PFCW_HDR_COMPONENT_COUNT_OFFSET);
-    h->threshold = p[PFCW_HDR_THRESHOLD_OFFSET];
-    h->mean_edge = p[PFCW_HDR_MEAN_EDGE_OFFSET];
-    h->top_runs = get_u32(p + PFCW_HDR_TOP_RUNS_OFFSET);
+    memcpy(h, p + PFCW_HDR_VERSION_OFFSET, sizeof(*h));
 }
 
 void pfcw_link_records_record(const uint8_t *p, uint32_t i, pfcw_record_t *r)
 {
-    const uint8_t *q = p + PFCW_HDR_BYTES + i * PFCW_REC_BYTES;
-    r->x0 = (uint16_t)get_u16(q + PFCW_REC_X0_OFFSET);
-    r->y0 = (uint16_t)get_u16(q + PFCW_REC_Y0_OFFSET);
-    r->x1 = (uint16_t)get_u16(q + PFCW_REC_X1_OFFSET);
-    r->y1 = (uint16_t)get_u16(q + PFCW_REC_Y1_OFFSET);
-    r->first_x = (uint16_t)get_u16(q + PFCW_REC_FIRST_X_OFFSET);
-    r->top_run_count = (uint16_t)get_u16(q + PFCW_REC_TOP_RUN_COUNT_OFFSET);
-    r->area = get_u32(q + PFCW_REC_AREA_OFFSET);
-    r->run_count = get_u32(q + PFCW_REC_RUN_COUNT_OFFSET);
-    r->edge_count = get_u32(q + PFCW_REC_EDGE_COUNT_OFFSET);
-    r->edge_sum = get_u32(q + PFCW_REC_EDGE_SUM_OFFSET);
-    r->transitions = get_u32(q + PFCW_REC_TRANSITIONS_OFFSET);
-    r->blue_count = get_u32(q + PFCW_REC_BLUE_COUNT_OFFSET);
-    r->yellow_count = get_u32(q + PFCW_REC_YELLOW_COUNT_OFFSET);
-    r->green_count = get_u32(q + PFCW_REC_GREEN_COUNT_OFFSET);
-    r->white_count = get_u32(q + PFCW_REC_WHITE_COUNT_OFFSET);
-    r->colour_count = get_u32(q + PFCW_REC_COLOUR_COUNT_OFFSET);
-    r->reserved = get_u32(q + PFCW_REC_RESERVED_OFFSET);
-    r->sum_x = get_u64(q + PFCW_REC_SUM_X_OFFSET);
-    r->sum_y = get_u64(q + PFCW_REC_SUM_Y_OFFSET);
+    memcpy(r, p + PFCW_HDR_BYTES + i * PFCW_REC_BYTES, sizeof(*r));
 }
 
 void pfcw_link_read_roi(const uint8_t *p, pfcw_link_roi_t *roi)
@@ -389,12 +466,15 @@ static pfcw_link_status_t end_candidate(pfcw_link_rx_t *rx)
     } else {
         st = pfcw_link_decode_body(rx->buf, rx->len, &rx->msg);
     }
-    if (rx->msg.type == PFCW_LINK_TYPE_RECORDS && (st == PFCW_LINK_STATUS_OK || st == PFCW_LINK_STATUS_BAD_STREAM)) {
-        rx->count.by_stream[rx->msg.stream_status]++;
-    }
+    _Static_assert(PFCW_LINK_STATUS_BAD_STREAM >= PFCW_LINK_STATUS_BAD_LENGTH, "BAD_STREAM is a trusted frame");
     if (st == PFCW_LINK_STATUS_OK || st >= PFCW_LINK_STATUS_BAD_LENGTH) {
-        /* CRC and version passed: the seq can be trusted */
-        if (rx->have_seq && rx->msg.seq != rx->next_seq) {
+        /* CRC and version passed: the seq can be trusted (a gap of 0 adds nothing); a RECORDS frame that reached
+         * the stream checks (OK or BAD_STREAM, both in here) counts their status */
+        if (rx->msg.type == PFCW_LINK_TYPE_RECORDS &&
+            (st == PFCW_LINK_STATUS_OK || st == PFCW_LINK_STATUS_BAD_STREAM)) {
+            rx->count.by_stream[rx->msg.stream_status]++;
+        }
+        if (rx->have_seq) {
             rx->count.seq_gaps += (uint32_t)((rx->msg.seq - rx->next_seq) & 0xFF);
         }
         rx->have_seq = 1;
@@ -446,12 +526,102 @@ pfcw_link_status_t pfcw_link_feed(pfcw_link_rx_t *rx, uint8_t byte)
     return PFCW_LINK_STATUS_PENDING;
 }
 
+/* Nonzero when one of the word's four bytes is a delimiter (0x00) or an escape (0x7D), i.e. when w or
+ * w ^ 0x7D7D7D7D has a zero byte. */
+#if defined(__ARM_FEATURE_SIMD32)
+#include <arm_acle.h>
+static uint32_t has_special(uint32_t w)
+{
+    /* UQSUB8 per byte: 1 - x saturated at 0 is 1 exactly where x is 0 */
+    return __uqsub8(0x01010101u, w) | __uqsub8(0x01010101u, w ^ 0x7D7D7D7Du);
+}
+#else
+static uint32_t has_special(uint32_t w)
+{
+    /* (x - 0x01010101) & ~x & 0x80808080 is nonzero exactly when a byte of x is 0: a borrow only starts at a
+     * zero byte */
+    uint32_t e = w ^ 0x7D7D7D7Du;
+    return (((w - 0x01010101u) & ~w) | ((e - 0x01010101u) & ~e)) & 0x80808080u;
+}
+#endif
+
+/* The two legal escape pairs as the little-endian u16 of their bytes (ESC first) */
+#define PAIR_DELIM (LINK_ESC | ((LINK_DELIM ^ LINK_ESC_XOR) << 8))
+#define PAIR_ESC (LINK_ESC | ((LINK_ESC ^ LINK_ESC_XOR) << 8))
+
+/* What pfcw_link_feed does to a candidate's ordinary bytes and legal escape pairs, without its per-byte state:
+ * unstuffs src[n] into dst until a delimiter, an illegal escape or an escape cut off by the end, which it leaves
+ * to pfcw_link_feed. n must be at most the room left in the buffer: a wire byte gives at most one body byte, so
+ * the body bytes always fit and none of them can overflow. Returns the wire bytes taken, *got the body bytes.
+ * The loops count down in do-while form: -Os keeps them as written (a test at the bottom, no jump back to a
+ * test at the top). Not inlined: inside pfcw_link_feed_n -Os runs out of registers and spills the loop bounds
+ * (4.5k instructions a four-candidate frame more). */
+__attribute__((noinline)) static uint32_t unstuff_run(const uint8_t *src, uint32_t n, uint8_t *dst, uint32_t *got)
+{
+    const uint8_t *s = src;
+    const uint8_t *const end = src + n;
+    uint8_t *d = dst;
+    for (;;) {
+        /* ordinary bytes four at a time: the ROI pixels are long runs of them */
+        uint32_t k = (uint32_t)(end - s) >> 2;
+        if (k != 0) {
+            do {
+                uint32_t w = load_word(s);
+                if (has_special(w)) {
+                    break;
+                }
+                store_word(d, w);
+                s += 4;
+                d += 4;
+            } while (--k != 0);
+        }
+        /* the rest of the run byte by byte */
+        while (s != end && *s != LINK_DELIM && *s != LINK_ESC) {
+            *d++ = *s++;
+        }
+        /* then escape pairs: the RECORDS stream's zero bytes come in runs of them */
+        k = (uint32_t)(end - s) >> 1;
+        if (k != 0) {
+            do {
+                uint32_t pair = (uint32_t)s[0] | ((uint32_t)s[1] << 8);
+                if (pair != PAIR_DELIM && pair != PAIR_ESC) {
+                    break;
+                }
+                *d++ = (uint8_t)((pair >> 8) ^ LINK_ESC_XOR);
+                s += 2;
+            } while (--k != 0);
+        }
+        /* a delimiter, an illegal or a cut escape: the state machine's */
+        if (s == end || *s == LINK_DELIM || *s == LINK_ESC) {
+            break;
+        }
+    }
+    *got = (uint32_t)(d - dst);
+    return (uint32_t)(s - src);
+}
+
 pfcw_link_status_t pfcw_link_feed_n(pfcw_link_rx_t *rx, const uint8_t *data, uint32_t n, uint32_t *consumed)
 {
-    for (uint32_t i = 0; i < n; i++) {
-        pfcw_link_status_t st = pfcw_link_feed(rx, data[i]);
+    /* pfcw_link_feed's result byte for byte: inside a candidate, runs of ordinary bytes and escape pairs are
+     * unstuffed in bulk; every other byte (delimiters, the escapes a run leaves, the byte that finds the buffer
+     * full, all bytes before the first delimiter or of a candidate lost already) goes through pfcw_link_feed */
+    uint32_t i = 0;
+    while (i < n) {
+        if (rx->synced && !rx->esc && !rx->framing && !rx->overflow) {
+            uint32_t room = PFCW_LINK_MAX_BODY - rx->len;
+            uint32_t left = n - i;
+            uint32_t got = 0;
+            uint32_t k = unstuff_run(data + i, left < room ? left : room, rx->buf + rx->len, &got);
+            rx->len += got;
+            rx->count.bytes_in += k;
+            i += k;
+            if (i == n) {
+                break;
+            }
+        }
+        pfcw_link_status_t st = pfcw_link_feed(rx, data[i++]);
         if (st != PFCW_LINK_STATUS_PENDING) {
-            *consumed = i + 1u;
+            *consumed = i;
             return st;
         }
     }
