@@ -34,8 +34,11 @@ static int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }
 static int64_t abs64(int64_t a) { return a < 0 ? -a : a; }
 static int64_t rr(int64_t x, int s) { return pfcw_rshift_round(x, s); }
 
-static int64_t clampf(int64_t x, int64_t lim, pfcw_fx_flags_t *fl)
+/* x into +-lim with FX_SATURATED when outside. Out of line: inlined at its ~20 call sites each copy was some 40 B of
+ * 64-bit compares and flag stores; lim (a power of two <= 2^31) as a uint32 keeps every argument in a register. */
+__attribute__((noinline)) static int64_t clampf(int64_t x, uint32_t lim_u, pfcw_fx_flags_t *fl)
 {
+    const int64_t lim = lim_u;
     if (x > lim) {
         *fl |= PFCW_FX_STATUS_SATURATED;
         return lim;
@@ -45,6 +48,12 @@ static int64_t clampf(int64_t x, int64_t lim, pfcw_fx_flags_t *fl)
         return -lim;
     }
     return x;
+}
+
+/* a . b of int32 3-vectors, exact in int64 (each product < 2^62, the callers' sums < 2^63) */
+static int64_t dot3(const int32_t a[3], const int32_t b[3])
+{
+    return (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
 }
 
 static int32_t fold_yaw(int64_t a)
@@ -57,59 +66,54 @@ static int32_t fold_yaw(int64_t a)
     return (int32_t)(m - half);
 }
 
-static int in_range(int64_t v, int64_t lo, int64_t hi) { return v >= lo && v <= hi; }
+/* The stated ranges of config_ok as a table: one range code per 32-bit word of the config, in struct order (every
+ * field is one 32-bit word). Every bound fits int32, so the tests are int32 compares; a uint32 word (the counts,
+ * the image size) is read as int32, where 2^31 or more is negative and fails its range as it fails it unsigned. */
+enum { K_POS, K_REF, K_REL, K_BIAS, K_COUNT, K_OFFS, K_CAM, K_FOCAL, K_SIZE };
+static const int32_t cfg_lo[] = {1, 1 << PQ, 1, 0, 1, -(1 << 24), -(1 << RQ), 1, 1};
+static const int32_t cfg_hi[] = {1 << 24, 1 << 24, 1 << (RQ - 2), 16 << GQ, 1 << 12, 1 << 24, 1 << RQ, 1 << 30, 1 << 14};
+#define CFG_WORDS (sizeof(pfcw_track_config_t) / sizeof(int32_t))
+static const uint8_t cfg_kind[CFG_WORDS] = {
+    K_REL, K_REF, K_POS, K_BIAS,                                         /* range_sigma_rel .. range_bias_sigmas */
+    K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, K_POS, /* .. gate_chi2 */
+    K_COUNT, K_COUNT, K_COUNT, K_OFFS, K_POS, K_COUNT, K_COUNT,          /* confirm_hits .. width_noise_memory */
+    K_POS, K_POS, K_POS, K_POS, K_POS,                                   /* scale_cv_accel_psd .. hyp_switch */
+    K_CAM, K_CAM, K_CAM, K_CAM, K_CAM, K_CAM, K_CAM, K_CAM, K_CAM,       /* cam_r */
+    K_OFFS, K_OFFS, K_OFFS, K_FOCAL, K_FOCAL, K_CAM, K_CAM, K_SIZE, K_SIZE, /* cam_t, fx, fy, cx, cy, w, h */
+};
+#define CFG_AT(f, w) _Static_assert(offsetof(pfcw_track_config_t, f) == 4 * (w), "config_ok table: " #f)
+CFG_AT(range_bias_sigmas, 3);
+CFG_AT(bearing_sigma_rad, 4);
+CFG_AT(gate_chi2, 16);
+CFG_AT(confirm_hits, 17);
+CFG_AT(view_margin_px, 20);
+CFG_AT(width_sigma_px, 21);
+CFG_AT(width_noise_prior_frames, 22);
+CFG_AT(scale_cv_accel_psd, 24);
+CFG_AT(hyp_switch, 28);
+CFG_AT(cam_r, 29);
+CFG_AT(cam_t, 38);
+CFG_AT(cam_fx, 41);
+CFG_AT(cam_cx, 43);
+CFG_AT(cam_width, 45);
+CFG_AT(cam_height, 46);
+#undef CFG_AT
+_Static_assert(sizeof(pfcw_track_config_t) == 4 * 47, "config_ok table: 47 words");
 
 int pfcw_track_config_ok(const pfcw_track_config_t *c)
 {
     if (c == NULL) {
         return 0;
     }
-    const int32_t pos[] = {c->ref_range_m, c->range_sigma_min_m, c->bearing_sigma_rad, c->yaw_sigma_rad,
-                           c->yaw_ref_range_m, c->reproj_sigma_px, c->jerk_psd, c->lateral_accel_psd,
-                           c->height_rate_psd, c->yaw_accel_psd, c->init_speed_sigma_mps, c->init_accel_sigma_mps2,
-                           c->init_lateral_speed_sigma_mps, c->init_yaw_rate_sigma_rps, c->gate_chi2,
-                           c->width_sigma_px, c->scale_cv_accel_psd, c->scale_jerk_psd, c->hyp_step_max,
-                           c->hyp_score_max, c->hyp_switch};
-    for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++) {
-        if (!in_range(pos[i], 1, ONE(24))) {
+    const unsigned char *base = (const unsigned char *)c;
+    for (size_t i = 0; i < CFG_WORDS; i++) {
+        const int32_t v = *(const int32_t *)(const void *)(base + 4 * i); /* the word's own field (see above) */
+        if (v < cfg_lo[cfg_kind[i]] || v > cfg_hi[cfg_kind[i]]) {
             return 0;
         }
     }
-    if (!in_range(c->cam_fx, 1, ONE(30)) || !in_range(c->cam_fy, 1, ONE(30)) || abs64(c->cam_cx) > ONE(30)
-        || abs64(c->cam_cy) > ONE(30)) {
-        return 0;
-    }
-    if (!in_range(c->range_sigma_rel_at_ref, 1, ONE(RQ - 2)) || !in_range(c->range_bias_sigmas, 0, 16 * ONE(GQ))
-        || c->ref_range_m < ONE(PQ)) {
-        return 0;
-    }
-    if (abs64(c->view_margin_px) > ONE(24)) {
-        return 0;
-    }
-    for (int i = 0; i < 3; i++) {
-        if (abs64(c->cam_t[i]) > ONE(24)) {
-            return 0;
-        }
-        for (int j = 0; j < 3; j++) {
-            if (abs64(c->cam_r[i][j]) > ONE(RQ)) {
-                return 0;
-            }
-        }
-    }
-    const uint32_t counts[] = {c->confirm_hits, c->confirm_window, c->max_misses, c->width_noise_prior_frames,
-                               c->width_noise_memory_frames};
-    for (size_t i = 0; i < sizeof counts / sizeof counts[0]; i++) {
-        if (!in_range(counts[i], 1, ONE(12))) {
-            return 0;
-        }
-    }
-    if (c->confirm_hits > c->confirm_window) {
-        return 0;
-    }
-    if (!(c->hyp_step_max <= c->hyp_score_max && c->hyp_switch < c->hyp_score_max)) {
-        return 0;
-    }
-    return in_range(c->cam_width, 1, ONE(14)) && in_range(c->cam_height, 1, ONE(14));
+    return c->confirm_hits <= c->confirm_window && c->hyp_step_max <= c->hyp_score_max
+           && c->hyp_switch < c->hyp_score_max;
 }
 
 _Static_assert(PFCW_Q_POSE_ROT_FRAC_BITS == PFCW_Q_TRACK_RATIO_FRAC_BITS, "pose rotations are track_ratio");
@@ -163,12 +167,18 @@ typedef struct obs {
     int32_t depth;
 } obs_t;
 
-static int64_t range_sigma(const pfcw_track_config_t *c, int64_t r)
+/* the range-proportional sigma rel r^2 / ref (track_pos) before its floor, and *rsq = r^2 (Q16); r <= 2^25 */
+static int64_t range_s(const pfcw_track_config_t *c, int32_t r, int64_t *rsq)
 {
-    pfcw_fx_flags_t unused = 0u;
-    int64_t rsq = rr(r * r, PQ);
-    int64_t s = rr(pfcw_div_round(rsq * c->range_sigma_rel_at_ref, c->ref_range_m, &unused), RQ - PQ);
-    return max64(c->range_sigma_min_m, s);
+    pfcw_fx_flags_t unused = 0u; /* ref_range_m >= 1: never flags */
+    *rsq = rr((int64_t)r * r, PQ);
+    return rr(pfcw_div_round(*rsq * c->range_sigma_rel_at_ref, c->ref_range_m, &unused), RQ - PQ);
+}
+
+static int64_t range_sigma(const pfcw_track_config_t *c, int32_t r)
+{
+    int64_t rsq;
+    return max64(c->range_sigma_min_m, range_s(c, r, &rsq));
 }
 
 static void observe(const pfcw_plate_meas_t *m, const pfcw_track_config_t *c, obs_t *ob, pfcw_fx_flags_t *fl)
@@ -182,9 +192,7 @@ static void observe(const pfcw_plate_meas_t *m, const pfcw_track_config_t *c, ob
     for (int k = 0; k < ob->n; k++) {
         const pfcw_plate_cand_t *cd = &m->cand[order[k]];
         for (int i = 0; i < 3; i++) {
-            int64_t v = (int64_t)c->cam_r[i][0] * cd->t[0] + (int64_t)c->cam_r[i][1] * cd->t[1]
-                        + (int64_t)c->cam_r[i][2] * cd->t[2];
-            ob->p[k][i] = pfcw_sat32(rr(v, RQ) + c->cam_t[i], fl);
+            ob->p[k][i] = pfcw_sat32(rr(dot3(c->cam_r[i], cd->t), RQ) + c->cam_t[i], fl);
         }
         ob->yaw[k] = cd->yaw;
         ob->err[k] = cd->reproj;
@@ -192,32 +200,36 @@ static void observe(const pfcw_plate_meas_t *m, const pfcw_track_config_t *c, ob
     const int32_t *T = m->cand[order[0]].t;
     uint64_t ss = (uint64_t)((int64_t)T[0] * T[0]) + (uint64_t)((int64_t)T[1] * T[1])
                   + (uint64_t)((int64_t)T[2] * T[2]);
-    int64_t r = min64(pfcw_isqrt64(ss), R_LIMIT);
-    int64_t u[3] = {0, 0, 0};
+    const int32_t r = (int32_t)min64(pfcw_isqrt64(ss), R_LIMIT);
+    /* u and w are int32 (div_q's result; w clamped to +-2^30): their products are 32 x 32 -> 64 */
+    int32_t u[3] = {0, 0, 0};
     if (r > 0) {
         for (int i = 0; i < 3; i++) {
             u[i] = pfcw_div_q(T[i], r, RQ, fl);
         }
     }
-    int64_t w[3];
+    int32_t w[3];
     for (int i = 0; i < 3; i++) {
-        w[i] = clampf(rr(c->cam_r[i][0] * u[0] + c->cam_r[i][1] * u[1] + c->cam_r[i][2] * u[2], RQ), ONE(RQ), fl);
+        w[i] = (int32_t)clampf(rr(dot3(c->cam_r[i], u), RQ), ONE(RQ), fl);
     }
     int64_t s_r = range_sigma(c, r);
-    int64_t s_t = rr(c->bearing_sigma_rad * r, AQ);
-    int64_t vr = pfcw_sat32(rr(s_r * s_r, 2 * PQ - CQ), fl);
-    int64_t vt = pfcw_sat32(rr(s_t * s_t, 2 * PQ - CQ), fl);
-    int64_t dv = vr - vt;
+    const int32_t s_t = (int32_t)rr((int64_t)c->bearing_sigma_rad * r, AQ); /* <= 2^25 */
+    int32_t vr = pfcw_sat32(rr(s_r * s_r, 2 * PQ - CQ), fl);
+    int32_t vt = pfcw_sat32(rr((int64_t)s_t * s_t, 2 * PQ - CQ), fl);
+    int64_t dv = (int64_t)vr - vt;
     for (int i = 0; i < 3; i++) {
         for (int j = i; j < 3; j++) {
-            int64_t ww = rr(w[i] * w[j], RQ);
+            int64_t ww = rr((int64_t)w[i] * w[j], RQ);
             int64_t v = rr(ww * dv, RQ) + (i == j ? vt : 0);
             ob->C[i][j] = ob->C[j][i] = pfcw_sat32(v, fl);
         }
     }
-    int64_t ratio = max64(ONE(GQ), pfcw_div_q(r, c->yaw_ref_range_m, GQ, fl));
-    int64_t ys = pfcw_sat32(rr(c->yaw_sigma_rad * ratio, GQ), fl);
-    ob->yaw_var = pfcw_sat32(rr(ys * ys, 2 * AQ - YQ), fl);
+    int32_t ratio = pfcw_div_q(r, c->yaw_ref_range_m, GQ, fl);
+    if (ratio < ONE(GQ)) {
+        ratio = ONE(GQ);
+    }
+    int32_t ys = pfcw_sat32(rr((int64_t)c->yaw_sigma_rad * ratio, GQ), fl);
+    ob->yaw_var = pfcw_sat32(rr((int64_t)ys * ys, 2 * AQ - YQ), fl);
     ob->key = m->key;
     ob->width_px = m->width_px;
     ob->depth = T[2];
@@ -225,75 +237,67 @@ static void observe(const pfcw_plate_meas_t *m, const pfcw_track_config_t *c, ob
 
 /* ---- Kalman pieces ---- */
 
-static void dt_pow(int64_t dt, int64_t d[6])
+/* dt (track_dt Q30, 0 .. 1 s) and its powers, all <= 2^30: int32, their products 32 x 32 -> 64 */
+static void dt_pow(int32_t dt, int32_t d[6])
 {
-    d[0] = ONE(DQ);
+    d[0] = (int32_t)ONE(DQ);
     d[1] = dt;
     for (int i = 2; i < 6; i++) {
-        d[i] = rr(d[i - 1] * dt, DQ);
+        d[i] = (int32_t)rr((int64_t)d[i - 1] * dt, DQ);
     }
 }
 
-static int64_t qterm(int64_t q, int64_t dn, int64_t cdiv)
+static int64_t qterm(int32_t q, int32_t dn, int64_t cdiv)
 {
     pfcw_fx_flags_t unused = 0u; /* cdiv > 0: never flags */
-    return pfcw_div_round(q * dn, cdiv, &unused);
+    return pfcw_div_round((int64_t)q * dn, cdiv, &unused);
 }
 
-/* P is row-major n x n */
-static void predict_ca(int32_t x[3], int32_t P[9], int64_t dt, int64_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+/* Row j of F times the vector a[0], a[s], .., a[(n - 1) s]; F is the lower-right n x n block of
+ * [[1, dt, dt^2 / 2], [0, 1, dt], [0, 0, 1]] (h = dt^2 / 2), so one function serves the CA (n = 3) and CV (n = 2)
+ * models. */
+static int64_t f_row(const int32_t *a, int s, int n, int j, int32_t dt, int32_t h)
 {
-    int64_t d[6];
-    dt_pow(dt, d);
-    int64_t h = rr(d[2], 1);
-    x[0] = pfcw_sat32((int64_t)x[0] + rr(x[1] * dt, DQ) + rr(x[2] * h, DQ), fl);
-    x[1] = pfcw_sat32((int64_t)x[1] + rr(x[2] * dt, DQ), fl);
-    int64_t A[3][3];
-    for (int j = 0; j < 3; j++) {
-        A[0][j] = pfcw_sat32(P[0 * 3 + j] + rr(P[1 * 3 + j] * dt, DQ) + rr(P[2 * 3 + j] * h, DQ), fl);
-        A[1][j] = pfcw_sat32(P[1 * 3 + j] + rr(P[2 * 3 + j] * dt, DQ), fl);
-        A[2][j] = P[2 * 3 + j];
+    int64_t v = a[j * s];
+    if (j + 1 < n) {
+        v += rr((int64_t)a[(j + 1) * s] * dt, DQ);
     }
-    static const int coef[6][2] = {{5, 20}, {4, 8}, {3, 6}, {3, 3}, {2, 2}, {1, 1}};
-    int k = 0;
-    int sh = qq + DQ - pq;
-    for (int i = 0; i < 3; i++) {
-        for (int j = i; j < 3; j++) {
-            const int64_t *a = A[i];
-            int64_t v;
-            if (j == 2) {
-                v = a[2];
-            } else if (j == 1) {
-                v = a[1] + rr(a[2] * dt, DQ);
-            } else {
-                v = a[0] + rr(a[1] * dt, DQ) + rr(a[2] * h, DQ);
-            }
-            v += rr(qterm(q, d[coef[k][0]], coef[k][1]), sh);
-            k++;
-            P[i * 3 + j] = P[j * 3 + i] = pfcw_sat32(v, fl);
+    if (j + 2 < n) {
+        v += rr((int64_t)a[(j + 2) * s] * h, DQ);
+    }
+    return v;
+}
+
+/* x = F x, P = F P F^T + Q of the constant-acceleration (n = 3: x, v, a) or constant-velocity (n = 2: x, v) model,
+ * one function: the CV model is the CA model's last two states, the same F rows and the same Q terms q dt^e / c
+ * (CA: dt^5/20, dt^4/8, dt^3/6, dt^3/3, dt^2/2, dt; CV: dt^3/3, dt^2/2, dt). P is row-major n x n. */
+static void predict(int32_t *x, int32_t *P, int n, int32_t dt, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+{
+    static const uint8_t qdiv[3][3] = {{20, 8, 6}, {8, 3, 2}, {6, 2, 1}};
+    int32_t d[6];
+    dt_pow(dt, d);
+    const int32_t h = (int32_t)rr(d[2], 1);
+    for (int i = 0; i + 1 < n; i++) { /* x[i] reads only x[i + 1 ..]: in place, top down */
+        x[i] = pfcw_sat32(f_row(x, 1, n, i, dt, h), fl);
+    }
+    int32_t A[9]; /* F P (its last row is P's: sat32 of an int32, no flag) */
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++) {
+            A[i * n + j] = pfcw_sat32(f_row(P + j, n, n, i, dt, h), fl);
         }
     }
-    for (int i = 0; i < 3; i++) {
-        P[i * 3 + i] = (int32_t)max64(P[i * 3 + i], 0);
+    const int o = 3 - n;
+    const int sh = qq + DQ - pq;
+    for (int i = 0; i < n; i++) {
+        for (int j = i; j < n; j++) {
+            int64_t v = f_row(A + i * n, 1, n, j, dt, h)
+                        + rr(qterm(q, d[5 - (i + o) - (j + o)], qdiv[i + o][j + o]), sh);
+            P[i * n + j] = P[j * n + i] = pfcw_sat32(v, fl);
+        }
     }
-}
-
-static void predict_cv(int32_t x[2], int32_t P[4], int64_t dt, int64_t q, int qq, int pq, pfcw_fx_flags_t *fl)
-{
-    int64_t d[6];
-    dt_pow(dt, d);
-    x[0] = pfcw_sat32((int64_t)x[0] + rr(x[1] * dt, DQ), fl);
-    int64_t a0[2];
-    for (int j = 0; j < 2; j++) {
-        a0[j] = pfcw_sat32(P[0 * 2 + j] + rr(P[1 * 2 + j] * dt, DQ), fl);
+    for (int i = 0; i < n; i++) {
+        P[i * n + i] = (int32_t)max64(P[i * n + i], 0);
     }
-    int sh = qq + DQ - pq;
-    int64_t p00 = a0[0] + rr(a0[1] * dt, DQ) + rr(qterm(q, d[3], 3), sh);
-    int64_t p01 = a0[1] + rr(qterm(q, d[2], 2), sh);
-    int64_t p11 = P[3] + rr(qterm(q, d[1], 1), sh);
-    P[0] = (int32_t)max64(pfcw_sat32(p00, fl), 0);
-    P[3] = (int32_t)max64(pfcw_sat32(p11, fl), 0);
-    P[1] = P[2] = pfcw_sat32(p01, fl);
 }
 
 static int64_t update_first(int32_t *x, int32_t *P, int n, int64_t innov, int64_t r, pfcw_fx_flags_t *fl)
@@ -364,14 +368,14 @@ static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, cons
     s->P_ca[8] = va;
 }
 
-static void scale_predict(pfcw_track_scale_t *s, const pfcw_track_config_t *c, int64_t dt, pfcw_fx_flags_t *fl)
+static void scale_predict(pfcw_track_scale_t *s, const pfcw_track_config_t *c, int32_t dt, pfcw_fx_flags_t *fl)
 {
-    int64_t rho = s->k > 0 ? pfcw_div_q(s->k0, s->k, 24, fl) : ONE(24);
-    int64_t rho2 = pfcw_sat32(rr(rho * rho, 24), fl);
-    int64_t q_cv = pfcw_sat32(rr(c->scale_cv_accel_psd * rho2, 24), fl);
-    int64_t q_ca = pfcw_sat32(rr(c->scale_jerk_psd * rho2, 24), fl);
-    predict_cv(s->cv, s->P_cv, dt, q_cv, GQ, CQ, fl);
-    predict_ca(s->ca, s->P_ca, dt, q_ca, GQ, CQ, fl);
+    int32_t rho = s->k > 0 ? pfcw_div_q(s->k0, s->k, 24, fl) : (int32_t)ONE(24);
+    int32_t rho2 = pfcw_sat32(rr((int64_t)rho * rho, 24), fl);
+    int32_t q_cv = pfcw_sat32(rr((int64_t)c->scale_cv_accel_psd * rho2, 24), fl);
+    int32_t q_ca = pfcw_sat32(rr((int64_t)c->scale_jerk_psd * rho2, 24), fl);
+    predict(s->cv, s->P_cv, 2, dt, q_cv, GQ, CQ, fl);
+    predict(s->ca, s->P_ca, 3, dt, q_ca, GQ, CQ, fl);
 }
 
 static void scale_update(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
@@ -411,6 +415,8 @@ static int scale_estimate(const pfcw_track_scale_t *s, scale_est_t *e, pfcw_fx_f
     int64_t z = s->cv[0], dz = s->cv[1];
     int64_t za = s->ca[0], dza = s->ca[1], ddza = s->ca[2];
     if (!(z > 0 && za > 0)) {
+        const scale_est_t none = {0, 0, 0, 0, 0, 0, 0, 0};
+        *e = none;
         return 0;
     }
     e->rate = pfcw_div_q(-dz, z, TRQ, fl);
@@ -465,14 +471,14 @@ static void kalman_init(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, co
     scale_init(&e->scale, c, ob, fl);
 }
 
-static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, int64_t dt, pfcw_fx_flags_t *fl)
+static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, int32_t dt, pfcw_fx_flags_t *fl)
 {
-    predict_ca(e->lon, e->P_lon, dt, c->jerk_psd, GQ, CQ, fl);
+    predict(e->lon, e->P_lon, 3, dt, c->jerk_psd, GQ, CQ, fl);
     scale_predict(&e->scale, c, dt, fl);
-    predict_cv(e->lat, e->P_lat, dt, c->lateral_accel_psd, GQ, CQ, fl);
-    e->P_z = pfcw_sat32((int64_t)e->P_z + rr(c->height_rate_psd * dt, GQ + DQ - CQ), fl);
+    predict(e->lat, e->P_lat, 2, dt, c->lateral_accel_psd, GQ, CQ, fl);
+    e->P_z = pfcw_sat32((int64_t)e->P_z + rr((int64_t)c->height_rate_psd * dt, GQ + DQ - CQ), fl);
     for (int h = 0; h < 2; h++) {
-        predict_cv(e->yaw[h], e->P_yaw[h], dt, c->yaw_accel_psd, AQ, YQ, fl);
+        predict(e->yaw[h], e->P_yaw[h], 2, dt, c->yaw_accel_psd, AQ, YQ, fl);
     }
 }
 
@@ -606,32 +612,39 @@ static void state_of(const pfcw_track_slot_t *tr, const pfcw_track_config_t *c, 
                      pfcw_fx_flags_t *fl)
 {
     const pfcw_track_kalman_t *e = &tr->est;
-    int64_t x = e->lon[0], vx = e->lon[1], ax = e->lon[2];
-    int64_t dx = x - c->cam_t[0], dy = (int64_t)e->lat[0] - c->cam_t[1], dz = (int64_t)e->z - c->cam_t[2];
-    int64_t r = min64(pfcw_isqrt64((uint64_t)(dx * dx) + (uint64_t)(dy * dy) + (uint64_t)(dz * dz)), R_LIMIT);
-    int64_t rsq = rr(r * r, PQ);
-    int64_t kb = c->range_bias_sigmas;
-    pfcw_fx_flags_t unused = 0u;
-    int64_t s = rr(pfcw_div_round(rsq * c->range_sigma_rel_at_ref, c->ref_range_m, &unused), RQ - PQ);
+    const int32_t x = e->lon[0], vx = e->lon[1], ax = e->lon[2];
+    int64_t dx = (int64_t)x - c->cam_t[0], dy = (int64_t)e->lat[0] - c->cam_t[1], dz = (int64_t)e->z - c->cam_t[2];
+    /* r <= 2^25 and the clamped g, vx, ax, b's are int32: their products are 32 x 32 -> 64 */
+    const int32_t r = (int32_t)min64(pfcw_isqrt64((uint64_t)(dx * dx) + (uint64_t)(dy * dy) + (uint64_t)(dz * dz)),
+                                     R_LIMIT);
+    int64_t rsq;
+    int64_t s = range_s(c, r, &rsq);
+    const int32_t kb = c->range_bias_sigmas;
     int64_t b, b1, b2;
     if (s <= c->range_sigma_min_m) {
-        b = rr(kb * c->range_sigma_min_m, GQ);
+        b = rr((int64_t)kb * c->range_sigma_min_m, GQ);
         b1 = b2 = 0;
     } else {
-        int64_t g = clampf(pfcw_div_round(kb * c->range_sigma_rel_at_ref, c->ref_range_m, fl), G_LIMIT, fl);
+        const int32_t g = (int32_t)clampf(pfcw_div_round((int64_t)kb * c->range_sigma_rel_at_ref, c->ref_range_m, fl),
+                                          G_LIMIT, fl);
         b = rr(g * rsq, RQ);
-        int64_t gr = rr(g * r, RQ);
-        int64_t vxc = clampf(vx, ONE(24), fl);
-        b1 = rr(2 * gr * vxc, PQ);
-        int64_t inner = rr(clampf(vx, ONE(24), fl) * clampf(vx, ONE(24), fl), PQ) + rr(r * clampf(ax, ONE(24), fl), PQ);
-        b2 = rr(2 * g * clampf(inner, ONE(35), fl), RQ);
+        const int32_t gr = (int32_t)rr((int64_t)g * r, RQ); /* |gr| <= 2^21 */
+        const int32_t vxc = (int32_t)clampf(vx, ONE(24), fl); /* one clamp for its three uses: same value, flag */
+        b1 = rr(2 * ((int64_t)gr * vxc), PQ);
+        int64_t inner = rr((int64_t)vxc * vxc, PQ) + rr((int64_t)r * (int32_t)clampf(ax, ONE(24), fl), PQ);
+        if (inner > ONE(35) || inner < -ONE(35)) { /* clampf to +-2^35, beyond its uint32 limit */
+            *fl |= PFCW_FX_STATUS_SATURATED;
+            inner = inner > 0 ? ONE(35) : -ONE(35);
+        }
+        b2 = rr(2 * g * inner, RQ);
     }
     int sh = CQ - VQ;
-    int64_t bc_ = clampf(b, ONE(30), fl), b1c = clampf(b1, ONE(30), fl), b2c = clampf(b2, ONE(30), fl);
-    int64_t bb = rr(bc_ * bc_, PQ);
-    int64_t b11 = rr(b1c * b1c, PQ);
-    int64_t b22 = rr(b2c * b2c, PQ);
-    int64_t bcv = rr(bc_ * b1c, PQ);
+    const int32_t bc_ = (int32_t)clampf(b, ONE(30), fl), b1c = (int32_t)clampf(b1, ONE(30), fl),
+                  b2c = (int32_t)clampf(b2, ONE(30), fl);
+    int64_t bb = rr((int64_t)bc_ * bc_, PQ);
+    int64_t b11 = rr((int64_t)b1c * b1c, PQ);
+    int64_t b22 = rr((int64_t)b2c * b2c, PQ);
+    int64_t bcv = rr((int64_t)bc_ * b1c, PQ);
     scale_est_t se;
     int has = scale_estimate(&e->scale, &se, fl);
     uint32_t a = e->active;
@@ -653,22 +666,29 @@ static void state_of(const pfcw_track_slot_t *tr, const pfcw_track_config_t *c, 
     o->vy_mps = e->lat[1];
     o->yaw_rad = e->yaw[a][0];
     o->yaw_rate_rps = e->yaw[a][1];
-    o->var_x = pfcw_sat32(rr(e->P_lon[0], sh) + bb, fl);
-    o->var_vx = pfcw_sat32(rr(e->P_lon[4], sh) + b11, fl);
-    o->cov_x_vx = pfcw_sat32(rr(e->P_lon[1], sh) + bcv, fl);
-    o->var_ax = pfcw_sat32(rr(e->P_lon[8], sh) + b22, fl);
+    /* var_x, var_vx, cov_x_vx, var_ax: P_lon entries 0, 4, 1, 8 plus their bias terms, in one loop */
+    static const uint8_t lon_ix[4] = {0, 4, 1, 8};
+    const int64_t bias[4] = {bb, b11, bcv, b22};
+    int32_t var[4];
+    for (int k = 0; k < 4; k++) {
+        var[k] = pfcw_sat32(rr(e->P_lon[lon_ix[k]], sh) + bias[k], fl);
+    }
+    o->var_x = var[0];
+    o->var_vx = var[1];
+    o->cov_x_vx = var[2];
+    o->var_ax = var[3];
     o->var_y = pfcw_sat32(rr(e->P_lat[0], sh), fl);
     o->var_yaw = (int32_t)rr(e->P_yaw[a][0], YQ - AVQ);
     o->yaw_score = a == 1u ? e->score : -e->score;
     o->camera_x_m = c->cam_t[0];
-    o->width_noise_px = has ? se.noise : 0;
-    o->scale_rate_hz = has ? se.rate : 0;
-    o->var_scale_rate = has ? se.v_rate : 0;
-    o->scale_ca_rate_hz = has ? se.rate_a : 0;
-    o->var_scale_ca_rate = has ? se.v_rate_a : 0;
-    o->scale_accel_hz2 = has ? se.acc : 0;
-    o->var_scale_accel = has ? se.v_acc : 0;
-    o->cov_scale_ca_rate_accel = has ? se.cov : 0;
+    o->width_noise_px = se.noise; /* all 0 without a scale estimate (scale_estimate clears se) */
+    o->scale_rate_hz = se.rate;
+    o->var_scale_rate = se.v_rate;
+    o->scale_ca_rate_hz = se.rate_a;
+    o->var_scale_ca_rate = se.v_rate_a;
+    o->scale_accel_hz2 = se.acc;
+    o->var_scale_accel = se.v_acc;
+    o->cov_scale_ca_rate_accel = se.cov;
 }
 
 typedef struct pair {
@@ -720,7 +740,7 @@ pfcw_track_status_t pfcw_track_update(pfcw_tracker_t *trk, int64_t t_us, const p
         fl |= PFCW_FX_STATUS_SATURATED;
         dt_us = (int64_t)PFCW_TRACK_DT_MAX_US;
     }
-    int64_t dt = pfcw_div_q(dt_us, US, DQ, &fl);
+    const int32_t dt = pfcw_div_q(dt_us, US, DQ, &fl); /* 0 .. 2^30 */
     trk->has_time = 1u;
     trk->time_us = t_us;
     static obs_t obs[PFCW_TRACK_MAX_MEASUREMENTS];
