@@ -59,6 +59,15 @@ static int64_t dot3(const int32_t a[3], const int32_t b[3])
 static int32_t fold_yaw(int64_t a)
 {
     const int64_t half = PI / 2;
+    if (a >= -ONE(30) && a <= ONE(30)) {
+        /* every yaw of normal operation: the same floor modulo in int32 (a + half < 2^31), one sdiv instead of
+         * the int64 division helper */
+        int32_t m = ((int32_t)a + (int32_t)half) % (int32_t)PI;
+        if (m < 0) {
+            m += (int32_t)PI;
+        }
+        return m - (int32_t)half;
+    }
     int64_t m = (a + half) % PI;
     if (m < 0) {
         m += PI; /* floor modulo, as Python's % */
@@ -302,18 +311,18 @@ static void predict(int32_t *x, int32_t *P, int n, int32_t dt, int32_t q, int qq
 
 static int64_t update_first(int32_t *x, int32_t *P, int n, int64_t innov, int64_t r, pfcw_fx_flags_t *fl)
 {
-    int64_t nu = clampf(innov, INNOV_LIMIT, fl);
+    const int32_t nu = (int32_t)clampf(innov, INNOV_LIMIT, fl); /* |nu| <= 2^30, P int32: 32 x 32 -> 64 products */
     int64_t s = (int64_t)P[0] + r;
-    int64_t col[3];
+    int32_t col[3];
     for (int i = 0; i < n; i++) {
         col[i] = P[i * n];
     }
     for (int i = 0; i < n; i++) {
-        x[i] = pfcw_sat32(x[i] + pfcw_div_round(col[i] * nu, s, fl), fl);
+        x[i] = pfcw_sat32(x[i] + pfcw_div_round((int64_t)col[i] * nu, s, fl), fl);
     }
     for (int i = 0; i < n; i++) {
         for (int j = i; j < n; j++) {
-            int32_t v = pfcw_sat32(P[i * n + j] - pfcw_div_round(col[i] * col[j], s, fl), fl);
+            int32_t v = pfcw_sat32(P[i * n + j] - pfcw_div_round((int64_t)col[i] * col[j], s, fl), fl);
             P[i * n + j] = P[j * n + i] = v;
         }
     }
@@ -325,34 +334,35 @@ static int64_t update_first(int32_t *x, int32_t *P, int n, int64_t innov, int64_
 
 /* ---- scale filters ---- */
 
-static int32_t var_z(int64_t noise_w, int64_t noise_sum, int64_t w, int64_t k0, pfcw_fx_flags_t *fl)
+/* noise_w is int64: scale_init passes prior frames << 24 (up to 2^36) unsaturated */
+static int32_t var_z(int64_t noise_w, int32_t noise_sum, int32_t w, int32_t k0, pfcw_fx_flags_t *fl)
 {
-    int64_t n2 = pfcw_div_q(noise_sum, noise_w, NQ, fl);
-    int64_t zm = pfcw_div_q(k0, w, PQ, fl);
-    int64_t a = pfcw_div_q(zm, w, 20, fl);
-    int64_t a2 = pfcw_sat32(rr(a * a, 20), fl);
-    return pfcw_sat32(rr(n2 * a2, NQ + 20 - CQ), fl);
+    int32_t n2 = pfcw_div_q(noise_sum, noise_w, NQ, fl);
+    int32_t zm = pfcw_div_q(k0, w, PQ, fl);
+    int32_t a = pfcw_div_q(zm, w, 20, fl);
+    int32_t a2 = pfcw_sat32(rr((int64_t)a * a, 20), fl);
+    return pfcw_sat32(rr((int64_t)n2 * a2, NQ + 20 - CQ), fl);
 }
 
-static int32_t sq(int64_t sig, int src_q, int dst_q, pfcw_fx_flags_t *fl)
+static int32_t sq(int32_t sig, int src_q, int dst_q, pfcw_fx_flags_t *fl)
 {
-    return pfcw_sat32(rr(sig * sig, 2 * src_q - dst_q), fl);
+    return pfcw_sat32(rr((int64_t)sig * sig, 2 * src_q - dst_q), fl);
 }
 
 static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
 {
-    int64_t w = ob->width_px;
-    int64_t k0 = pfcw_sat32(rr(w * ob->depth, PXQ), fl);
+    const int32_t w = ob->width_px;
+    const int32_t k0 = pfcw_sat32(rr((int64_t)w * ob->depth, PXQ), fl);
     int64_t nw = (int64_t)c->width_noise_prior_frames << NQ;
-    int64_t ns = pfcw_sat32((int64_t)c->width_noise_prior_frames * rr((int64_t)c->width_sigma_px * c->width_sigma_px,
+    int32_t ns = pfcw_sat32((int64_t)c->width_noise_prior_frames * rr((int64_t)c->width_sigma_px * c->width_sigma_px,
                                                                        2 * PXQ - NQ), fl);
     int32_t vz = var_z(nw, ns, w, k0, fl);
     int32_t vv = sq(c->init_speed_sigma_mps, PQ, CQ, fl);
     int32_t va = sq(c->init_accel_sigma_mps2, PQ, CQ, fl);
     int32_t z0 = pfcw_div_q(k0, w, PQ, fl);
-    s->k0 = s->k = (int32_t)k0;
+    s->k0 = s->k = k0;
     s->noise_w = (int32_t)nw;
-    s->noise_sum = (int32_t)ns;
+    s->noise_sum = ns;
     s->cv[0] = z0;
     s->cv[1] = 0;
     s->P_cv[0] = vz;
@@ -380,29 +390,31 @@ static void scale_predict(pfcw_track_scale_t *s, const pfcw_track_config_t *c, i
 
 static void scale_update(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
 {
-    int64_t w = ob->width_px;
-    int64_t r = var_z(s->noise_w, s->noise_sum, w, s->k0, fl);
-    int64_t zm = pfcw_div_q(s->k0, w, PQ, fl);
-    int64_t nu = zm - s->cv[0];
-    int64_t b = zm > 0 ? pfcw_div_q(w, zm, 24, fl) : 0;
-    int64_t nu_px = clampf(rr(clampf(nu, INNOV_LIMIT, fl) * b, 24), ONE(24), fl);
-    int64_t frac = pfcw_div_q(r, (int64_t)s->P_cv[0] + r, RQ, fl);
-    int64_t sample = pfcw_sat32(rr(rr(nu_px * nu_px, 2 * PXQ - NQ) * frac, RQ), fl);
-    int64_t mem = c->width_noise_memory_frames;
-    int64_t lam = pfcw_div_q(mem - 1, mem, RQ, fl);
-    s->noise_w = pfcw_sat32(rr(lam * s->noise_w, RQ) + ONE(NQ), fl);
-    s->noise_sum = pfcw_sat32(rr(lam * s->noise_sum, RQ) + sample, fl);
+    /* every operand below is an int32 (div_q, sat32, clamped or a field): 32 x 32 -> 64 products */
+    const int32_t w = ob->width_px;
+    const int32_t r = var_z(s->noise_w, s->noise_sum, w, s->k0, fl);
+    const int32_t zm = pfcw_div_q(s->k0, w, PQ, fl);
+    int64_t nu = (int64_t)zm - s->cv[0];
+    const int32_t b = zm > 0 ? pfcw_div_q(w, zm, 24, fl) : 0;
+    const int32_t nuc = (int32_t)clampf(nu, INNOV_LIMIT, fl);
+    const int32_t nu_px = (int32_t)clampf(rr((int64_t)nuc * b, 24), ONE(24), fl);
+    const int32_t frac = pfcw_div_q(r, (int64_t)s->P_cv[0] + r, RQ, fl);
+    int32_t sample = pfcw_sat32(rr(rr((int64_t)nu_px * nu_px, 2 * PXQ - NQ) * frac, RQ), fl);
+    const uint32_t mem = c->width_noise_memory_frames;
+    const int32_t lam = pfcw_div_q((int64_t)mem - 1, mem, RQ, fl);
+    s->noise_w = pfcw_sat32(rr((int64_t)lam * s->noise_w, RQ) + ONE(NQ), fl);
+    s->noise_sum = pfcw_sat32(rr((int64_t)lam * s->noise_sum, RQ) + sample, fl);
     (void)update_first(s->cv, s->P_cv, 2, nu, r, fl);
-    (void)update_first(s->ca, s->P_ca, 3, zm - s->ca[0], r, fl);
-    s->k = pfcw_sat32(rr(w * ob->depth, PXQ), fl);
+    (void)update_first(s->ca, s->P_ca, 3, (int64_t)zm - s->ca[0], r, fl);
+    s->k = pfcw_sat32(rr((int64_t)w * ob->depth, PXQ), fl);
 }
 
-static int32_t rate_var(int64_t p00, int64_t p01, int64_t p11, int64_t rho, int64_t z, pfcw_fx_flags_t *fl)
+static int32_t rate_var(int32_t p00, int32_t p01, int32_t p11, int64_t rho_in, int32_t z, pfcw_fx_flags_t *fl)
 {
-    rho = clampf(rho, ONE(27), fl);
-    int64_t rsq = rr(rho * rho, 24);
-    int64_t num = p11 - 2 * rr(rho * p01, 24) + rr(rsq * p00, 24);
-    int64_t v1 = pfcw_div_q(pfcw_sat32(num, fl), z, PQ, fl);
+    const int32_t rho = (int32_t)clampf(rho_in, ONE(27), fl); /* int32 operands: 32 x 32 -> 64 products */
+    const int32_t rsq = (int32_t)rr((int64_t)rho * rho, 24);  /* <= 2^30 */
+    int64_t num = p11 - 2 * rr((int64_t)rho * p01, 24) + rr((int64_t)rsq * p00, 24);
+    int32_t v1 = pfcw_div_q(pfcw_sat32(num, fl), z, PQ, fl);
     return pfcw_div_q(v1, z, TRVQ - CQ + PQ, fl);
 }
 
@@ -412,26 +424,27 @@ typedef struct scale_est {
 
 static int scale_estimate(const pfcw_track_scale_t *s, scale_est_t *e, pfcw_fx_flags_t *fl)
 {
-    int64_t z = s->cv[0], dz = s->cv[1];
-    int64_t za = s->ca[0], dza = s->ca[1], ddza = s->ca[2];
+    const int32_t z = s->cv[0], dz = s->cv[1];
+    const int32_t za = s->ca[0], dza = s->ca[1], ddza = s->ca[2];
     if (!(z > 0 && za > 0)) {
         const scale_est_t none = {0, 0, 0, 0, 0, 0, 0, 0};
         *e = none;
         return 0;
     }
-    e->rate = pfcw_div_q(-dz, z, TRQ, fl);
+    e->rate = pfcw_div_q(-(int64_t)dz, z, TRQ, fl);
     e->v_rate = rate_var(s->P_cv[0], s->P_cv[1], s->P_cv[3], -(int64_t)e->rate, z, fl);
-    e->rate_a = pfcw_div_q(-dza, za, TRQ, fl);
-    e->acc = pfcw_div_q(-ddza, za, TRQ, fl);
+    e->rate_a = pfcw_div_q(-(int64_t)dza, za, TRQ, fl);
+    e->acc = pfcw_div_q(-(int64_t)ddza, za, TRQ, fl);
     e->v_rate_a = rate_var(s->P_ca[0], s->P_ca[1], s->P_ca[4], -(int64_t)e->rate_a, za, fl);
     e->v_acc = rate_var(s->P_ca[0], s->P_ca[2], s->P_ca[8], -(int64_t)e->acc, za, fl);
-    int64_t ra = clampf(-(int64_t)e->rate_a, ONE(27), fl);
-    int64_t al = clampf(-(int64_t)e->acc, ONE(27), fl);
-    int64_t num = rr(rr(ra * al, 24) * s->P_ca[0], 24) - rr(ra * s->P_ca[2], 24) - rr(al * s->P_ca[1], 24)
-                  + s->P_ca[5];
-    int64_t v1 = pfcw_div_q(pfcw_sat32(num, fl), za, PQ, fl);
+    const int32_t ra = (int32_t)clampf(-(int64_t)e->rate_a, ONE(27), fl);
+    const int32_t al = (int32_t)clampf(-(int64_t)e->acc, ONE(27), fl);
+    const int32_t raal = (int32_t)rr((int64_t)ra * al, 24); /* <= 2^30 */
+    int64_t num = rr((int64_t)raal * s->P_ca[0], 24) - rr((int64_t)ra * s->P_ca[2], 24)
+                  - rr((int64_t)al * s->P_ca[1], 24) + s->P_ca[5];
+    int32_t v1 = pfcw_div_q(pfcw_sat32(num, fl), za, PQ, fl);
     e->cov = pfcw_div_q(v1, za, TRVQ - CQ + PQ, fl);
-    int64_t n2 = pfcw_div_q(s->noise_sum, s->noise_w, NQ, fl);
+    int32_t n2 = pfcw_div_q(s->noise_sum, s->noise_w, NQ, fl);
     uint64_t arg = n2 > 0 ? (uint64_t)n2 << NQ : 0u;
     e->noise = (int32_t)rr((int64_t)pfcw_isqrt64(arg), NQ - PXQ);
     return 1;
@@ -482,24 +495,24 @@ static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c,
     }
 }
 
-static int64_t yaw_cost(const pfcw_track_kalman_t *e, int h, int64_t y, int64_t r, pfcw_fx_flags_t *fl)
+static int64_t yaw_cost(const pfcw_track_kalman_t *e, int h, int32_t y, int32_t r, pfcw_fx_flags_t *fl)
 {
-    int64_t d = fold_yaw(y - e->yaw[h][0]);
-    return pfcw_div_q(rr(d * d, 2 * AQ - YQ), (int64_t)e->P_yaw[h][0] + r, GQ, fl);
+    const int32_t d = fold_yaw((int64_t)y - e->yaw[h][0]);
+    return pfcw_div_q(rr((int64_t)d * d, 2 * AQ - YQ), (int64_t)e->P_yaw[h][0] + r, GQ, fl);
 }
 
-static int64_t yaw_update(pfcw_track_kalman_t *e, int h, int64_t y, int64_t r, pfcw_fx_flags_t *fl)
+static int64_t yaw_update(pfcw_track_kalman_t *e, int h, int32_t y, int32_t r, pfcw_fx_flags_t *fl)
 {
-    int64_t innov = fold_yaw(y - e->yaw[h][0]);
+    const int32_t innov = fold_yaw((int64_t)y - e->yaw[h][0]);
     int64_t s = update_first(e->yaw[h], e->P_yaw[h], 2, innov, r, fl);
     e->yaw[h][0] = fold_yaw(e->yaw[h][0]);
-    return pfcw_div_q(rr(innov * innov, 2 * AQ - YQ), s, GQ, fl);
+    return pfcw_div_q(rr((int64_t)innov * innov, 2 * AQ - YQ), s, GQ, fl);
 }
 
 static void kalman_update(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
 {
-    int64_t r = ob->yaw_var;
-    int64_t lim = c->hyp_step_max;
+    const int32_t r = ob->yaw_var;
+    const int64_t lim = c->hyp_step_max;
     int64_t step;
     int pick[2] = {0, 1};
     int h1 = 0;
@@ -514,9 +527,10 @@ static void kalman_update(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, 
         for (int h = 0; h < 2; h++) {
             nis[h] = yaw_update(e, h, ob->yaw[pick[h]], r, fl);
         }
-        int64_t ea = clampf(ob->err[pick[0]], ONE(20), fl), eb = clampf(ob->err[pick[1]], ONE(20), fl);
+        const int32_t ea = (int32_t)clampf(ob->err[pick[0]], ONE(20), fl);
+        const int32_t eb = (int32_t)clampf(ob->err[pick[1]], ONE(20), fl);
         int64_t s2 = (int64_t)c->reproj_sigma_px * c->reproj_sigma_px;
-        step = pfcw_div_q(4 * (ea * ea - eb * eb), s2, SQ, fl) + rr(nis[0] - nis[1], 1);
+        step = pfcw_div_q(4 * ((int64_t)ea * ea - (int64_t)eb * eb), s2, SQ, fl) + rr(nis[0] - nis[1], 1);
         step = max64(-lim, min64(lim, step));
     } else {
         h1 = yaw_cost(e, 0, ob->yaw[0], r, fl) <= yaw_cost(e, 1, ob->yaw[0], r, fl) ? 0 : 1;
@@ -561,19 +575,20 @@ uint32_t pfcw_track_tracker_bytes(void) { return (uint32_t)sizeof(pfcw_tracker_t
 static int gate_d2(const pfcw_track_slot_t *tr, const obs_t *ob, int64_t *d2, pfcw_fx_flags_t *fl)
 {
     int64_t s00 = (int64_t)tr->est.P_lon[0] + ob->C[0][0];
-    int64_t s01 = ob->C[0][1];
+    const int32_t s01 = ob->C[0][1];
     int64_t s11 = (int64_t)tr->est.P_lat[0] + ob->C[1][1];
     if (s00 <= 0) {
         return 0;
     }
-    int64_t d0 = clampf((int64_t)ob->p[0][0] - tr->est.lon[0], INNOV_LIMIT, fl);
-    int64_t d1 = clampf((int64_t)ob->p[0][1] - tr->est.lat[0], INNOV_LIMIT, fl);
-    int64_t s11p = s11 - pfcw_div_round(s01 * s01, s00, fl);
+    /* d0, d1 (clamped to 2^30), s01 and ratio are int32: 32 x 32 -> 64 products */
+    const int32_t d0 = (int32_t)clampf((int64_t)ob->p[0][0] - tr->est.lon[0], INNOV_LIMIT, fl);
+    const int32_t d1 = (int32_t)clampf((int64_t)ob->p[0][1] - tr->est.lat[0], INNOV_LIMIT, fl);
+    int64_t s11p = s11 - pfcw_div_round((int64_t)s01 * s01, s00, fl);
     if (s11p <= 0) {
         return 0;
     }
-    int64_t ratio = pfcw_div_q(s01, s00, 24, fl);
-    int64_t e1 = d1 - rr(ratio * d0, 24);
+    const int32_t ratio = pfcw_div_q(s01, s00, 24, fl);
+    int64_t e1 = d1 - rr((int64_t)ratio * d0, 24);
     const int64_t lim = ONE(31);
     int64_t t[2];
     const int64_t e[2] = {d0, e1}, s[2] = {s00, s11p};
@@ -597,15 +612,19 @@ static int outside_view(const pfcw_track_slot_t *tr, const pfcw_track_config_t *
     if (P[2] <= ((int64_t)PFCW_TRACK_MIN_DEPTH_UM << PQ) / US) {
         return 1;
     }
-    int64_t xz = clampf(pfcw_div_round(P[0] * ONE(24), P[2], fl), ONE(31), fl);
-    int64_t yz = clampf(pfcw_div_round(P[1] * ONE(24), P[2], fl), ONE(31), fl);
-    int64_t u = rr(xz * c->cam_fx, 24) + c->cam_cx;
-    int64_t v = rr(yz * c->cam_fy, 24) + c->cam_cy;
+    /* the pixel column (k = 0) and row (k = 1) against the image, in one loop */
+    const int32_t f[2] = {c->cam_fx, c->cam_fy}, ctr[2] = {c->cam_cx, c->cam_cy};
+    const uint32_t size[2] = {c->cam_width, c->cam_height};
     int64_t half = rr(tr->last_width, 1);
     int64_t m = (int64_t)c->view_margin_px - half;
     int64_t h = ONE(PXQ - 1);
-    return u < -h - m || u > ((int64_t)c->cam_width << PXQ) - h + m || v < -h - m
-           || v > ((int64_t)c->cam_height << PXQ) - h + m;
+    int out = 0;
+    for (int k = 0; k < 2; k++) { /* both always computed: each may raise flags */
+        int64_t q = clampf(pfcw_div_round(P[k] * ONE(24), P[2], fl), ONE(31), fl);
+        int64_t uv = rr(q * f[k], 24) + ctr[k];
+        out |= uv < -h - m || uv > ((int64_t)size[k] << PXQ) - h + m;
+    }
+    return out;
 }
 
 static void state_of(const pfcw_track_slot_t *tr, const pfcw_track_config_t *c, int64_t t_us, pfcw_track_state_t *o,
