@@ -178,15 +178,16 @@ static void normalise(const int32_t c[8], const pfcw_pose_camera_t *cam, int32_t
 static void homography(const int32_t x[4], const int32_t y[4], int32_t w, int32_t h, int32_t hh[8],
                        pfcw_fx_flags_t *fl)
 {
-    int64_t sx = (int64_t)x[0] - x[1] + x[2] - x[3], sy = (int64_t)y[0] - y[1] + y[2] - y[3];
-    int64_t dx1 = (int64_t)x[1] - x[2], dx2 = (int64_t)x[3] - x[2];
-    int64_t dy1 = (int64_t)y[1] - y[2], dy2 = (int64_t)y[3] - y[2];
+    /* |x|, |y| <= 2^28 (prepare): these sums and differences are int32 (<= 2^30), their products 32 x 32 -> 64 */
+    const int32_t sx = x[0] - x[1] + x[2] - x[3], sy = y[0] - y[1] + y[2] - y[3];
+    const int32_t dx1 = x[1] - x[2], dx2 = x[3] - x[2];
+    const int32_t dy1 = y[1] - y[2], dy2 = y[3] - y[2];
     /* inv22 = 1 / (1 + (g + k) / 2), G = g inv22, K = k inv22 stay bounded on convex quads where g, k do not:
      * from the Q56 cross products, E = 2 den + gnum + knum (< 2^62), inv22 = 2 den / E, G = 2 gnum / E,
      * K = 2 knum / E, exact quotients rounded once to Q28; E / den = 2 + g + k > 0, else FX_DOMAIN */
-    int64_t den = dx1 * dy2 - dx2 * dy1;
-    int64_t gnum = sx * dy2 - dx2 * sy;
-    int64_t knum = dx1 * sy - sx * dy1;
+    int64_t den = (int64_t)dx1 * dy2 - (int64_t)dx2 * dy1;
+    int64_t gnum = (int64_t)sx * dy2 - (int64_t)dx2 * sy;
+    int64_t knum = (int64_t)dx1 * sy - (int64_t)sx * dy1;
     int64_t E = 2 * den + gnum + knum;
     if (E == 0 || (E > 0) != (den > 0)) {
         *fl |= DOMAIN;
@@ -194,40 +195,36 @@ static void homography(const int32_t x[4], const int32_t y[4], int32_t w, int32_
     int32_t inv22 = pfcw_div_q_wide(2 * den, E, Q_HOM, fl);
     int32_t G = pfcw_div_q_wide(2 * gnum, E, Q_HOM, fl);
     int32_t K = pfcw_div_q_wide(2 * knum, E, Q_HOM, fl);
-    /* a inv22 = (x1 - x0) inv22 + x1 G etc.: Q56 sums (<= 2^58 + 2^57), kept for the division by the size */
-    int64_t a = ((int64_t)x[1] - x[0]) * inv22 + (int64_t)x[1] * G;
-    int64_t b = ((int64_t)x[3] - x[0]) * inv22 + (int64_t)x[3] * K;
-    int64_t d = ((int64_t)y[1] - y[0]) * inv22 + (int64_t)y[1] * G;
-    int64_t e = ((int64_t)y[3] - y[0]) * inv22 + (int64_t)y[3] * K;
     /* Q56 / w (Q24) is Q32: the divisor carries 2^4 more to land on Q28; one rounding */
     const int sh = 2 * Q_RAY - Q_PLATE - Q_HOM;
     int64_t wd = (int64_t)w * P2(sh), hd = (int64_t)h * P2(sh);
-    hh[0] = pfcw_sat32(pfcw_div_round(a, wd, fl), fl);
-    hh[1] = pfcw_sat32(pfcw_div_round(b, hd, fl), fl);
-    hh[3] = pfcw_sat32(pfcw_div_round(d, wd, fl), fl);
-    hh[4] = pfcw_sat32(pfcw_div_round(e, hd, fl), fl);
+    for (int k = 0; k < 2; k++) { /* the rows of x (hh[0..2]) and of y (hh[3..5]) */
+        const int32_t *v = k == 0 ? x : y;
+        /* a inv22 = (x1 - x0) inv22 + x1 G etc.: Q56 sums (<= 2^58 + 2^57), kept for the division by the size */
+        hh[3 * k] = pfcw_sat32(pfcw_div_round((int64_t)(v[1] - v[0]) * inv22 + (int64_t)v[1] * G, wd, fl), fl);
+        hh[3 * k + 1] = pfcw_sat32(pfcw_div_round((int64_t)(v[3] - v[0]) * inv22 + (int64_t)v[3] * K, hd, fl), fl);
+        /* the centre's image ((x1 + x3) inv22 + x1 G + x3 K) / 2: a Q56 sum, halved within the rounding to Q28 */
+        hh[3 * k + 2] = pfcw_sat32(pfcw_rshift_round((int64_t)(v[1] + v[3]) * inv22 + (int64_t)v[1] * G
+                                                         + (int64_t)v[3] * K, Q_RAY + 1), fl);
+    }
     hh[6] = pfcw_sat32(pfcw_div_round((int64_t)G * P2(Q_RAY), wd, fl), fl);
     hh[7] = pfcw_sat32(pfcw_div_round((int64_t)K * P2(Q_RAY), hd, fl), fl);
-    /* the centre's image ((x1 + x3) inv22 + x1 G + x3 K) / 2: a Q56 sum, halved within the rounding to Q28 */
-    hh[2] = pfcw_sat32(pfcw_rshift_round(((int64_t)x[1] + x[3]) * inv22 + (int64_t)x[1] * G + (int64_t)x[3] * K,
-                                         Q_RAY + 1), fl);
-    hh[5] = pfcw_sat32(pfcw_rshift_round(((int64_t)y[1] + y[3]) * inv22 + (int64_t)y[1] * G + (int64_t)y[3] * K,
-                                         Q_RAY + 1), fl);
 }
 
 /* J = [[h00 - h20 h02, h01 - h21 h02], [h10 - h20 h12, h11 - h21 h12]], Q28 1/m */
 static void jacobian(const int32_t hh[8], int32_t j[4], pfcw_fx_flags_t *fl)
 {
-    j[0] = pfcw_sat32(hh[0] - pfcw_rshift_round((int64_t)hh[6] * hh[2], Q_HOM), fl);
-    j[1] = pfcw_sat32(hh[1] - pfcw_rshift_round((int64_t)hh[7] * hh[2], Q_HOM), fl);
-    j[2] = pfcw_sat32(hh[3] - pfcw_rshift_round((int64_t)hh[6] * hh[5], Q_HOM), fl);
-    j[3] = pfcw_sat32(hh[4] - pfcw_rshift_round((int64_t)hh[7] * hh[5], Q_HOM), fl);
+    for (int r = 0; r < 2; r++) {
+        for (int c = 0; c < 2; c++) {
+            j[2 * r + c] = pfcw_sat32(hh[3 * r + c] - pfcw_rshift_round((int64_t)hh[6 + c] * hh[3 * r + 2], Q_HOM), fl);
+        }
+    }
 }
 
-/* a b + c d of int32 values in int64 with a checked addition (each product <= 2^62) */
-static int64_t sum2(int64_t a, int64_t b, int64_t c, int64_t d, pfcw_fx_flags_t *fl)
+/* a b - c d of int32 values in int64 with a checked addition (each product <= 2^62) */
+static int64_t det2(int32_t a, int32_t b, int32_t c, int32_t d, pfcw_fx_flags_t *fl)
 {
-    return add_sat64(a * b, c * d, fl);
+    return add_sat64((int64_t)a * b, -((int64_t)c * d), fl);
 }
 
 /* e scaled by the power of two that brings am (< 2^31 + 1) into [2^29, 2^30]: exact left shift, or one
@@ -258,36 +255,43 @@ static void ippe_rotations(const int32_t j[4], int32_t v0, int32_t v1, int32_t r
     if (v0 > lim || v0 < -lim || v1 > lim || v1 < -lim) {
         *fl |= DOMAIN;
     }
-    const int64_t v0c = clamp64(v0, lim), v1c = clamp64(v1, lim);
+    /* the clamped v (<= 2^29) and every entry below are int32: 32 x 32 -> 64 products */
+    const int32_t vc[2] = {(int32_t)clamp64(v0, lim), (int32_t)clamp64(v1, lim)};
     /* |(v, 1)| in Q29 from the Q58 sum (< 2^62) */
-    int64_t n29 = (int64_t)pfcw_isqrt64((uint64_t)(v0c * v0c + v1c * v1c + P2(2 * Q_RAY)) * 4u);
-    int32_t tx = pfcw_div_q(v0c, n29, Q_ROT + 1, fl);
-    int32_t ty = pfcw_div_q(v1c, n29, Q_ROT + 1, fl);
-    int32_t tz = pfcw_div_q(P2(Q_RAY), n29, Q_ROT + 1, fl);
-    int32_t f = pfcw_div_q(one, one + tz, Q_ROT, fl);
+    int64_t n29 = (int64_t)pfcw_isqrt64((uint64_t)((int64_t)vc[0] * vc[0] + (int64_t)vc[1] * vc[1] + P2(2 * Q_RAY)) * 4u);
+    int32_t t[3];
+    const int64_t tnum[3] = {vc[0], vc[1], P2(Q_RAY)};
+    for (int i = 0; i < 3; i++) {
+        t[i] = pfcw_div_q(tnum[i], n29, Q_ROT + 1, fl);
+    }
+    int32_t f = pfcw_div_q(one, one + t[2], Q_ROT, fl);
     int32_t rv[3][3];
-    rv[0][0] = pfcw_sat32(one - pfcw_mul_q(pfcw_mul_q(tx, tx, Q_ROT, fl), f, Q_ROT, fl), fl);
-    rv[0][1] = pfcw_sat32(-(int64_t)pfcw_mul_q(pfcw_mul_q(tx, ty, Q_ROT, fl), f, Q_ROT, fl), fl);
-    rv[1][1] = pfcw_sat32(one - pfcw_mul_q(pfcw_mul_q(ty, ty, Q_ROT, fl), f, Q_ROT, fl), fl);
-    rv[1][0] = rv[0][1];
-    rv[0][2] = tx;
-    rv[1][2] = ty;
-    rv[2][0] = pfcw_sat32(-(int64_t)tx, fl);
-    rv[2][1] = pfcw_sat32(-(int64_t)ty, fl);
-    rv[2][2] = tz;
+    for (int i = 0; i < 2; i++) {
+        for (int k = i; k < 2; k++) { /* I - t t^T f on the upper-left block, symmetric */
+            rv[i][k] = rv[k][i] = pfcw_sat32((i == k ? one : 0) - pfcw_mul_q(pfcw_mul_q(t[i], t[k], Q_ROT, fl), f, Q_ROT, fl), fl);
+        }
+        rv[i][2] = t[i];
+        rv[2][i] = pfcw_sat32(-(int64_t)t[i], fl);
+    }
+    rv[2][2] = t[2];
     /* B = [I2 | -v] Rv[:, :2] in Q28 from Q58 (<= 2^58 + 2^61) */
     const int sb = Q_ROT + Q_RAY - Q_HOM;
-    int32_t b00 = pfcw_sat32(pfcw_rshift_round((int64_t)rv[0][0] * P2(Q_RAY) - v0c * rv[2][0], sb), fl);
-    int32_t b01 = pfcw_sat32(pfcw_rshift_round((int64_t)rv[0][1] * P2(Q_RAY) - v0c * rv[2][1], sb), fl);
-    int32_t b10 = pfcw_sat32(pfcw_rshift_round((int64_t)rv[1][0] * P2(Q_RAY) - v1c * rv[2][0], sb), fl);
-    int32_t b11 = pfcw_sat32(pfcw_rshift_round((int64_t)rv[1][1] * P2(Q_RAY) - v1c * rv[2][1], sb), fl);
-    /* A = adj(B) J / det B, Q56 checked sums, the wide division lands on Q28 1/m */
-    int64_t det = sum2(b00, b11, -(int64_t)b01, b10, fl);
+    int32_t b[2][2];
+    for (int i = 0; i < 2; i++) {
+        for (int k = 0; k < 2; k++) {
+            b[i][k] = pfcw_sat32(pfcw_rshift_round((int64_t)rv[i][k] * P2(Q_RAY) - (int64_t)vc[i] * rv[2][k], sb), fl);
+        }
+    }
+    /* A = adj(B) J / det B, Q56 checked sums, the wide division lands on Q28 1/m: row r of adj(B) is
+     * (b11, -b01) or (-b10, b00), so a[2 r + c] = diag[r] j[2 r + c] - off[r] j[2 (1 - r) + c] */
+    int64_t det = det2(b[0][0], b[1][1], b[0][1], b[1][0], fl);
+    const int32_t diag[2] = {b[1][1], b[0][0]}, off[2] = {b[0][1], b[1][0]};
     int32_t a[4];
-    a[0] = pfcw_div_q_wide(sum2(b11, j[0], -(int64_t)b01, j[2], fl), det, Q_HOM, fl);
-    a[1] = pfcw_div_q_wide(sum2(b11, j[1], -(int64_t)b01, j[3], fl), det, Q_HOM, fl);
-    a[2] = pfcw_div_q_wide(sum2(b00, j[2], -(int64_t)b10, j[0], fl), det, Q_HOM, fl);
-    a[3] = pfcw_div_q_wide(sum2(b00, j[3], -(int64_t)b10, j[1], fl), det, Q_HOM, fl);
+    for (int r = 0; r < 2; r++) {
+        for (int c = 0; c < 2; c++) {
+            a[2 * r + c] = pfcw_div_q_wide(det2(diag[r], j[2 * r + c], off[r], j[2 * (1 - r) + c], fl), det, Q_HOM, fl);
+        }
+    }
     /* block floating point: the largest |a| into [2^29, 2^30] */
     uint32_t am = mag32(a[0]);
     for (int i = 1; i < 4; i++) {
@@ -296,62 +300,62 @@ static void ippe_rotations(const int32_t j[4], int32_t v0, int32_t v1, int32_t r
     if (am == 0) {
         *fl |= DOMAIN;
     }
-    int64_t n[4];
+    int32_t n[4]; /* int32 from here on: 32 x 32 -> 64 products */
     for (int i = 0; i < 4; i++) {
         n[i] = normalise_block(a[i], am);
     }
-    /* M = A A^T in Q29 (Q60 sums <= 2^61); 2 sigma^2 = m00 + m11 + sqrt((m00 - m11)^2 + 4 m01^2) */
-    int64_t m00 = pfcw_rshift_round(n[0] * n[0] + n[1] * n[1], 31);
-    int64_t m11 = pfcw_rshift_round(n[2] * n[2] + n[3] * n[3], 31);
-    int64_t m01 = pfcw_rshift_round(n[0] * n[2] + n[1] * n[3], 31);
-    int64_t dm = m00 - m11;
-    int64_t hyp = (int64_t)pfcw_isqrt64((uint64_t)(dm * dm + 4 * m01 * m01));
+    /* M = A A^T in Q29 (Q60 sums <= 2^61, so |m| <= 2^30); 2 sigma^2 = m00 + m11 + sqrt((m00 - m11)^2 + 4 m01^2) */
+    int64_t m00 = pfcw_rshift_round((int64_t)n[0] * n[0] + (int64_t)n[1] * n[1], 31);
+    int64_t m11 = pfcw_rshift_round((int64_t)n[2] * n[2] + (int64_t)n[3] * n[3], 31);
+    const int32_t m01 = (int32_t)pfcw_rshift_round((int64_t)n[0] * n[2] + (int64_t)n[1] * n[3], 31);
+    const int32_t dm = (int32_t)(m00 - m11);
+    int64_t hyp = (int64_t)pfcw_isqrt64((uint64_t)((int64_t)dm * dm + 4 * ((int64_t)m01 * m01)));
     int64_t sigma = (int64_t)pfcw_isqrt64((uint64_t)(m00 + m11 + hyp) << 30);
-    int32_t r00 = pfcw_div_q(n[0], sigma, Q_ROT, fl), r01 = pfcw_div_q(n[1], sigma, Q_ROT, fl);
-    int32_t r10 = pfcw_div_q(n[2], sigma, Q_ROT, fl), r11 = pfcw_div_q(n[3], sigma, Q_ROT, fl);
+    int32_t r[4]; /* r00, r01, r10, r11 */
+    for (int i = 0; i < 4; i++) {
+        r[i] = pfcw_div_q(n[i], sigma, Q_ROT, fl);
+    }
     /* third row (b0, b1): Q60 differences from 1 clipped at 0, floor square roots in Q30 (|r| <= 1 + 2^-26,
      * since sigma_max bounds every entry, so the squares stay near 2^60) */
     const int64_t q60 = P2(2 * Q_ROT);
-    int64_t d0 = q60 - (int64_t)r00 * r00 - (int64_t)r10 * r10;
-    int64_t d1 = q60 - (int64_t)r01 * r01 - (int64_t)r11 * r11;
-    int64_t bb0 = (int64_t)pfcw_isqrt64(d0 > 0 ? (uint64_t)d0 : 0u);
-    int64_t bb1 = (int64_t)pfcw_isqrt64(d1 > 0 ? (uint64_t)d1 : 0u);
-    if ((int64_t)r00 * r01 + (int64_t)r10 * r11 > 0) {
-        bb1 = -bb1;
+    int32_t bb[2];
+    for (int k = 0; k < 2; k++) {
+        int64_t d = q60 - (int64_t)r[k] * r[k] - (int64_t)r[2 + k] * r[2 + k];
+        bb[k] = (int32_t)pfcw_isqrt64(d > 0 ? (uint64_t)d : 0u); /* <= 2^30 */
+    }
+    if ((int64_t)r[0] * r[1] + (int64_t)r[2] * r[3] > 0) {
+        bb[1] = -bb[1];
     }
     for (int cand = 0; cand < 2; cand++) {
-        const int64_t sign = cand == 0 ? 1 : -1;
         int32_t *out = cand == 0 ? ra : rb;
-        int32_t c0[3], c1[3], c2[3];
-        /* R = Rv [c0 c1 c0 x c1]: Q60 sums of three products (<= 3 2^60), rounded to Q30 once */
-        for (int i = 0; i < 3; i++) {
-            c0[i] = pfcw_sat32(pfcw_rshift_round((int64_t)rv[i][0] * r00 + (int64_t)rv[i][1] * r10 +
-                                                     sign * bb0 * rv[i][2], Q_ROT), fl);
-            c1[i] = pfcw_sat32(pfcw_rshift_round((int64_t)rv[i][0] * r01 + (int64_t)rv[i][1] * r11 +
-                                                     sign * bb1 * rv[i][2], Q_ROT), fl);
+        /* R = Rv [c0 c1 c0 x c1]: Q60 sums of three products (<= 3 2^60), rounded to Q30 once; columns 0, 1
+         * straight into out, the cross product from them */
+        for (int k = 0; k < 2; k++) {
+            const int32_t bk = cand == 0 ? bb[k] : -bb[k];
+            for (int i = 0; i < 3; i++) {
+                out[3 * i + k] = pfcw_sat32(pfcw_rshift_round((int64_t)rv[i][0] * r[k] + (int64_t)rv[i][1] * r[2 + k]
+                                                                  + (int64_t)bk * rv[i][2], Q_ROT), fl);
+            }
         }
         for (int i = 0; i < 3; i++) {
             const int p = (i + 1) % 3, q = (i + 2) % 3;
-            c2[i] = pfcw_sat32(pfcw_rshift_round((int64_t)c0[p] * c1[q] - (int64_t)c0[q] * c1[p], Q_ROT), fl);
-        }
-        for (int i = 0; i < 3; i++) {
-            out[3 * i] = c0[i];
-            out[3 * i + 1] = c1[i];
-            out[3 * i + 2] = c2[i];
+            out[3 * i + 2] = pfcw_sat32(pfcw_rshift_round((int64_t)out[3 * p] * out[3 * q + 1]
+                                                              - (int64_t)out[3 * q] * out[3 * p + 1], Q_ROT), fl);
         }
     }
 }
 
-/* R P_plate of the four corners, Q28 m: the sizes are the half sizes in Q25, Q30 x Q25 = Q55 rounded once */
-static void rotate_corners(const int32_t R[9], int32_t w, int32_t h, int64_t rx[4], int64_t ry[4], int64_t rz[4])
+/* R P_plate of the four corners, Q28 m: the sizes are the half sizes in Q25, Q30 x Q25 = Q55 rounded once;
+ * rc[k] is row k (x, y, z) of R times the corners, |rc| <= 2^57 / 2^27 = 2^30: int32 */
+static void rotate_corners(const int32_t R[9], int32_t w, int32_t h, int32_t rc[3][4])
 {
-    const int64_t X[4] = {-(int64_t)w, w, w, -(int64_t)w};
-    const int64_t Y[4] = {-(int64_t)h, -(int64_t)h, h, h};
+    const int32_t X[4] = {-w, w, w, -w};
+    const int32_t Y[4] = {-h, -h, h, h};
     const int sp = Q_ROT + Q_PLATE + 1 - Q_LEN;
-    for (int i = 0; i < 4; i++) {
-        rx[i] = pfcw_rshift_round(R[0] * X[i] + R[1] * Y[i], sp);
-        ry[i] = pfcw_rshift_round(R[3] * X[i] + R[4] * Y[i], sp);
-        rz[i] = pfcw_rshift_round(R[6] * X[i] + R[7] * Y[i], sp);
+    for (int k = 0; k < 3; k++) {
+        for (int i = 0; i < 4; i++) {
+            rc[k][i] = (int32_t)pfcw_rshift_round((int64_t)R[3 * k] * X[i] + (int64_t)R[3 * k + 1] * Y[i], sp);
+        }
     }
 }
 
@@ -359,31 +363,33 @@ static void rotate_corners(const int32_t R[9], int32_t w, int32_t h, int64_t rx[
  * when behind) and sets err (Q12 px) and *status: behind_camera (a corner at z <= 0), overflow (a projection
  * beyond 8 focal lengths off axis, a saturation flag of its own, not the solve's) or ok. (ss is returned, not
  * stored: gcc for the M4F moves a stored int64 constant through a VFP register.) */
-static int64_t reprojection(const int64_t rx[4], const int64_t ry[4], const int64_t rz[4], const int32_t t[3],
-                            const int32_t x[4], const int32_t y[4], const pfcw_pose_camera_t *cam, int32_t *err,
-                            pfcw_pose_status_t *status)
+static int64_t reprojection(int32_t rc[3][4], const int32_t t[3], const int32_t x[4], const int32_t y[4],
+                            const pfcw_pose_camera_t *cam, int32_t *err, pfcw_pose_status_t *status)
 {
     const int st = Q_LEN - Q_T;
     *err = 0;
     /* corners P = R P_plate + T in Q28 m (T << 5 <= 2^36) */
     for (int i = 0; i < 4; i++) {
-        if (rz[i] + (int64_t)t[2] * P2(st) <= 0) {
+        if (rc[2][i] + (int64_t)t[2] * P2(st) <= 0) {
             *status = PFCW_POSE_STATUS_BEHIND_CAMERA;
             return 0;
         }
     }
     /* residuals P / z - ray (Q28; a projection beyond 8 focal lengths saturates: local flag), |r| < 9 * 2^28,
-     * times fx, fy (Q16 <= 2^30) is Q44 < 2^62 -> Q12 px < 2^30; ss < 8 * 2^60 */
+     * times fx, fy (Q16 <= 2^30) is Q44 < 2^62 -> Q12 px < 2^30; ss < 8 * 2^60 (a sum of non-negative terms:
+     * every partial sum is below it too) */
     pfcw_fx_flags_t local = 0;
     const int sr = Q_CAM + Q_RAY - Q_RES;
+    const int32_t *ray[2] = {x, y};
+    const int32_t f[2] = {cam->fx, cam->fy};
     int64_t ss = 0;
     for (int i = 0; i < 4; i++) {
-        const int64_t pz = rz[i] + (int64_t)t[2] * P2(st);
-        const int64_t ru = (int64_t)pfcw_div_q_wide(rx[i] + (int64_t)t[0] * P2(st), pz, Q_RAY, &local) - x[i];
-        const int64_t rv = (int64_t)pfcw_div_q_wide(ry[i] + (int64_t)t[1] * P2(st), pz, Q_RAY, &local) - y[i];
-        const int64_t du = pfcw_rshift_round(ru * cam->fx, sr);
-        const int64_t dv = pfcw_rshift_round(rv * cam->fy, sr);
-        ss += du * du + dv * dv;
+        const int64_t pz = rc[2][i] + (int64_t)t[2] * P2(st);
+        for (int k = 0; k < 2; k++) { /* u, then v */
+            const int64_t rk = (int64_t)pfcw_div_q_wide(rc[k][i] + (int64_t)t[k] * P2(st), pz, Q_RAY, &local) - ray[k][i];
+            const int64_t d = pfcw_rshift_round(rk * f[k], sr);
+            ss += d * d;
+        }
     }
     if (local != 0) {
         *status = PFCW_POSE_STATUS_OVERFLOW;
@@ -394,52 +400,45 @@ static int64_t reprojection(const int64_t rx[4], const int64_t ry[4], const int6
     return ss;
 }
 
-/* Least-squares T (Q23) for rotation R, then the reprojection (its ss returned, err and status set) */
+/* Least-squares T (Q23) for rotation R, then the reprojection (its ss returned, err and status set). The x and
+ * y halves are one loop over k (ray[0] = x, ray[1] = y); the checked sums keep golden's order (all x terms, then
+ * all y terms), since a saturating sum depends on it. */
 static int64_t translation_and_error(const int32_t R[9], const int32_t x[4], const int32_t y[4], int32_t w,
                                      int32_t h, const pfcw_pose_camera_t *cam, int32_t t[3], int32_t *err,
                                      pfcw_pose_status_t *status, pfcw_fx_flags_t *fl)
 {
-    int64_t rx[4], ry[4], rz[4], bx[4], by[4];
-    int64_t sum_x = 0, sum_y = 0, sum_bx = 0, sum_by = 0;
-    rotate_corners(R, w, h, rx, ry, rz);
-    for (int i = 0; i < 4; i++) {
-        /* b = x rz - r, Q28 m (x rz Q56 rounded back) */
-        bx[i] = pfcw_rshift_round((int64_t)x[i] * rz[i], Q_RAY) - rx[i];
-        by[i] = pfcw_rshift_round((int64_t)y[i] * rz[i], Q_RAY) - ry[i];
-        sum_x += x[i];
-        sum_y += y[i];
-        sum_bx += bx[i];
-        sum_by += by[i];
-    }
-    /* centred rays, Q28 (the mean rounded) */
-    const int64_t xm = pfcw_rshift_round(sum_x, 2), ym = pfcw_rshift_round(sum_y, 2);
-    int64_t xc[4], yc[4];
-    for (int i = 0; i < 4; i++) {
-        xc[i] = x[i] - xm;
-        yc[i] = y[i] - ym;
-    }
-    /* tz = -sum(xc bx + yc by) / sum(xc^2 + yc^2): Q56 checked sums, quotient Q23 m (wide division) */
-    int64_t num = xc[0] * bx[0], den = xc[0] * xc[0];
-    for (int i = 1; i < 4; i++) {
-        num = add_sat64(num, xc[i] * bx[i], fl);
-    }
-    for (int i = 0; i < 4; i++) {
-        num = add_sat64(num, yc[i] * by[i], fl);
-    }
-    for (int i = 1; i < 4; i++) {
-        den = add_sat64(den, xc[i] * xc[i], fl);
-    }
-    for (int i = 0; i < 4; i++) {
-        den = add_sat64(den, yc[i] * yc[i], fl);
+    const int32_t *ray[2] = {x, y};
+    int32_t rc[3][4];
+    int64_t b[2][4], sum_b[2] = {0, 0};
+    int32_t sum[2] = {0, 0}; /* |x| <= 2^28: sums of four <= 2^30 */
+    int64_t num = 0, den = 0;
+    rotate_corners(R, w, h, rc);
+    for (int k = 0; k < 2; k++) {
+        const int32_t *v = ray[k];
+        for (int i = 0; i < 4; i++) {
+            /* b = x rz - r, Q28 m (x rz Q56 rounded back) */
+            b[k][i] = pfcw_rshift_round((int64_t)v[i] * rc[2][i], Q_RAY) - rc[k][i];
+            sum[k] += v[i];
+            sum_b[k] += b[k][i];
+        }
+        /* centred rays, Q28 (the mean rounded), int32 */
+        const int32_t m = (int32_t)pfcw_rshift_round(sum[k], 2);
+        /* tz = -sum(xc bx + yc by) / sum(xc^2 + yc^2): Q56 checked sums, quotient Q23 m (wide division) */
+        for (int i = 0; i < 4; i++) {
+            const int32_t c = v[i] - m;
+            num = add_sat64(num, c * b[k][i], fl);
+            den = add_sat64(den, (int64_t)c * c, fl);
+        }
     }
     /* a saturated num of INT64_MIN is negated as INT64_MAX (the row is overflow anyway) */
-    const int64_t tz = pfcw_div_q_wide(num == INT64_MIN ? INT64_MAX : -num, den, Q_T, fl);
+    const int32_t tz = pfcw_div_q_wide(num == INT64_MIN ? INT64_MAX : -num, den, Q_T, fl);
     /* tx = mean(bx) + mean(x) tz, both as Q53 mean-terms, back to Q23 once */
     const int sm = Q_LEN + 2;
-    t[0] = pfcw_sat32(pfcw_rshift_round(sum_bx * P2(Q_T) + sum_x * tz, sm), fl);
-    t[1] = pfcw_sat32(pfcw_rshift_round(sum_by * P2(Q_T) + sum_y * tz, sm), fl);
-    t[2] = (int32_t)tz;
-    return reprojection(rx, ry, rz, t, x, y, cam, err, status);
+    for (int k = 0; k < 2; k++) {
+        t[k] = pfcw_sat32(pfcw_rshift_round(sum_b[k] * P2(Q_T) + (int64_t)sum[k] * tz, sm), fl);
+    }
+    t[2] = tz;
+    return reprojection(rc, t, x, y, cam, err, status);
 }
 
 static pfcw_pose_status_t fail(pfcw_pose_result_t *out, pfcw_pose_status_t status, pfcw_fx_flags_t flags)
@@ -657,11 +656,11 @@ pfcw_pose_status_t pfcw_pose_paper(const int32_t corners[8], const pfcw_pose_cam
         return st;
     }
     int32_t R[9], t[3], err;
-    int64_t rx[4], ry[4], rz[4];
+    int32_t rc[3][4];
     pfcw_pose_status_t cst;
     paper_pose(corners, x, y, plate->width, plate->height, R, t, &fl);
-    rotate_corners(R, plate->width, plate->height, rx, ry, rz);
-    (void)reprojection(rx, ry, rz, t, x, y, cam, &err, &cst);
+    rotate_corners(R, plate->width, plate->height, rc);
+    (void)reprojection(rc, t, x, y, cam, &err, &cst);
     if (fl != 0) {
         return fail(out, PFCW_POSE_STATUS_OVERFLOW, fl);
     }
