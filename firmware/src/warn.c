@@ -49,57 +49,51 @@ static int danger_when_high(uint32_t metric) { return metric == PFCW_WARN_REASON
 
 static int in_range(int64_t v, int64_t lo, int64_t hi) { return v >= lo && v <= hi; }
 
+/* The stated ranges of config_ok as a table: a range code per 32-bit word of the scalar parameters, words 0..21
+ * (mazda_a1_mps2 .. in_path_min_speed_mps) and 50..58 (fault_frame_timeout_us .. operating_max_speed_mps). Every
+ * bound fits int32, so the tests are int32 compares; a uint32 word (braking model, frame counts) read as int32 is
+ * negative from 2^31 on and fails its range, as it fails it unsigned. */
+enum { K_DIV, K_POS, K_NONNEG, K_TIME, K_TIMEOUT, K_FRAMES, K_MODEL };
+static const int32_t cfg_lo[] = {(int32_t)DIVISOR_MIN, 1, 0, 0, 1, 1, 0};
+static const int32_t cfg_hi[] = {(int32_t)PARAM_LIMIT, (int32_t)PARAM_LIMIT, (int32_t)PARAM_LIMIT, INT32_MAX, INT32_MAX,
+                                 1 << 16, 1};
+static const uint8_t cfg_kind[] = {
+    K_DIV, K_DIV, K_NONNEG, K_NONNEG, K_NONNEG,                      /* mazda a1, a2, tau1, tau2, d0 */
+    K_POS, K_NONNEG, K_NONNEG, K_NONNEG, K_DIV, K_DIV,               /* honda gain, offset, tau1, tau2, a1, a2 */
+    K_DIV, K_NONNEG, K_NONNEG, K_MODEL, K_NONNEG, K_DIV,             /* berkeley a, tau, d0, model; iso; g */
+    K_NONNEG, K_POS, K_TIME, K_POS, K_POS,                           /* confidence (3), in_path (2) */
+    K_TIMEOUT, K_FRAMES, K_FRAMES, K_TIME, K_POS, K_NONNEG, K_NONNEG, /* fault (7) */
+    K_NONNEG, K_POS,                                                 /* operating min, max speed */
+};
+#define CFG_HEAD 22 /* words 0 .. 21, then from word CFG_TAIL */
+#define CFG_TAIL 50
+_Static_assert(offsetof(pfcw_warn_config_t, in_path_min_speed_mps) == 4 * (CFG_HEAD - 1), "config_ok table head");
+_Static_assert(offsetof(pfcw_warn_config_t, berkeley_braking_model) == 4 * 14, "config_ok table: model");
+_Static_assert(offsetof(pfcw_warn_config_t, confidence_min_track_age_us) == 4 * 19, "config_ok table: age");
+_Static_assert(offsetof(pfcw_warn_config_t, fault_frame_timeout_us) == 4 * CFG_TAIL, "config_ok table tail");
+_Static_assert(offsetof(pfcw_warn_config_t, operating_max_speed_mps)
+                   == 4 * (CFG_TAIL + sizeof cfg_kind - CFG_HEAD - 1), "config_ok table tail end");
+_Static_assert(PFCW_WARN_BRAKING_MODEL_HONDA == 0 && PFCW_WARN_BRAKING_MODEL_MAZDA == 1, "K_MODEL is 0..1");
+
 int pfcw_warn_config_ok(const pfcw_warn_config_t *c)
 {
     if (c == NULL) {
         return 0;
     }
-    const int32_t div[] = {c->mazda_a1_mps2, c->mazda_a2_mps2, c->honda_a1_mps2, c->honda_a2_mps2,
-                           c->berkeley_a_mps2, c->g_mps2};
-    const int32_t pos[] = {c->confidence_max_ttc_sigma_s, c->in_path_lane_half_width_m, c->in_path_min_speed_mps,
-                           c->fault_max_range_rate_mps, c->operating_max_speed_mps, c->honda_warn_gain_s};
-    const int32_t nonneg[] = {c->mazda_tau1_s, c->mazda_tau2_s, c->mazda_d0_m, c->honda_warn_offset_m,
-                              c->honda_tau1_s, c->honda_tau2_s, c->berkeley_tau_s, c->berkeley_d0_m,
-                              c->iso_reaction_time_s, c->confidence_sigmas, c->fault_range_jump_margin_m,
-                              c->fault_range_jump_rel, c->operating_min_speed_mps};
-    for (size_t i = 0; i < sizeof div / sizeof div[0]; i++) {
-        if (!in_range(div[i], DIVISOR_MIN, PARAM_LIMIT)) {
-            return 0;
-        }
-    }
-    for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++) {
-        if (!in_range(pos[i], 1, PARAM_LIMIT)) {
-            return 0;
-        }
-    }
-    for (size_t i = 0; i < sizeof nonneg / sizeof nonneg[0]; i++) {
-        if (!in_range(nonneg[i], 0, PARAM_LIMIT)) {
+    const unsigned char *base = (const unsigned char *)c;
+    for (size_t i = 0; i < sizeof cfg_kind; i++) {
+        const size_t w = i < CFG_HEAD ? i : i - CFG_HEAD + CFG_TAIL;
+        const int32_t v = *(const int32_t *)(const void *)(base + 4 * w); /* the word's own field (see above) */
+        if (v < cfg_lo[cfg_kind[i]] || v > cfg_hi[cfg_kind[i]]) {
             return 0;
         }
     }
     if (c->honda_tau1_s > c->honda_tau2_s || c->operating_min_speed_mps >= c->operating_max_speed_mps) {
         return 0;
     }
-    if (c->berkeley_braking_model != PFCW_WARN_BRAKING_MODEL_HONDA
-        && c->berkeley_braking_model != PFCW_WARN_BRAKING_MODEL_MAZDA) {
-        return 0;
-    }
-    const int32_t times[] = {c->confidence_min_track_age_us, c->fault_frame_timeout_us, c->fault_recovery_us,
-                             c->preliminary.hold_us, c->collision.hold_us};
-    for (size_t i = 0; i < sizeof times / sizeof times[0]; i++) {
-        if (times[i] < 0) {
-            return 0;
-        }
-    }
-    if (c->fault_frame_timeout_us == 0) {
-        return 0;
-    }
-    if (!in_range(c->fault_frozen_frames, 1, 1 << 16) || !in_range(c->fault_implausible_frames, 1, 1 << 16)) {
-        return 0;
-    }
     const pfcw_warn_level_params_t *lv[2] = {&c->preliminary, &c->collision};
     for (int l = 0; l < 2; l++) {
-        if (lv[l]->n_rules > PFCW_WARN_MAX_RULES) {
+        if (lv[l]->n_rules > PFCW_WARN_MAX_RULES || lv[l]->hold_us < 0) {
             return 0;
         }
         for (uint32_t i = 0; i < lv[l]->n_rules; i++) {
@@ -216,13 +210,16 @@ static void metrics_of(int64_t d, int64_t v_own, int64_t vr, int64_t acc, int64_
     int64_t vl = max64(v - vr, 0);
     int64_t lead_decel = max64(acc - a_own, 0);
     int64_t d_w = berkeley_warning_distance(v, vl, c, fl);
+    /* the Mazda distance once: it is the Mazda margin's and, for that model, the braking distance (a pure
+     * function: the same value and flags either way) */
+    int64_t d_mazda = mazda_braking_distance(v, vl, c, fl);
     int64_t d_br = c->berkeley_braking_model == PFCW_WARN_BRAKING_MODEL_HONDA ? honda_braking_distance(v, vl, c, fl)
-                                                                              : mazda_braking_distance(v, vl, c, fl);
+                                                                              : d_mazda;
     int64_t a_req;
     int inf = iso_required_decel(v, vl, d, lead_decel, c->iso_reaction_time_s, &a_req, fl);
     m[PFCW_WARN_REASON_BERKELEY_W - 1] = danger_index(d, d_br, d_w, fl);
     m[PFCW_WARN_REASON_ISO_DECEL_G - 1] = in_g(inf, a_req, c, fl);
-    m[PFCW_WARN_REASON_MAZDA_MARGIN_M - 1] = metric_clamp(d - mazda_braking_distance(v, vl, c, fl));
+    m[PFCW_WARN_REASON_MAZDA_MARGIN_M - 1] = metric_clamp(d - d_mazda);
     m[PFCW_WARN_REASON_HONDA_MARGIN_M - 1] = metric_clamp(d - honda_warning_distance(vr, c));
 }
 
