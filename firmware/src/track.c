@@ -265,7 +265,7 @@ static int64_t qterm(int32_t q, int32_t dn, int64_t cdiv)
 /* Row j of F times the vector a[0], a[s], .., a[(n - 1) s]; F is the lower-right n x n block of
  * [[1, dt, dt^2 / 2], [0, 1, dt], [0, 0, 1]] (h = dt^2 / 2), so one function serves the CA (n = 3) and CV (n = 2)
  * models. */
-static int64_t f_row(const int32_t *a, int s, int n, int j, int32_t dt, int32_t h)
+static inline __attribute__((always_inline)) int64_t f_row(const int32_t *a, int s, int n, int j, int32_t dt, int32_t h)
 {
     int64_t v = a[j * s];
     if (j + 1 < n) {
