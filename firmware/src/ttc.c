@@ -105,6 +105,13 @@ static int32_t ratio_k(int64_t num, int64_t den, pfcw_fx_flags_t *fl)
     return clamp_rate(pfcw_div_q(num, den, RATE_Q, fl), fl);
 }
 
+/* v k (both ttc_rate Q24) clamped to +-RATE_LIMIT: a rate or sigma of the camera moved to the body origin. Out of
+ * line: six call sites. */
+__attribute__((noinline)) static int32_t scaled(int32_t v, int32_t k, pfcw_fx_flags_t *fl)
+{
+    return clamp_rate(pfcw_rshift_round((int64_t)v * k, RATE_Q), fl);
+}
+
 static pfcw_ttc_estimate_t to_body_origin(const pfcw_ttc_estimate_t *e, int32_t x_q, int32_t cam_x_q, int32_t rmin,
                                           pfcw_fx_flags_t *fl)
 {
@@ -115,9 +122,9 @@ static pfcw_ttc_estimate_t to_body_origin(const pfcw_ttc_estimate_t *e, int32_t 
     if (!(ax > min_range_q())) {
         return unusable(PFCW_TTC_STATUS_BAD_INPUT);
     }
-    int64_t k = ratio_k(abs64((int64_t)x_q - cam_x_q), ax, fl);
-    int32_t rate = clamp_rate(pfcw_rshift_round(e->rate_hz * k, RATE_Q), fl);
-    int32_t sig = clamp_rate(pfcw_rshift_round(e->rate_sigma_hz * k, RATE_Q), fl);
+    int32_t k = ratio_k(abs64((int64_t)x_q - cam_x_q), ax, fl);
+    int32_t rate = scaled(e->rate_hz, k, fl);
+    int32_t sig = scaled(e->rate_sigma_hz, k, fl);
     return pfcw_ttc_from_rate(rate, sig, rmin, fl);
 }
 
@@ -165,14 +172,11 @@ pfcw_ttc_estimate_t pfcw_ttc_fuse(const pfcw_ttc_estimate_t *a, const pfcw_ttc_e
     }
     int64_t alpha = pfcw_div_q(va >> n, tot >> n, RATIO_Q, fl);
     int64_t rate = a->rate_hz + pfcw_rshift_round(((int64_t)b->rate_hz - a->rate_hz) * alpha, RATIO_Q);
-    int64_t sig;
-    if (va <= vb) {
-        int64_t root = (int64_t)pfcw_isqrt64((uint64_t)(((int64_t)1 << RATIO_Q) - alpha) << RATIO_Q);
-        sig = pfcw_rshift_round(a->rate_sigma_hz * root, RATIO_Q);
-    } else {
-        int64_t root = (int64_t)pfcw_isqrt64((uint64_t)alpha << RATIO_Q);
-        sig = pfcw_rshift_round(b->rate_sigma_hz * root, RATIO_Q);
-    }
+    /* the smaller variance's sigma times sqrt(1 - alpha) (a) or sqrt(alpha) (b) */
+    const int use_a = va <= vb;
+    const int64_t w = use_a ? ((int64_t)1 << RATIO_Q) - alpha : alpha;
+    int64_t root = (int64_t)pfcw_isqrt64((uint64_t)w << RATIO_Q);
+    int64_t sig = pfcw_rshift_round((use_a ? a : b)->rate_sigma_hz * root, RATIO_Q);
     return pfcw_ttc_from_rate(clamp_rate(rate, fl), clamp_rate(sig, fl), rmin, fl);
 }
 
@@ -291,19 +295,14 @@ pfcw_ttc_call_t pfcw_ttc_for_track(const pfcw_track_state_t *tr, const pfcw_ttc_
 
     int have_src = 0;
     int32_t rate_e = 0, sig_r = 0, acc = 0, sig_a = 0, corr = 0;
-    int singular = 0;
+    int32_t no_enhanced = PFCW_TTC_STATUS_TOO_FEW_SAMPLES; /* the enhanced TTC's status when it has no source */
     if (!(d > min_range_q())) {
-        out->enhanced = unusable(PFCW_TTC_STATUS_BAD_INPUT);
-        out->best = out->fused;
-        set_result(out, 0u, 0u, 0, 0, cv_rate, cv_sig, cv_known);
-        out->flags = fl;
-        return PFCW_TTC_CALL_OK;
-    }
-    if (c->use_scale && tr->has_scale && tr->var_scale_ca_rate >= 0 && tr->var_scale_accel >= 0) {
-        int64_t k = ratio_k(abs64((int64_t)tr->x_m - tr->camera_x_m), d, &fl);
+        no_enhanced = PFCW_TTC_STATUS_BAD_INPUT;
+    } else if (c->use_scale && tr->has_scale && tr->var_scale_ca_rate >= 0 && tr->var_scale_accel >= 0) {
+        int32_t k = ratio_k(abs64((int64_t)tr->x_m - tr->camera_x_m), d, &fl);
         int64_t vr = tr->var_scale_ca_rate, va = tr->var_scale_accel, cov = tr->cov_scale_ca_rate_accel;
-        int32_t rate_s = clamp_rate(pfcw_rshift_round(tr->scale_ca_rate_hz * k, RATE_Q), &fl);
-        int32_t acc_s = clamp_rate(pfcw_rshift_round(tr->scale_accel_hz2 * k, RATE_Q), &fl);
+        int32_t rate_s = scaled(tr->scale_ca_rate_hz, k, &fl);
+        int32_t acc_s = scaled(tr->scale_accel_hz2, k, &fl);
         if (k == 0 || (vr == 0 && va == 0)) {
             have_src = 1;
             rate_e = rate_s;
@@ -312,12 +311,10 @@ pfcw_ttc_call_t pfcw_ttc_for_track(const pfcw_track_state_t *tr, const pfcw_ttc_
             have_src = 1;
             rate_e = rate_s;
             acc = acc_s;
-            sig_r = clamp_rate(pfcw_rshift_round(sqrt_var_rate((int32_t)vr, &fl) * k, RATE_Q), &fl);
-            sig_a = clamp_rate(pfcw_rshift_round(sqrt_var_rate((int32_t)va, &fl) * k, RATE_Q), &fl);
+            sig_r = scaled(sqrt_var_rate((int32_t)vr, &fl), k, &fl);
+            sig_a = scaled(sqrt_var_rate((int32_t)va, &fl), k, &fl);
             int64_t cr = pfcw_div_q(cov, (int64_t)pfcw_isqrt64((uint64_t)(vr * va)), RATIO_Q, &fl);
             corr = (int32_t)max64(-((int64_t)1 << RATIO_Q), min64((int64_t)1 << RATIO_Q, cr));
-        } else {
-            singular = 1;
         }
     } else if (c->use_range && out->range.has_rate) {
         int32_t a_acc = clamp_rate(pfcw_div_q(closing_q(tr->x_m, tr->ax_mps2), d, RATE_Q, &fl), &fl);
@@ -335,8 +332,8 @@ pfcw_ttc_call_t pfcw_ttc_for_track(const pfcw_track_state_t *tr, const pfcw_ttc_
             sig_a = sa;
         }
     }
-    if (singular || !have_src) {
-        out->enhanced = unusable(PFCW_TTC_STATUS_TOO_FEW_SAMPLES);
+    if (!have_src) { /* a singular scale covariance leaves have_src 0 too */
+        out->enhanced = unusable(no_enhanced);
         out->best = out->fused;
         set_result(out, 0u, 0u, 0, 0, cv_rate, cv_sig, cv_known);
         out->flags = fl;
