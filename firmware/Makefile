@@ -35,8 +35,8 @@ MCU       := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # instructions, rank none (the bench's ROIs); the rest is per plate or per frame
 TGT_FAST := corners charrow
 TGT_OPT = $(if $(filter $(TGT_FAST),$(basename $(notdir $<))),-O2,-Os)
-TGT_CFLAGS := $(MCU) -mgeneral-regs-only -g -ffunction-sections -fdata-sections -ffreestanding $(WARN) $(INC) \
-              -I$(PORT) $(TGT_EXTRA_CFLAGS)
+TGT_CFLAGS := $(MCU) -mgeneral-regs-only -g -ffunction-sections -fdata-sections -ffreestanding -fstack-usage $(WARN) \
+              $(INC) -I$(PORT) $(TGT_EXTRA_CFLAGS)
 TGT_LDFLAGS := $(MCU) -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
                -T$(PORT)/stm32f405.ld -Wl,-Map=$(TGT)/pfcw.map -Wl,--no-warn-rwx-segments
 TGT_OBJ   := $(patsubst $(ROOT)/firmware/src/%.c,$(TGT)/obj/%.o,$(SRC))

@@ -83,7 +83,8 @@ static u128_t mul_u128_u64(u128_t x, uint64_t c)
 
 static int le_u128(u128_t a, u128_t b) { return a.hi < b.hi || (a.hi == b.hi && a.lo <= b.lo); }
 
-static int64_t cross(int64_t ax, int64_t ay, int64_t bx, int64_t by) { return ax * by - ay * bx; }
+/* the callers' operands are differences of Q8 pixels (<= 2^21): int32, 32 x 32 -> 64 products */
+static int64_t cross(int32_t ax, int32_t ay, int32_t bx, int32_t by) { return (int64_t)ax * by - (int64_t)ay * bx; }
 
 /* ---- input checks and the exact quad tests ---------------------------------------------------------------- */
 
@@ -112,7 +113,8 @@ static int check_inputs(const int32_t c[8], const pfcw_pose_camera_t *cam, const
  * <= 2^43 in int64; the relative tests square them in 128 bits (cross^2 * 10^12 <= 2^126, D^2 * 2^32 <= 2^118) */
 static pfcw_pose_status_t classify_quad(const int32_t c[8])
 {
-    int64_t u[4], v[4];
+    /* the corners are int32 (<= 2^20) and so are their differences (<= 2^21) */
+    int32_t u[4], v[4];
     for (int i = 0; i < 4; i++) {
         u[i] = c[2 * i];
         v[i] = c[2 * i + 1];
@@ -125,17 +127,17 @@ static pfcw_pose_status_t classify_quad(const int32_t c[8])
     int collinear = 0;
     for (int a = 0; a < 4; a++) {
         const int b = (a + 1) % 4, cc = (a + 2) % 4;
-        int64_t ux = u[b] - u[a], uy = v[b] - v[a], vx = u[cc] - u[a], vy = v[cc] - v[a];
+        int32_t ux = u[b] - u[a], uy = v[b] - v[a], vx = u[cc] - u[a], vy = v[cc] - v[a];
         uint64_t cr = (uint64_t)abs64(cross(ux, uy, vx, vy));
         u128_t lhs = mul_u128_u64(mul_u64(cr, cr), inv_sin2);
-        u128_t rhs = mul_u64((uint64_t)(ux * ux + uy * uy), (uint64_t)(vx * vx + vy * vy));
+        u128_t rhs = mul_u64((uint64_t)((int64_t)ux * ux + (int64_t)uy * uy), (uint64_t)((int64_t)vx * vx + (int64_t)vy * vy));
         collinear |= le_u128(lhs, rhs);
     }
     if (collinear) {
         return PFCW_POSE_STATUS_COLLINEAR;
     }
-    int64_t d1x = u[2] - u[0], d1y = v[2] - v[0], d2x = u[3] - u[1], d2y = v[3] - v[1];
-    int64_t rx = u[1] - u[0], ry = v[1] - v[0];
+    int32_t d1x = u[2] - u[0], d1y = v[2] - v[0], d2x = u[3] - u[1], d2y = v[3] - v[1];
+    int32_t rx = u[1] - u[0], ry = v[1] - v[0];
     int64_t D = cross(d1x, d1y, d2x, d2y);
     if (D <= 0) {
         return PFCW_POSE_STATUS_WRONG_ORDER;
@@ -146,7 +148,8 @@ static pfcw_pose_status_t classify_quad(const int32_t c[8])
     }
     /* D^2 2^32 < sin^2(3 deg) Q32 |d1|^2 |d2|^2 (strict, as golden) */
     u128_t lhs = mul_u128_u64(mul_u64((uint64_t)D, (uint64_t)D), (uint64_t)1 << PFCW_POSE_EDGE_ON_Q);
-    u128_t rhs = mul_u128_u64(mul_u64((uint64_t)(d1x * d1x + d1y * d1y), (uint64_t)(d2x * d2x + d2y * d2y)),
+    u128_t rhs = mul_u128_u64(mul_u64((uint64_t)((int64_t)d1x * d1x + (int64_t)d1y * d1y),
+                                      (uint64_t)((int64_t)d2x * d2x + (int64_t)d2y * d2y)),
                               (uint64_t)PFCW_POSE_EDGE_ON_SIN2_Q32);
     if (!le_u128(rhs, lhs)) {
         return PFCW_POSE_STATUS_EDGE_ON;
@@ -604,9 +607,9 @@ static void paper_pose(const int32_t c[8], const int32_t x[4], const int32_t y[4
                        int32_t R[9], int32_t t[3], pfcw_fx_flags_t *fl)
 {
     /* the crossing parameters s, u from the exact Q8 pixel cross products (<= 2^43), into Q30 */
-    const int64_t pd1x = (int64_t)c[4] - c[0], pd1y = (int64_t)c[5] - c[1];
-    const int64_t pd2x = (int64_t)c[6] - c[2], pd2y = (int64_t)c[7] - c[3];
-    const int64_t prx = (int64_t)c[2] - c[0], pry = (int64_t)c[3] - c[1];
+    const int32_t pd1x = c[4] - c[0], pd1y = c[5] - c[1]; /* Q8 corners <= 2^20: differences int32 */
+    const int32_t pd2x = c[6] - c[2], pd2y = c[7] - c[3];
+    const int32_t prx = c[2] - c[0], pry = c[3] - c[1];
     const int64_t D = cross(pd1x, pd1y, pd2x, pd2y);
     const int64_t sp = pfcw_div_q_wide(cross(prx, pry, pd2x, pd2y), D, Q_ROT, fl);
     const int64_t up = pfcw_div_q_wide(cross(prx, pry, pd1x, pd1y), D, Q_ROT, fl);

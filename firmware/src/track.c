@@ -3,6 +3,8 @@
  * form (int64 intermediates, multiplies instead of left shifts of signed values, loops instead of lists). */
 #include "pfcw_track.h"
 
+#include <string.h>
+
 #include "pfcw_fxmath.h"
 #include "pfcw_fxtrig.h"
 
@@ -349,7 +351,9 @@ static int32_t sq(int32_t sig, int src_q, int dst_q, pfcw_fx_flags_t *fl)
     return pfcw_sat32(rr((int64_t)sig * sig, 2 * src_q - dst_q), fl);
 }
 
-static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
+/* *s zeroed by the caller (kalman_init); vv, va: the initial speed and acceleration variances (track_cov) */
+static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, int32_t vv, int32_t va,
+                       pfcw_fx_flags_t *fl)
 {
     const int32_t w = ob->width_px;
     const int32_t k0 = pfcw_sat32(rr((int64_t)w * ob->depth, PXQ), fl);
@@ -357,24 +361,13 @@ static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, cons
     int32_t ns = pfcw_sat32((int64_t)c->width_noise_prior_frames * rr((int64_t)c->width_sigma_px * c->width_sigma_px,
                                                                        2 * PXQ - NQ), fl);
     int32_t vz = var_z(nw, ns, w, k0, fl);
-    int32_t vv = sq(c->init_speed_sigma_mps, PQ, CQ, fl);
-    int32_t va = sq(c->init_accel_sigma_mps2, PQ, CQ, fl);
     int32_t z0 = pfcw_div_q(k0, w, PQ, fl);
     s->k0 = s->k = k0;
     s->noise_w = (int32_t)nw;
     s->noise_sum = ns;
-    s->cv[0] = z0;
-    s->cv[1] = 0;
-    s->P_cv[0] = vz;
-    s->P_cv[1] = s->P_cv[2] = 0;
-    s->P_cv[3] = vv;
-    s->ca[0] = z0;
-    s->ca[1] = s->ca[2] = 0;
-    for (int i = 0; i < 9; i++) {
-        s->P_ca[i] = 0;
-    }
-    s->P_ca[0] = vz;
-    s->P_ca[4] = vv;
+    s->cv[0] = s->ca[0] = z0;
+    s->P_cv[0] = s->P_ca[0] = vz;
+    s->P_cv[3] = s->P_ca[4] = vv;
     s->P_ca[8] = va;
 }
 
@@ -455,18 +448,15 @@ static int scale_estimate(const pfcw_track_scale_t *s, scale_est_t *e, pfcw_fx_f
 static void kalman_init(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
 {
     const int32_t *p = ob->p[0];
-    for (int i = 0; i < 9; i++) {
-        e->P_lon[i] = 0;
-    }
+    memset(e, 0, sizeof *e); /* every state and covariance not set below is 0, the score and hypothesis too */
+    const int32_t vv = sq(c->init_speed_sigma_mps, PQ, CQ, fl); /* shared with the scale filters */
+    const int32_t va = sq(c->init_accel_sigma_mps2, PQ, CQ, fl);
     e->lon[0] = p[0];
-    e->lon[1] = e->lon[2] = 0;
     e->P_lon[0] = ob->C[0][0];
-    e->P_lon[4] = sq(c->init_speed_sigma_mps, PQ, CQ, fl);
-    e->P_lon[8] = sq(c->init_accel_sigma_mps2, PQ, CQ, fl);
+    e->P_lon[4] = vv;
+    e->P_lon[8] = va;
     e->lat[0] = p[1];
-    e->lat[1] = 0;
     e->P_lat[0] = ob->C[1][1];
-    e->P_lat[1] = e->P_lat[2] = 0;
     e->P_lat[3] = sq(c->init_lateral_speed_sigma_mps, PQ, CQ, fl);
     e->z = p[2];
     e->P_z = ob->C[2][2];
@@ -474,14 +464,10 @@ static void kalman_init(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, co
     e->yaw[0][0] = ob->yaw[0];
     e->yaw[1][0] = ob->n > 1 ? ob->yaw[1] : ob->yaw[0];
     for (int h = 0; h < 2; h++) {
-        e->yaw[h][1] = 0;
         e->P_yaw[h][0] = ob->yaw_var;
-        e->P_yaw[h][1] = e->P_yaw[h][2] = 0;
         e->P_yaw[h][3] = yr;
     }
-    e->score = 0;
-    e->active = 0u;
-    scale_init(&e->scale, c, ob, fl);
+    scale_init(&e->scale, c, ob, vv, va, fl);
 }
 
 static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, int32_t dt, pfcw_fx_flags_t *fl)
