@@ -698,7 +698,7 @@ static void state_of(const pfcw_track_slot_t *tr, const pfcw_track_config_t *c, 
 
 typedef struct pair {
     int64_t d2;
-    int conf, ti, mi;
+    uint8_t conf, ti, mi; /* 0 / 1 and indices < 8: 16 bytes a pair */
 } pair_t;
 
 static int pair_less(const pair_t *a, const pair_t *b)
@@ -748,7 +748,9 @@ pfcw_track_status_t pfcw_track_update(pfcw_tracker_t *trk, int64_t t_us, const p
     const int32_t dt = pfcw_div_q(dt_us, US, DQ, &fl); /* 0 .. 2^30 */
     trk->has_time = 1u;
     trk->time_us = t_us;
-    static obs_t obs[PFCW_TRACK_MAX_MEASUREMENTS];
+    /* obs and pairs on the stack, not static: this chain (some 3 KB deep) is far from the deepest one (rank's
+     * corner fits, sim/fw/size_report.py), so they cost no stack in the worst case and 1.8 KB less static RAM */
+    obs_t obs[PFCW_TRACK_MAX_MEASUREMENTS];
     for (uint32_t i = 0; i < n; i++) {
         observe(&meas[i], c, &obs[i], &fl);
     }
@@ -756,7 +758,7 @@ pfcw_track_status_t pfcw_track_update(pfcw_tracker_t *trk, int64_t t_us, const p
     for (int i = 0; i < nt; i++) {
         kalman_predict(&trk->tracks[i].est, c, dt, &fl);
     }
-    static pair_t pairs[PFCW_TRACK_MAX_TRACKS * PFCW_TRACK_MAX_MEASUREMENTS];
+    pair_t pairs[PFCW_TRACK_MAX_TRACKS * PFCW_TRACK_MAX_MEASUREMENTS];
     int np = 0;
     for (int ti = 0; ti < nt; ti++) {
         const pfcw_track_slot_t *tr = &trk->tracks[ti];
@@ -766,7 +768,7 @@ pfcw_track_status_t pfcw_track_update(pfcw_tracker_t *trk, int64_t t_us, const p
             }
             int64_t d2;
             if (gate_d2(tr, &obs[mi], &d2, &fl) && d2 <= c->gate_chi2) {
-                pair_t p = {d2, tr->confirmed ? 0 : 1, ti, mi};
+                pair_t p = {d2, (uint8_t)(tr->confirmed ? 0u : 1u), (uint8_t)ti, (uint8_t)mi};
                 int k = np++;
                 while (k > 0 && pair_less(&p, &pairs[k - 1])) { /* insertion sort, stable */
                     pairs[k] = pairs[k - 1];

@@ -47,6 +47,10 @@ CCM_SECTIONS = (".ccm",)
 RAM_BUDGET = 64 * 1024  # the project's RAM budget (sim/fw/bench.py RAM_BUDGET)
 FAULT_VECTORS = range(2, 7)  # NMI, HardFault, MemManage, BusFault, UsageFault: may preempt any other handler
 EXC_FRAME, EXC_FRAME_FP, EXC_ALIGN = 32, 104, 4
+# the deepest chain below each pipeline stage's entry (its own frame included), for planning the RAM
+STAGE_FUNCTIONS = ("pfcw_app_process_frame", "pfcw_link_feed", "pfcw_rank_score", "pfcw_corners_extract",
+                   "pfcw_classify_plate", "pfcw_pose_ippe", "pfcw_track_update", "pfcw_ttc_for_track",
+                   "pfcw_warn_select_threat", "pfcw_warn_update", "pfcw_hmi_stream_update")
 
 
 def memory_lengths(ld: str) -> dict[str, int]:
@@ -299,6 +303,8 @@ def stack_report(tgt: Path) -> dict[str, Any]:
 
     cfg = deepest_of(sorted({h for i, h in handlers.items() if i >= 7 and h != reset}))
     flt = deepest_of(sorted({h for i, h in handlers.items() if i in FAULT_VECTORS and h != reset}))
+    by_name = {n: a for a, n in funcs.items()}
+    stages = {n: visit(by_name[n], []) for n in STAGE_FUNCTIONS if n in by_name}
     bounded = not unbounded and not cycles
     return {"stack_max_bytes": main_depth + cfg[0] + flt[0] if bounded else None,
             "stack_main_bytes": main_depth, "stack_irq_bytes": cfg[0], "stack_fault_bytes": flt[0],
@@ -306,7 +312,7 @@ def stack_report(tgt: Path) -> dict[str, Any]:
             "stack_irq_chain": chain(cfg[1]) if cfg[1] is not None else [],
             "stack_fault_chain": chain(flt[1]) if flt[1] is not None else [],
             "stack_indirect_calls": indirect, "stack_address_taken": [funcs[a] for a in address_taken],
-            "stack_unbounded": unbounded, "stack_recursion": cycles,
+            "stack_unbounded": unbounded, "stack_recursion": cycles, "stack_stage_bytes": stages,
             "stack_method": "gcc -fstack-usage frames + objdump call graph (see sim/fw/size_report.py)"}
 
 
