@@ -282,7 +282,8 @@ static inline __attribute__((always_inline)) int64_t f_row(const int32_t *a, int
 /* x = F x, P = F P F^T + Q of the constant-acceleration (n = 3: x, v, a) or constant-velocity (n = 2: x, v) model,
  * one function: the CV model is the CA model's last two states, the same F rows and the same Q terms q dt^e / c
  * (CA: dt^5/20, dt^4/8, dt^3/6, dt^3/3, dt^2/2, dt; CV: dt^3/3, dt^2/2, dt). P is row-major n x n. */
-static void predict(int32_t *x, int32_t *P, int n, int32_t dt, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+static inline __attribute__((always_inline)) void predict_n(int32_t *x, int32_t *P, const int n, int32_t dt, int32_t q,
+                                                           int qq, int pq, pfcw_fx_flags_t *fl)
 {
     static const uint8_t qdiv[3][3] = {{20, 8, 6}, {8, 3, 2}, {6, 2, 1}};
     int32_t d[6];
@@ -291,10 +292,10 @@ static void predict(int32_t *x, int32_t *P, int n, int32_t dt, int32_t q, int qq
     for (int i = 0; i + 1 < n; i++) { /* x[i] reads only x[i + 1 ..]: in place, top down */
         x[i] = pfcw_sat32(f_row(x, 1, n, i, dt, h), fl);
     }
-    int32_t A[9]; /* F P (its last row is P's: sat32 of an int32, no flag) */
+    int32_t A[9]; /* F P; its last row is P's */
     for (int i = 0; i < n; i++) {
         for (int j = 0; j < n; j++) {
-            A[i * n + j] = pfcw_sat32(f_row(P + j, n, n, i, dt, h), fl);
+            A[i * n + j] = i + 1 < n ? pfcw_sat32(f_row(P + j, n, n, i, dt, h), fl) : P[i * n + j];
         }
     }
     const int o = 3 - n;
@@ -371,14 +372,26 @@ static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, cons
     s->P_ca[8] = va;
 }
 
+/* the two models as their own functions: with n a constant gcc unrolls the loops (one generic copy cost ~4k
+ * instructions a frame more) */
+static void predict_ca(int32_t x[3], int32_t P[9], int32_t dt, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+{
+    predict_n(x, P, 3, dt, q, qq, pq, fl);
+}
+
+static void predict_cv(int32_t x[2], int32_t P[4], int32_t dt, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+{
+    predict_n(x, P, 2, dt, q, qq, pq, fl);
+}
+
 static void scale_predict(pfcw_track_scale_t *s, const pfcw_track_config_t *c, int32_t dt, pfcw_fx_flags_t *fl)
 {
     int32_t rho = s->k > 0 ? pfcw_div_q(s->k0, s->k, 24, fl) : (int32_t)ONE(24);
     int32_t rho2 = pfcw_sat32(rr((int64_t)rho * rho, 24), fl);
     int32_t q_cv = pfcw_sat32(rr((int64_t)c->scale_cv_accel_psd * rho2, 24), fl);
     int32_t q_ca = pfcw_sat32(rr((int64_t)c->scale_jerk_psd * rho2, 24), fl);
-    predict(s->cv, s->P_cv, 2, dt, q_cv, GQ, CQ, fl);
-    predict(s->ca, s->P_ca, 3, dt, q_ca, GQ, CQ, fl);
+    predict_cv(s->cv, s->P_cv, dt, q_cv, GQ, CQ, fl);
+    predict_ca(s->ca, s->P_ca, dt, q_ca, GQ, CQ, fl);
 }
 
 static void scale_update(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
@@ -472,12 +485,12 @@ static void kalman_init(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, co
 
 static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, int32_t dt, pfcw_fx_flags_t *fl)
 {
-    predict(e->lon, e->P_lon, 3, dt, c->jerk_psd, GQ, CQ, fl);
+    predict_ca(e->lon, e->P_lon, dt, c->jerk_psd, GQ, CQ, fl);
     scale_predict(&e->scale, c, dt, fl);
-    predict(e->lat, e->P_lat, 2, dt, c->lateral_accel_psd, GQ, CQ, fl);
+    predict_cv(e->lat, e->P_lat, dt, c->lateral_accel_psd, GQ, CQ, fl);
     e->P_z = pfcw_sat32((int64_t)e->P_z + rr((int64_t)c->height_rate_psd * dt, GQ + DQ - CQ), fl);
     for (int h = 0; h < 2; h++) {
-        predict(e->yaw[h], e->P_yaw[h], 2, dt, c->yaw_accel_psd, AQ, YQ, fl);
+        predict_cv(e->yaw[h], e->P_yaw[h], dt, c->yaw_accel_psd, AQ, YQ, fl);
     }
 }
 
