@@ -32,10 +32,10 @@ int32_t pfcw_div_q_wide(int64_t num, int64_t den, int s, pfcw_fx_flags_t *fl)
      * remainder; q << k is tested against the int32 limit first, so it never overflows */
     int left = s;
     while (left > 0 && r != 0) {
-        int k = 0;
-        while (k < left && (r >> (63 - k)) == 0) {
-            k++;
-        }
+        /* k = min(left, leading zeros of r): r < 2^(64 - clz) and r < d <= 2^63, so k >= 1; one clz instead of
+         * a bit-by-bit count (up to 62 shifts and compares a chunk) */
+        const int z = __builtin_clzll(r);
+        const int k = z < left ? z : left;
         if (q > (limit >> k)) {
             *fl |= PFCW_FX_STATUS_SATURATED;
             return negative ? INT32_MIN : INT32_MAX;

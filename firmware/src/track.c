@@ -81,8 +81,13 @@ static int32_t fold_yaw(int64_t a)
  * field is one 32-bit word). Every bound fits int32, so the tests are int32 compares; a uint32 word (the counts,
  * the image size) is read as int32, where 2^31 or more is negative and fails its range as it fails it unsigned. */
 enum { K_POS, K_REF, K_REL, K_BIAS, K_COUNT, K_OFFS, K_CAM, K_FOCAL, K_SIZE };
-static const int32_t cfg_lo[] = {1, 1 << PQ, 1, 0, 1, -(1 << 24), -(1 << RQ), 1, 1};
-static const int32_t cfg_hi[] = {1 << 24, 1 << 24, 1 << (RQ - 2), 16 << GQ, 1 << 12, 1 << 24, 1 << RQ, 1 << 30, 1 << 14};
+#define R(lo, hi) {(lo), (uint32_t)(hi) - (uint32_t)(lo)}
+static const struct {
+    int32_t lo;
+    uint32_t span; /* hi - lo: v in [lo, hi] is (uint32)(v - lo) <= span, one compare */
+} cfg_range[] = {R(1, 1 << 24), R(1 << PQ, 1 << 24), R(1, 1 << (RQ - 2)), R(0, 16 << GQ), R(1, 1 << 12),
+                 R(-(1 << 24), 1 << 24), R(-(1 << RQ), 1 << RQ), R(1, 1 << 30), R(1, 1 << 14)};
+#undef R
 #define CFG_WORDS (sizeof(pfcw_track_config_t) / sizeof(int32_t))
 static const uint8_t cfg_kind[CFG_WORDS] = {
     K_REL, K_REF, K_POS, K_BIAS,                                         /* range_sigma_rel .. range_bias_sigmas */
@@ -119,7 +124,7 @@ int pfcw_track_config_ok(const pfcw_track_config_t *c)
     const unsigned char *base = (const unsigned char *)c;
     for (size_t i = 0; i < CFG_WORDS; i++) {
         const int32_t v = *(const int32_t *)(const void *)(base + 4 * i); /* the word's own field (see above) */
-        if (v < cfg_lo[cfg_kind[i]] || v > cfg_hi[cfg_kind[i]]) {
+        if ((uint32_t)v - (uint32_t)cfg_range[cfg_kind[i]].lo > cfg_range[cfg_kind[i]].span) {
             return 0;
         }
     }

@@ -54,9 +54,13 @@ static int in_range(int64_t v, int64_t lo, int64_t hi) { return v >= lo && v <= 
  * bound fits int32, so the tests are int32 compares; a uint32 word (braking model, frame counts) read as int32 is
  * negative from 2^31 on and fails its range, as it fails it unsigned. */
 enum { K_DIV, K_POS, K_NONNEG, K_TIME, K_TIMEOUT, K_FRAMES, K_MODEL };
-static const int32_t cfg_lo[] = {(int32_t)DIVISOR_MIN, 1, 0, 0, 1, 1, 0};
-static const int32_t cfg_hi[] = {(int32_t)PARAM_LIMIT, (int32_t)PARAM_LIMIT, (int32_t)PARAM_LIMIT, INT32_MAX, INT32_MAX,
-                                 1 << 16, 1};
+#define R(lo, hi) {(lo), (uint32_t)(hi) - (uint32_t)(lo)}
+static const struct {
+    int32_t lo;
+    uint32_t span; /* hi - lo: v in [lo, hi] is (uint32)(v - lo) <= span, one compare */
+} cfg_range[] = {R((int32_t)DIVISOR_MIN, PARAM_LIMIT), R(1, PARAM_LIMIT), R(0, PARAM_LIMIT), R(0, INT32_MAX),
+                 R(1, INT32_MAX), R(1, 1 << 16), R(0, 1)};
+#undef R
 static const uint8_t cfg_kind[] = {
     K_DIV, K_DIV, K_NONNEG, K_NONNEG, K_NONNEG,                      /* mazda a1, a2, tau1, tau2, d0 */
     K_POS, K_NONNEG, K_NONNEG, K_NONNEG, K_DIV, K_DIV,               /* honda gain, offset, tau1, tau2, a1, a2 */
@@ -84,7 +88,7 @@ int pfcw_warn_config_ok(const pfcw_warn_config_t *c)
     for (size_t i = 0; i < sizeof cfg_kind; i++) {
         const size_t w = i < CFG_HEAD ? i : i - CFG_HEAD + CFG_TAIL;
         const int32_t v = *(const int32_t *)(const void *)(base + 4 * w); /* the word's own field (see above) */
-        if (v < cfg_lo[cfg_kind[i]] || v > cfg_hi[cfg_kind[i]]) {
+        if ((uint32_t)v - (uint32_t)cfg_range[cfg_kind[i]].lo > cfg_range[cfg_kind[i]].span) {
             return 0;
         }
     }
