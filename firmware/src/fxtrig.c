@@ -5,9 +5,11 @@
 #define LIMIT ((int64_t)1 << 60)
 
 _Static_assert(PFCW_FXTRIG_ITERATIONS == 30, "the table below lists 30 entries");
+_Static_assert(PFCW_FXTRIG_ATAN_0 < ((uint32_t)1 << 30), "atan(2^-i) in Q30 fits int32");
 
-/* atan(2^-i) in Q30, from the formats table (golden/formats/dsp/fxtrig.yaml) */
-static const int64_t atan_q30[ITER] = {
+/* atan(2^-i) in Q30, from the formats table (golden/formats/dsp/fxtrig.yaml); every entry <= atan(1) < 2^30, so
+ * int32 (half the flash of int64 entries) */
+static const int32_t atan_q30[ITER] = {
     PFCW_FXTRIG_ATAN_0, PFCW_FXTRIG_ATAN_1, PFCW_FXTRIG_ATAN_2, PFCW_FXTRIG_ATAN_3, PFCW_FXTRIG_ATAN_4,
     PFCW_FXTRIG_ATAN_5, PFCW_FXTRIG_ATAN_6, PFCW_FXTRIG_ATAN_7, PFCW_FXTRIG_ATAN_8, PFCW_FXTRIG_ATAN_9,
     PFCW_FXTRIG_ATAN_10, PFCW_FXTRIG_ATAN_11, PFCW_FXTRIG_ATAN_12, PFCW_FXTRIG_ATAN_13, PFCW_FXTRIG_ATAN_14,
