@@ -58,6 +58,13 @@ static int64_t dot3(const int32_t a[3], const int32_t b[3])
     return (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
 }
 
+/* clampf with its test inline, for the per-update and per-pair call sites (the out-of-line call costs some ten
+ * instructions where the value is nearly always inside): x + lim in [0, 2 lim] as a uint64 is -lim <= x <= lim */
+static inline __attribute__((always_inline)) int64_t clampf_hot(int64_t x, uint32_t lim, pfcw_fx_flags_t *fl)
+{
+    return (uint64_t)x + lim <= 2 * (uint64_t)lim ? x : clampf(x, lim, fl);
+}
+
 static int32_t fold_yaw(int64_t a)
 {
     const int64_t half = PI / 2;
@@ -319,7 +326,7 @@ static inline __attribute__((always_inline)) void predict_n(int32_t *x, int32_t 
 
 static int64_t update_first(int32_t *x, int32_t *P, int n, int64_t innov, int64_t r, pfcw_fx_flags_t *fl)
 {
-    const int32_t nu = (int32_t)clampf(innov, INNOV_LIMIT, fl); /* |nu| <= 2^30, P int32: 32 x 32 -> 64 products */
+    const int32_t nu = (int32_t)clampf_hot(innov, INNOV_LIMIT, fl); /* |nu| <= 2^30, P int32: 32 x 32 -> 64 products */
     int64_t s = (int64_t)P[0] + r;
     int32_t col[3];
     for (int i = 0; i < n; i++) {
@@ -585,8 +592,8 @@ static int gate_d2(const pfcw_track_slot_t *tr, const obs_t *ob, int64_t *d2, pf
         return 0;
     }
     /* d0, d1 (clamped to 2^30), s01 and ratio are int32: 32 x 32 -> 64 products */
-    const int32_t d0 = (int32_t)clampf((int64_t)ob->p[0][0] - tr->est.lon[0], INNOV_LIMIT, fl);
-    const int32_t d1 = (int32_t)clampf((int64_t)ob->p[0][1] - tr->est.lat[0], INNOV_LIMIT, fl);
+    const int32_t d0 = (int32_t)clampf_hot((int64_t)ob->p[0][0] - tr->est.lon[0], INNOV_LIMIT, fl);
+    const int32_t d1 = (int32_t)clampf_hot((int64_t)ob->p[0][1] - tr->est.lat[0], INNOV_LIMIT, fl);
     int64_t s11p = s11 - pfcw_div_round((int64_t)s01 * s01, s00, fl);
     if (s11p <= 0) {
         return 0;

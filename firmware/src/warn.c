@@ -534,15 +534,11 @@ pfcw_warn_status_t pfcw_warn_update(pfcw_warn_state_t *st, int64_t time_us, cons
             }
         }
         /* ---- levels with minimum hold times */
-        if (requested > st->level) {
-            st->level = requested;
+        if (requested > st->level || (requested < st->level && time_us - st->entered_us >= hold_of(c, st->level))) {
+            st->level = requested; /* up at once, down once the level's hold is over */
             st->entered_us = time_us;
             st->reason = req_reason;
         } else if (requested == st->level) {
-            st->reason = req_reason;
-        } else if (time_us - st->entered_us >= hold_of(c, st->level)) {
-            st->level = requested;
-            st->entered_us = time_us;
             st->reason = req_reason;
         } else {
             held = 1;
@@ -564,7 +560,7 @@ pfcw_warn_status_t pfcw_warn_update(pfcw_warn_state_t *st, int64_t time_us, cons
     out->closing_speed_mps = tr != NULL ? closing_of(tr) : 0;
     out->metrics_valid = have_metrics ? 1u : 0u;
     for (int i = 0; i < N_METRICS; i++) {
-        out->metrics[i] = have_metrics ? m[i] : 0;
+        out->metrics[i] = m[i]; /* all 0 unless have_metrics: m starts zeroed, only confident() writes it */
     }
     out->flags = fl;
     out->reserved = 0u;
