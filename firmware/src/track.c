@@ -260,14 +260,17 @@ static void observe(const pfcw_plate_meas_t *m, const pfcw_track_config_t *c, ob
 
 /* ---- Kalman pieces ---- */
 
-/* dt (track_dt Q30, 0 .. 1 s) and its powers, all <= 2^30: int32, their products 32 x 32 -> 64 */
-static void dt_pow(int32_t dt, int32_t d[6])
+/* dt (track_dt Q30, 0 .. 1 s) and its powers, all <= 2^30: int32, their products 32 x 32 -> 64; d[6] = h =
+ * dt^2 / 2. Once a frame: every filter of every track shares them. */
+#define DT_POWS 7
+static void dt_pow(int32_t dt, int32_t d[DT_POWS])
 {
     d[0] = (int32_t)ONE(DQ);
     d[1] = dt;
     for (int i = 2; i < 6; i++) {
         d[i] = (int32_t)rr((int64_t)d[i - 1] * dt, DQ);
     }
+    d[6] = (int32_t)rr(d[2], 1);
 }
 
 static int64_t qterm(int32_t q, int32_t dn, int64_t cdiv)
@@ -294,13 +297,11 @@ static inline __attribute__((always_inline)) int64_t f_row(const int32_t *a, int
 /* x = F x, P = F P F^T + Q of the constant-acceleration (n = 3: x, v, a) or constant-velocity (n = 2: x, v) model,
  * one function: the CV model is the CA model's last two states, the same F rows and the same Q terms q dt^e / c
  * (CA: dt^5/20, dt^4/8, dt^3/6, dt^3/3, dt^2/2, dt; CV: dt^3/3, dt^2/2, dt). P is row-major n x n. */
-static inline __attribute__((always_inline)) void predict_n(int32_t *x, int32_t *P, const int n, int32_t dt, int32_t q,
-                                                           int qq, int pq, pfcw_fx_flags_t *fl)
+static inline __attribute__((always_inline)) void predict_n(int32_t *x, int32_t *P, const int n, const int32_t *d,
+                                                           int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
 {
     static const uint8_t qdiv[3][3] = {{20, 8, 6}, {8, 3, 2}, {6, 2, 1}};
-    int32_t d[6];
-    dt_pow(dt, d);
-    const int32_t h = (int32_t)rr(d[2], 1);
+    const int32_t dt = d[1], h = d[6];
     for (int i = 0; i + 1 < n; i++) { /* x[i] reads only x[i + 1 ..]: in place, top down */
         x[i] = pfcw_sat32(f_row(x, 1, n, i, dt, h), fl);
     }
@@ -386,24 +387,24 @@ static void scale_init(pfcw_track_scale_t *s, const pfcw_track_config_t *c, cons
 
 /* the two models as their own functions: with n a constant gcc unrolls the loops (one generic copy cost ~4k
  * instructions a frame more) */
-static void predict_ca(int32_t x[3], int32_t P[9], int32_t dt, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+static void predict_ca(int32_t x[3], int32_t P[9], const int32_t *d, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
 {
-    predict_n(x, P, 3, dt, q, qq, pq, fl);
+    predict_n(x, P, 3, d, q, qq, pq, fl);
 }
 
-static void predict_cv(int32_t x[2], int32_t P[4], int32_t dt, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
+static void predict_cv(int32_t x[2], int32_t P[4], const int32_t *d, int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
 {
-    predict_n(x, P, 2, dt, q, qq, pq, fl);
+    predict_n(x, P, 2, d, q, qq, pq, fl);
 }
 
-static void scale_predict(pfcw_track_scale_t *s, const pfcw_track_config_t *c, int32_t dt, pfcw_fx_flags_t *fl)
+static void scale_predict(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const int32_t *d, pfcw_fx_flags_t *fl)
 {
     int32_t rho = s->k > 0 ? pfcw_div_q(s->k0, s->k, 24, fl) : (int32_t)ONE(24);
     int32_t rho2 = pfcw_sat32(rr((int64_t)rho * rho, 24), fl);
     int32_t q_cv = pfcw_sat32(rr((int64_t)c->scale_cv_accel_psd * rho2, 24), fl);
     int32_t q_ca = pfcw_sat32(rr((int64_t)c->scale_jerk_psd * rho2, 24), fl);
-    predict_cv(s->cv, s->P_cv, dt, q_cv, GQ, CQ, fl);
-    predict_ca(s->ca, s->P_ca, dt, q_ca, GQ, CQ, fl);
+    predict_cv(s->cv, s->P_cv, d, q_cv, GQ, CQ, fl);
+    predict_ca(s->ca, s->P_ca, d, q_ca, GQ, CQ, fl);
 }
 
 static void scale_update(pfcw_track_scale_t *s, const pfcw_track_config_t *c, const obs_t *ob, pfcw_fx_flags_t *fl)
@@ -495,14 +496,15 @@ static void kalman_init(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, co
     scale_init(&e->scale, c, ob, vv, va, fl);
 }
 
-static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, int32_t dt, pfcw_fx_flags_t *fl)
+/* d: dt_pow of the frame interval */
+static void kalman_predict(pfcw_track_kalman_t *e, const pfcw_track_config_t *c, const int32_t *d, pfcw_fx_flags_t *fl)
 {
-    predict_ca(e->lon, e->P_lon, dt, c->jerk_psd, GQ, CQ, fl);
-    scale_predict(&e->scale, c, dt, fl);
-    predict_cv(e->lat, e->P_lat, dt, c->lateral_accel_psd, GQ, CQ, fl);
-    e->P_z = pfcw_sat32((int64_t)e->P_z + rr((int64_t)c->height_rate_psd * dt, GQ + DQ - CQ), fl);
+    predict_ca(e->lon, e->P_lon, d, c->jerk_psd, GQ, CQ, fl);
+    scale_predict(&e->scale, c, d, fl);
+    predict_cv(e->lat, e->P_lat, d, c->lateral_accel_psd, GQ, CQ, fl);
+    e->P_z = pfcw_sat32((int64_t)e->P_z + rr((int64_t)c->height_rate_psd * d[1], GQ + DQ - CQ), fl);
     for (int h = 0; h < 2; h++) {
-        predict_cv(e->yaw[h], e->P_yaw[h], dt, c->yaw_accel_psd, AQ, YQ, fl);
+        predict_cv(e->yaw[h], e->P_yaw[h], d, c->yaw_accel_psd, AQ, YQ, fl);
     }
 }
 
@@ -780,8 +782,12 @@ pfcw_track_status_t pfcw_track_update(pfcw_tracker_t *trk, int64_t t_us, const p
         observe(&meas[i], c, &obs[i], &fl);
     }
     int nt = (int)trk->n_tracks;
+    int32_t dpow[DT_POWS];
+    if (nt > 0) {
+        dt_pow(dt, dpow);
+    }
     for (int i = 0; i < nt; i++) {
-        kalman_predict(&trk->tracks[i].est, c, dt, &fl);
+        kalman_predict(&trk->tracks[i].est, c, dpow, &fl);
     }
     pair_t pairs[PFCW_TRACK_MAX_TRACKS * PFCW_TRACK_MAX_MEASUREMENTS];
     int np = 0;
