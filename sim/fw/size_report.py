@@ -11,10 +11,12 @@ ram_static_bytes is SRAM + CCM.
 The stack (stack_max_bytes) is a static bound, computed when pfcw.elf, pfcw.map and the objects' .su files are
 beside SECTIONS.txt (the firmware Makefile builds the target with -fstack-usage):
 
-- frames: each function's own stack from its .su line (the object that holds it comes from the map's
-  .text.<function> input sections, so same-named static functions of two files are told apart); functions
-  without one (libgcc, newlib) as the sum of every sp decrement in their body (push / stmdb / vpush, sub sp,
-  [sp, #-n]! stores); a frame gcc calls dynamic, or sp minus a register, is reported as unbounded;
+- frames: each function's own stack, the larger of its .su line (the object that holds it comes from the map's
+  .text.<function> input sections, so same-named static functions of two files are told apart) and the sum of
+  every sp decrement in its body (push / stmdb / vpush, sub sp, [sp, #-n]! stores; counted once whichever paths
+  reach them, so an upper bound): gcc's .su leaves out some (the sub sp #16 a function with a by-value struct
+  argument starts with), and libgcc / newlib have no .su; a frame gcc calls dynamic, or sp minus a register, is
+  reported as unbounded;
 - calls: every bl / blx <label> and every branch whose target lies in another function (tail calls, counted
   as calls: a slight overestimate, never an underestimate) in `objdump -d` of the ELF;
 - indirect calls (blx rN, bx rN other than lr, ldr pc not from sp): each may reach any address-taken function,
@@ -215,16 +217,21 @@ def stack_report(tgt: Path) -> dict[str, Any]:
     address_taken = sorted({w & ~1 for w in words if w & 1 and (w & ~1) in funcs})
     frame: dict[int, int] = {}
     unbounded: list[str] = []
+    su_differs: list[str] = []
     edges: dict[int, set[int]] = {}
     indirect: list[dict[str, Any]] = []
     has_vfp = False
     for f, insns in body.items():
         name = funcs[f]
         key = (objects.get(f, ""), _base(name))
+        dec, ok = _sp_decrements(insns)
+        frame[f] = dec
         if key in su:
-            frame[f], ok = su[key]
-        else:
-            frame[f], ok = _sp_decrements(insns)
+            su_bytes, su_ok = su[key]
+            ok = ok and su_ok
+            if su_bytes != dec:  # gcc leaves out e.g. the sub sp of a by-value struct's pretend args
+                su_differs.append(f"{name}: su {su_bytes}, sp decrements {dec}")
+            frame[f] = max(su_bytes, dec)
         if not ok:
             unbounded.append(name)
         out: set[int] = set()
@@ -313,6 +320,7 @@ def stack_report(tgt: Path) -> dict[str, Any]:
             "stack_fault_chain": chain(flt[1]) if flt[1] is not None else [],
             "stack_indirect_calls": indirect, "stack_address_taken": [funcs[a] for a in address_taken],
             "stack_unbounded": unbounded, "stack_recursion": cycles, "stack_stage_bytes": stages,
+            "stack_su_differs": su_differs,
             "stack_method": "gcc -fstack-usage frames + objdump call graph (see sim/fw/size_report.py)"}
 
 
