@@ -269,11 +269,15 @@ static uint8_t fault_of_reason(uint8_t reason)
 
 static int alert_state_differs(const uint8_t *a, const uint8_t *b)
 {
-    return a[PFCW_MSG_HMI_ALERT_STATE_LEVEL_OFFSET] != b[PFCW_MSG_HMI_ALERT_STATE_LEVEL_OFFSET] ||
-           a[PFCW_MSG_HMI_ALERT_STATE_VOICE_OFFSET] != b[PFCW_MSG_HMI_ALERT_STATE_VOICE_OFFSET] ||
-           a[PFCW_MSG_HMI_ALERT_STATE_FLASH_OFFSET] != b[PFCW_MSG_HMI_ALERT_STATE_FLASH_OFFSET] ||
-           a[PFCW_MSG_HMI_ALERT_STATE_TONE_OFFSET] != b[PFCW_MSG_HMI_ALERT_STATE_TONE_OFFSET] ||
-           a[PFCW_MSG_HMI_ALERT_STATE_FLAGS_OFFSET] != b[PFCW_MSG_HMI_ALERT_STATE_FLAGS_OFFSET];
+    static const uint8_t at[] = {PFCW_MSG_HMI_ALERT_STATE_LEVEL_OFFSET, PFCW_MSG_HMI_ALERT_STATE_VOICE_OFFSET,
+                                 PFCW_MSG_HMI_ALERT_STATE_FLASH_OFFSET, PFCW_MSG_HMI_ALERT_STATE_TONE_OFFSET,
+                                 PFCW_MSG_HMI_ALERT_STATE_FLAGS_OFFSET};
+    for (uint32_t i = 0; i < sizeof at; i++) {
+        if (a[at[i]] != b[at[i]]) {
+            return 1;
+        }
+    }
+    return 0;
 }
 
 pfcw_hmi_status_t pfcw_hmi_stream_update(pfcw_hmi_stream_t *s, uint64_t t_ms, const pfcw_hmi_warn_t *w,
