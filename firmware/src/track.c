@@ -295,8 +295,8 @@ static inline __attribute__((always_inline)) int64_t f_row(const int32_t *a, int
 }
 
 /* x = F x, P = F P F^T + Q of the constant-acceleration (n = 3: x, v, a) or constant-velocity (n = 2: x, v) model,
- * one function: the CV model is the CA model's last two states, the same F rows and the same Q terms q dt^e / c
- * (CA: dt^5/20, dt^4/8, dt^3/6, dt^3/3, dt^2/2, dt; CV: dt^3/3, dt^2/2, dt). P is row-major n x n. */
+ * one body for both: the CV model is the CA model's last two states, the same F rows and the same Q terms q dt^e / c
+ * (CA: dt^5/20, dt^4/8, dt^3/6, dt^3/3, dt^2/2, dt; CV: dt^3/3, dt^2/2, dt). P is row-major n x n; d: dt_pow. */
 static inline __attribute__((always_inline)) void predict_n(int32_t *x, int32_t *P, const int n, const int32_t *d,
                                                            int32_t q, int qq, int pq, pfcw_fx_flags_t *fl)
 {
