@@ -37,6 +37,38 @@ static uint64_t magnitude(int64_t v)
     return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
 }
 
+/* (u1 2^32 + u0) / v for u1 < v (the quotient fits 32 bits), exact, with 32-bit divisions only: Knuth's
+ * algorithm D on 16-bit digits, the divisor normalised (Hacker's Delight, divlu); *r the remainder */
+static uint32_t divlu(uint32_t u1, uint32_t u0, uint32_t v, uint32_t *r)
+{
+    const uint32_t b = 65536u;
+    const int s = __builtin_clz(v); /* v > u1 >= 0 */
+    const uint32_t vn = v << s, vn1 = vn >> 16, vn0 = vn & 0xFFFFu;
+    const uint32_t un32 = (u1 << s) | ((u0 >> 1) >> (31 - s)); /* (u0 >> (32 - s)), defined for s = 0 */
+    const uint32_t un10 = u0 << s, un1 = un10 >> 16, un0 = un10 & 0xFFFFu;
+    uint32_t q1 = un32 / vn1, rhat = un32 - q1 * vn1;
+    while (q1 >= b || q1 * vn0 > b * rhat + un1) {
+        q1--;
+        rhat += vn1;
+        if (rhat >= b) {
+            break;
+        }
+    }
+    const uint32_t un21 = un32 * b + un1 - q1 * vn; /* mod 2^32: the partial remainder is below vn */
+    uint32_t q0 = un21 / vn1;
+    rhat = un21 - q0 * vn1;
+    while (q0 >= b || q0 * vn0 > b * rhat + un0) {
+        q0--;
+        rhat += vn1;
+        if (rhat >= b) {
+            break;
+        }
+    }
+    const uint32_t q = q1 * b + q0;
+    *r = u0 - q * v; /* the remainder is below v < 2^32: exact mod 2^32 */
+    return q;
+}
+
 int64_t pfcw_div_round(int64_t num, int64_t den, pfcw_fx_flags_t *fl)
 {
     if (den == 0) {
@@ -45,8 +77,22 @@ int64_t pfcw_div_round(int64_t num, int64_t den, pfcw_fx_flags_t *fl)
     }
     uint64_t n = magnitude(num);
     uint64_t d = magnitude(den);
-    uint64_t q = n / d;
-    uint64_t r = n % d;
+    uint64_t q, r;
+    /* the same floor quotient and remainder by the cheapest exact means: 32-bit division when both fit, the
+     * 64/32 long division when the quotient fits 32 bits, else the 64-bit one (libgcc) */
+    if ((d >> 32) == 0 && (n >> 32) < d) {
+        uint32_t r32;
+        if ((n >> 32) == 0) {
+            q = (uint32_t)n / (uint32_t)d;
+            r32 = (uint32_t)n - (uint32_t)q * (uint32_t)d;
+        } else {
+            q = divlu((uint32_t)(n >> 32), (uint32_t)n, (uint32_t)d, &r32);
+        }
+        r = r32;
+    } else {
+        q = n / d;
+        r = n % d;
+    }
     if (r >= d - r) { /* 2r >= d without overflowing */
         q++;
     }
@@ -75,24 +121,46 @@ int32_t pfcw_div_q(int64_t num, int64_t den, int s, pfcw_fx_flags_t *fl)
     return pfcw_sat32(pfcw_div_round(shifted, den, fl), fl);
 }
 
+/* floor(sqrt(x)) of x < 2^32 by Newton's iteration from above: r0 = ((x >> k) + 2^k) / 2 + 1 >= sqrt(x) (the
+ * mean of x / 2^k and 2^k, k = half the bit length: at most 6 % high); while the next iterate is smaller the
+ * current one is above floor(sqrt(x)), and the first that is not smaller is it (every iterate stays >= it) */
+static uint32_t isqrt32(uint32_t x)
+{
+    if (x == 0) {
+        return 0;
+    }
+    const int k = (32 - __builtin_clz(x)) / 2;
+    uint32_t r = (((x >> k) + ((uint32_t)1 << k)) >> 1) + 1u; /* < 2^17: r + x / r < 2^18 */
+    for (;;) {
+        const uint32_t next = (r + x / r) >> 1;
+        if (next >= r) {
+            return r;
+        }
+        r = next;
+    }
+}
+
 uint32_t pfcw_isqrt64(uint64_t x)
 {
-    /* bit by bit, most significant result bit first: 32 iterations, no multiply, exact floor */
-    uint64_t res = 0;
-    uint64_t bit = (uint64_t)1 << 62;
-    while (bit > x) {
-        bit >>= 2;
+    if ((x >> 32) == 0) {
+        return isqrt32((uint32_t)x);
     }
-    while (bit != 0) {
-        if (x >= res + bit) {
-            x -= res + bit;
-            res = (res >> 1) + bit;
-        } else {
-            res >>= 1;
-        }
-        bit >>= 2;
+    /* Zimmermann's Karatsuba square root, one step on 16-bit digits: x 4^t (t = clz / 2) has its top two bits
+     * not both zero; s' = isqrt of its top 32 bits (>= 2^30, so s' >= 2^15), r' the remainder (<= 2 s'); q, u
+     * = divmod(r' 2^16 + a1, 2 s') taken as divmod((r' 2^15 + a1 / 2), s') (< 2^32); s = s' 2^16 + q, one
+     * less if u 2^16 + a0 < q^2. floor(sqrt(x 4^t)) >> t = floor(sqrt(x)). */
+    const int t = __builtin_clzll(x) >> 1;
+    const uint64_t y = x << (2 * t);
+    const uint32_t hi = (uint32_t)(y >> 32), a1 = (uint32_t)(y >> 16) & 0xFFFFu, a0 = (uint32_t)y & 0xFFFFu;
+    const uint32_t s1 = isqrt32(hi), r1 = hi - s1 * s1;
+    const uint32_t m = (r1 << 15) + (a1 >> 1);
+    const uint32_t q = m / s1;
+    const uint32_t u = ((m - q * s1) << 1) | (a1 & 1u); /* < 2 s' < 2^17 */
+    uint64_t s = ((uint64_t)s1 << 16) + q;
+    if ((((uint64_t)u << 16) | a0) < (uint64_t)q * q) {
+        s--;
     }
-    return (uint32_t)res;
+    return (uint32_t)(s >> t);
 }
 
 int64_t pfcw_sqrt_q(int32_t x, int s, pfcw_fx_flags_t *fl)
