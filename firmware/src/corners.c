@@ -28,6 +28,7 @@ _Static_assert(PFCW_CORNERS_MAX_LINES >= PFCW_CORNERS_COARSE_MAX_LINES, "point b
 
 /* the table's constants are unsigned; every use below is signed arithmetic */
 #define K(name) ((int64_t)PFCW_CORNERS_##name)
+#define K32(name) ((int32_t)PFCW_CORNERS_##name)
 #define Q_LEVEL ((int)PFCW_Q_CORNERS_LEVEL_FRAC_BITS)
 #define Q_PX ((int)PFCW_Q_CORNERS_POINT_FRAC_BITS)
 #define Q_POS ((int)PFCW_Q_CORNERS_COORD_FRAC_BITS)
@@ -45,7 +46,7 @@ enum { GREY = 0, BLUE_YELLOW = 1, GREEN = 2, FLAT_BY = 3, FLAT_GREEN = 4 };
 static const int SIDE_CORNERS[4][2] = {{0, 1}, {1, 2}, {3, 2}, {0, 3}}; /* TL, TR, BR, BL indices */
 
 typedef struct {
-    int64_t a, b, c; /* Q30, Q30, Q16 (each fits int32) */
+    int32_t a, b, c; /* Q30, Q30 (unit normal: |a|, |b| <= 2^30), Q16 (saturated to int32 where it is made) */
 } line_t;
 
 typedef struct {
@@ -63,22 +64,20 @@ static int64_t shl(int64_t v, int s)
 static int64_t iabs64(int64_t v) { return v < 0 ? -v : v; }
 static int64_t imax64(int64_t a, int64_t b) { return a > b ? a : b; }
 static int64_t imin64(int64_t a, int64_t b) { return a < b ? a : b; }
+static int32_t iabs32(int32_t v) { return v < 0 ? -v : v; }
+static int32_t imax32(int32_t a, int32_t b) { return a > b ? a : b; }
+static int32_t imin32(int32_t a, int32_t b) { return a < b ? a : b; }
+static int32_t clip32(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
+static uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 
-static int bit_length(uint64_t v)
-{
-    int n = 0;
-    while (v != 0) {
-        v >>= 1;
-        n++;
-    }
-    return n;
-}
+static int bit_length(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
-/* num / den rounded to nearest, ties to even (Python's round, numpy's rint), den > 0 */
-static int64_t round_half_even(int64_t num, int64_t den)
+/* num / den rounded to nearest, ties to even (Python's round, numpy's rint), den > 0; the callers' operands
+ * (ROI sizes times per-mille constants) fit int32 */
+static int32_t round_half_even(int32_t num, int32_t den)
 {
-    int64_t q = num / den;
-    int64_t r = num % den;
+    int32_t q = num / den;
+    int32_t r = num % den;
     if (r < 0) { /* floor division, 0 <= r < den */
         q -= 1;
         r += den;
@@ -89,63 +88,109 @@ static int64_t round_half_even(int64_t num, int64_t den)
     return q;
 }
 
+/* round_half_even(v, ONE_POS) of a Q16 int32 by shifts: floor, then the remainder's 16 bits */
+static int32_t rint_pos(int32_t v)
+{
+    const int32_t q = v >> Q_POS, r = v & (int32_t)(ONE_POS - 1), half = (int32_t)(ONE_POS / 2);
+    return q + (r > half || (r == half && (q & 1) != 0));
+}
+
 static int64_t ceil_pos(int64_t v) { return -((-v) >> Q_POS); }
 static int64_t floor_pos(int64_t v) { return v >> Q_POS; }
 
 /* magnitude shifts towards zero, so that scale(-v) = -scale(v) */
 static int64_t shr_sym(int64_t v, int s) { return v < 0 ? -((-v) >> s) : v >> s; }
 
-/* (vx, vy) / |(vx, vy)| in Q30; false for the zero vector. The pair is scaled by a power of two until the
- * larger magnitude lies in [2^29, 2^30): the norm is exact to 2^-29 and its square stays below 2^61. */
-static int unit(int64_t vx, int64_t vy, pfcw_fx_flags_t *fl, int64_t *ux, int64_t *uy)
+/* pfcw_rshift_round for s >= 1, inline */
+static int64_t rshift_round(int64_t x, int s) { return (x + ((int64_t)1 << (s - 1))) >> s; }
+
+/* pfcw_div_q(v, d, Q_UNIT) for |v| <= d < 2^31: no flag can arise (|v| < 2^32: no DOMAIN; the quotient <=
+ * 2^30: no saturation), so the rounded quotient of |v| 2^30 by d, ties away from zero, with the sign of v */
+static int32_t div_unit(int32_t v, uint32_t d)
 {
-    int64_t m = imax64(iabs64(vx), iabs64(vy));
+    const uint32_t m = v < 0 ? 0u - (uint32_t)v : (uint32_t)v;
+    uint32_t r;
+    uint32_t q = pfcw_udiv64_32(m >> (32 - Q_UNIT), m << Q_UNIT, d, &r); /* m 2^30 / d: m >> 2 < d */
+    q += r >= d - r;
+    return v < 0 ? -(int32_t)q : (int32_t)q;
+}
+
+/* pfcw_div_q(num, den, s, fl), the same value and flags; inline when |den| < 2^32 and |num| 2^s / |den| < 2^32
+ * (then div_round cannot saturate and sat32 decides alone), else the library's */
+static int32_t div_q(int64_t num, int64_t den, int s, pfcw_fx_flags_t *fl)
+{
+    const uint64_t n = magnitude(num), d = magnitude(den);
+    if (den != 0 && (d >> 32) == 0 && n < ((uint64_t)1 << (62 - s)) && ((n << s) >> 32) < d) {
+        const uint64_t ns = n << s;
+        uint32_t q, r;
+        if ((ns >> 32) == 0) {
+            q = (uint32_t)ns / (uint32_t)d;
+            r = (uint32_t)ns - q * (uint32_t)d;
+        } else {
+            q = pfcw_udiv64_32((uint32_t)(ns >> 32), (uint32_t)ns, (uint32_t)d, &r);
+        }
+        const uint64_t qr = (uint64_t)q + (r >= (uint32_t)d - r);
+        if ((num < 0) == (den < 0) || n == 0) {
+            if (qr > (uint64_t)INT32_MAX) {
+                *fl |= PFCW_FX_STATUS_SATURATED;
+                return INT32_MAX;
+            }
+            return (int32_t)qr;
+        }
+        if (qr > (uint64_t)INT32_MAX + 1u) {
+            *fl |= PFCW_FX_STATUS_SATURATED;
+            return INT32_MIN;
+        }
+        return (int32_t)(0 - (uint32_t)qr);
+    }
+    return pfcw_div_q(num, den, s, fl);
+}
+
+/* (vx, vy) / |(vx, vy)| in Q30; false for the zero vector. The pair is scaled by a power of two until the
+ * larger magnitude lies in [2^29, 2^30): the norm is exact to 2^-29 and its square stays below 2^61; the
+ * norm is >= either component, so the divisions raise no flag (div_unit). */
+static int unit(int64_t vx, int64_t vy, int32_t *ux, int32_t *uy)
+{
+    const int64_t m = imax64(iabs64(vx), iabs64(vy));
     if (m == 0) {
         return 0;
     }
-    int bl = bit_length((uint64_t)m);
-    if (bl > 30) {
-        vx = shr_sym(vx, bl - 30);
-        vy = shr_sym(vy, bl - 30);
-    } else {
-        vx = shl(vx, 30 - bl);
-        vy = shl(vy, 30 - bl);
-    }
-    int64_t norm = (int64_t)pfcw_isqrt64((uint64_t)(vx * vx + vy * vy));
-    *ux = pfcw_div_q(vx, norm, Q_UNIT, fl);
-    *uy = pfcw_div_q(vy, norm, Q_UNIT, fl);
+    const int bl = bit_length((uint64_t)m);
+    const int32_t x = (int32_t)(bl > 30 ? shr_sym(vx, bl - 30) : shl(vx, 30 - bl));
+    const int32_t y = (int32_t)(bl > 30 ? shr_sym(vy, bl - 30) : shl(vy, 30 - bl));
+    const uint32_t norm = pfcw_isqrt64((uint64_t)((int64_t)x * x + (int64_t)y * y)); /* in [2^29, 2^30.5) */
+    *ux = div_unit(x, norm);
+    *uy = div_unit(y, norm);
     return 1;
 }
 
 /* heapsort: in place, O(n log n), no recursion */
-#define DEFINE_HEAPSORT(name, T)                                                                             \
-    static void name(T *v, int n)                                                                            \
-    {                                                                                                        \
-        for (int pass = 0; pass < 2; pass++) {                                                               \
-            for (int it = pass == 0 ? n / 2 - 1 : n - 1; pass == 0 ? it >= 0 : it > 0; it--) {              \
-                const int end = pass == 0 ? n : it;                                                          \
-                int root = pass == 0 ? it : 0;                                                               \
-                if (pass == 1) {                                                                             \
-                    const T t = v[0];                                                                        \
-                    v[0] = v[it];                                                                            \
-                    v[it] = t;                                                                               \
-                }                                                                                            \
-                for (int child = 2 * root + 1; child < end; child = 2 * root + 1) {                          \
-                    if (child + 1 < end && v[child + 1] > v[child]) {                                        \
-                        child++;                                                                             \
-                    }                                                                                        \
-                    if (v[root] >= v[child]) {                                                               \
-                        break;                                                                               \
-                    }                                                                                        \
-                    const T t = v[root];                                                                     \
-                    v[root] = v[child];                                                                      \
-                    v[child] = t;                                                                            \
-                    root = child;                                                                            \
-                }                                                                                            \
-            }                                                                                                \
-        }                                                                                                    \
+static void sort_i32(int32_t *v, int n)
+{
+    for (int pass = 0; pass < 2; pass++) {
+        for (int it = pass == 0 ? n / 2 - 1 : n - 1; pass == 0 ? it >= 0 : it > 0; it--) {
+            const int end = pass == 0 ? n : it;
+            int root = pass == 0 ? it : 0;
+            if (pass == 1) {
+                const int32_t t = v[0];
+                v[0] = v[it];
+                v[it] = t;
+            }
+            for (int child = 2 * root + 1; child < end; child = 2 * root + 1) {
+                if (child + 1 < end && v[child + 1] > v[child]) {
+                    child++;
+                }
+                if (v[root] >= v[child]) {
+                    break;
+                }
+                const int32_t t = v[root];
+                v[root] = v[child];
+                v[child] = t;
+                root = child;
+            }
+        }
     }
-DEFINE_HEAPSORT(sort_i32, int32_t)
+}
 
 /* The k-th smallest (0-based) of v[lo..hi) into v[k], the values before it <= it <= those after it (in place:
  * quickselect, Hoare partition about the median of three; the order statistic does not depend on how). */
@@ -203,10 +248,11 @@ static int64_t median2(const int32_t *v, int n)
     return median2_select(s, n);
 }
 
-/* a x + b y + c of a Q12 point in Q16: Q42 products (|a x| < 2^30 x 2^23) rounded by a shift */
-static int64_t residual(const line_t *l, int64_t x, int64_t y)
+/* a x + b y + c of a Q12 point in Q16: Q42 products (|a x| <= 2^30 x 2^31, 32 x 32 -> 64-bit multiplies)
+ * rounded by a shift (rshift_round) */
+static int64_t residual(const line_t *l, int32_t x, int32_t y)
 {
-    return pfcw_rshift_round(l->a * x + l->b * y + shl(l->c, SH_DIST), SH_DIST);
+    return rshift_round((int64_t)l->a * x + (int64_t)l->b * y + shl(l->c, SH_DIST), SH_DIST);
 }
 
 /* ---------------------------------------------------------------- ROI (corners.py step 1) */
@@ -246,54 +292,46 @@ pfcw_corners_status_t pfcw_corners_roi(int32_t x0, int32_t y0, int32_t x1, int32
 
 typedef struct {
     const uint8_t *rgb;
-    int64_t stride, w, h;
+    int32_t stride, w, h; /* ROI sizes and offsets are far inside int32 (CORNERS_MAX_ROI_W x _H) */
 } roi_t;
 
-/* GREY, BLUE_YELLOW, GREEN times 4 (Q2, exact): R + 2G + B, 4B - 2R - 2G, 4G - 2R - 2B */
-static int32_t base_px(const uint8_t *p, int ch)
-{
-    const int32_t R = p[0], G = p[1], B = p[2];
-    if (ch == GREY) {
-        return R + 2 * G + B;
-    }
-    if (ch == BLUE_YELLOW) {
-        return 4 * B - 2 * R - 2 * G;
-    }
-    return 4 * G - 2 * R - 2 * B;
-}
-
-/* ROI coordinates and offsets are far inside int32 (CORNERS_MAX_ROI_W x _H) */
-static int32_t base_value(const roi_t *r, int32_t row, int32_t col, int ch)
-{
-    return base_px(r->rgb + (int32_t)r->stride * row + 3 * col, ch);
-}
+/* GREY, BLUE_YELLOW, GREEN times 4 (Q2, exact) as weights of R, G, B: R + 2G + B, 4B - 2R - 2G, 4G - 2R - 2B */
+static const int8_t WEIGHTS[3][3] = {{1, 2, 1}, {-2, -2, 4}, {-2, 4, -2}};
 
 typedef struct {
     int channel, sign;
     int64_t plate_level, surround_level; /* Q8, sign applied */
-    int64_t mix;                         /* Q24 */
+    int32_t mix;                         /* Q24 (div_q: int32) */
     int64_t score;                       /* diff (Q8) x (interior samples within half the contrast) x weight */
 } chan_t;
 
-/* GREY + k x colour in Q8: (grey4 2^24 + k col4) is Q26 (|.| < 2^37), rounded by a shift to Q8 */
-static int32_t flat_value(int64_t grey4, int64_t col4, int64_t k)
+/* a candidate channel's value in Q8 at pixel p: a base channel's Q2 value times 2^6; a FLAT one GREY + k x
+ * colour, (grey4 2^24 + k col4 + 2^17) >> 18 (Q26 rounded by a shift to Q8) taken as grey4 2^6 + ((k col4 +
+ * 2^17) >> 18): the grey term is a multiple of 2^18, so the floor splits exactly; k col4 is a 32 x 32 -> 64-bit
+ * product (|.| < 2^41), the value |.| <= 256 x 1530 < 2^19 for |k| <= 5 */
+static int32_t cand_value(const uint8_t *p, int flat, const int8_t *wt, int32_t k)
 {
+    const int32_t c4 = wt[0] * p[0] + wt[1] * p[1] + wt[2] * p[2];
+    if (!flat) {
+        return c4 * (1 << (Q_LEVEL - 2));
+    }
     const int sh = Q_MIX + 2 - Q_LEVEL;
-    return (int32_t)((shl(grey4, Q_MIX) + k * col4 + ((int64_t)1 << (sh - 1))) >> sh);
+    const int32_t g4 = p[0] + 2 * p[1] + p[2];
+    return g4 * (1 << (Q_LEVEL - 2)) + (int32_t)(((int64_t)k * c4 + ((int64_t)1 << (sh - 1))) >> sh);
 }
 
 /* a regular subsampling of some rectangles of the ROI (rows y0..y1-1, columns x0..x1-1, every step-th) */
 typedef struct {
-    int64_t rect[4][4];
+    int32_t rect[4][4];
     int nrect;
-    int64_t step;
+    int32_t step;
 } sampleset_t;
 
-static int64_t set_count(const sampleset_t *s)
+static int32_t set_count(const sampleset_t *s)
 {
-    int64_t n = 0;
+    int32_t n = 0;
     for (int i = 0; i < s->nrect; i++) {
-        const int64_t *q = s->rect[i];
+        const int32_t *q = s->rect[i];
         if (q[1] > q[0] && q[3] > q[2]) {
             n += ((q[1] - q[0] - 1) / s->step + 1) * ((q[3] - q[2] - 1) / s->step + 1);
         }
@@ -301,71 +339,68 @@ static int64_t set_count(const sampleset_t *s)
     return n;
 }
 
-/* value of a candidate channel in Q8 at one ROI pixel (|.| <= 256 x 1530 < 2^19 for |k| <= 5) */
-static int32_t cand_value(const roi_t *r, int32_t y, int32_t x, int ch, int64_t k)
-{
-    if (ch == FLAT_BY || ch == FLAT_GREEN) {
-        return flat_value(base_value(r, y, x, GREY), base_value(r, y, x, ch == FLAT_BY ? BLUE_YELLOW : GREEN), k);
-    }
-    return (int32_t)shl(base_value(r, y, x, ch), Q_LEVEL - 2);
-}
-
 #define FOR_SET(s, y, x)                                                                                    \
     for (int ri_ = 0; ri_ < (s)->nrect; ri_++)                                                              \
-        for (int32_t y = (int32_t)(s)->rect[ri_][0]; y < (int32_t)(s)->rect[ri_][1]; y += (int32_t)(s)->step)   \
-            for (int32_t x = (int32_t)(s)->rect[ri_][2]; x < (int32_t)(s)->rect[ri_][3]; x += (int32_t)(s)->step)
+        for (int32_t y = (s)->rect[ri_][0]; y < (s)->rect[ri_][1]; y += (s)->step)                           \
+            for (int32_t x = (s)->rect[ri_][2]; x < (s)->rect[ri_][3]; x += (s)->step)
+
+static const uint8_t *px_at(const roi_t *r, int32_t y, int32_t x) { return r->rgb + r->stride * y + 3 * x; }
 
 /* the set's values of a channel into buf (the samples are read from the ROI, not stored); their count */
-static int fill(const roi_t *r, const sampleset_t *s, int ch, int64_t k, int32_t *buf)
+static int fill(const roi_t *r, const sampleset_t *s, int ch, int32_t k, int32_t *buf)
 {
+    const int flat = ch == FLAT_BY || ch == FLAT_GREEN;
+    const int8_t *wt = WEIGHTS[ch == FLAT_BY ? BLUE_YELLOW : ch == FLAT_GREEN ? GREEN : ch];
     int n = 0;
-    if (ch == FLAT_BY || ch == FLAT_GREEN) {
-        FOR_SET(s, y, x) { buf[n++] = cand_value(r, y, x, ch, k); }
+    if (flat) {
+        FOR_SET(s, y, x) { buf[n++] = cand_value(px_at(r, y, x), 1, wt, k); }
     } else {
-        FOR_SET(s, y, x) { buf[n++] = base_value(r, y, x, ch) * (1 << (Q_LEVEL - 2)); }
+        FOR_SET(s, y, x) { buf[n++] = cand_value(px_at(r, y, x), 0, wt, 0); }
     }
     return n;
 }
 
 /* The candidate channels best first into chans[]; returns their count, or -1 if a sample set would exceed
  * CORNERS_MAX_SAMPLES. Levels are exact medians of the Q2 samples (in Q8). */
-static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t inner[4], int64_t frame_px,
+static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int32_t inner[4], int32_t frame_px,
                          chan_t chans[5])
 {
-    const int64_t h = r->h, w = r->w;
-    const int64_t r0 = inner[0], r1 = inner[1], c0 = inner[2], c1 = imin64(inner[3], w - 1);
-    const int64_t n_lv = K(LEVEL_SAMPLES);
-    const int64_t f = imax64(1, imin64(frame_px, (imin64(h, w) - 1) / 2));
+    const int32_t h = r->h, w = r->w;
+    const int32_t r0 = inner[0], r1 = inner[1], c0 = inner[2], c1 = imin32(inner[3], w - 1);
+    const int32_t n_lv = K32(LEVEL_SAMPLES);
+    const int32_t f = imax32(1, imin32(frame_px, (imin32(h, w) - 1) / 2));
     /* step = max(1, floor(sqrt(area / LEVEL_SAMPLES))) = isqrt(area / LEVEL_SAMPLES), integer division */
     const sampleset_t in = {{{r0, r1 + 1, c0, c1 + 1}}, 1,
-                            imax64(1, (int64_t)pfcw_isqrt64((uint64_t)((r1 - r0 + 1) * (c1 - c0 + 1) / n_lv)))};
+                            imax32(1, (int32_t)pfcw_isqrt64((uint32_t)((r1 - r0 + 1) * (c1 - c0 + 1) / n_lv)))};
     /* the ROI's frame of thickness f: top, bottom (all columns), left, right (the rows between) */
     const sampleset_t ring = {{{0, f, 0, w}, {h - f, h, 0, w}, {f, h - f, 0, f}, {f, h - f, w - f, w}}, 4,
-                              imax64(1, (int64_t)pfcw_isqrt64((uint64_t)(2 * f * (h + w) / n_lv)))};
-    const int64_t n = set_count(&in), m = set_count(&ring);
-    if (n > K(MAX_SAMPLES) || m > K(MAX_SAMPLES)) {
+                              imax32(1, (int32_t)pfcw_isqrt64((uint32_t)(2 * f * (h + w) / n_lv)))};
+    const int32_t n = set_count(&in), m = set_count(&ring);
+    if (n > K32(MAX_SAMPLES) || m > K32(MAX_SAMPLES)) {
         return -1;
     }
     int cand_ch[5], nc = 0;
-    int64_t cand_k[5];
+    int32_t cand_k[5];
     for (int ch = 0; ch < 3; ch++) {
         cand_ch[nc] = ch;
         cand_k[nc++] = 0;
     }
     for (int flat = FLAT_BY; flat <= FLAT_GREEN; flat++) {
-        const int colour = flat == FLAT_BY ? BLUE_YELLOW : GREEN;
-        int64_t sg = 0, sx = 0, sxx = 0, sgx = 0;
+        const int8_t *wt = WEIGHTS[flat == FLAT_BY ? BLUE_YELLOW : GREEN];
+        int32_t sg = 0, sx = 0; /* n <= 2^13 samples of |.| <= 1020 */
+        int64_t sxx = 0, sgx = 0;
         FOR_SET(&in, y, x)
         {
-            const int64_t g = base_value(r, y, x, GREY), c = base_value(r, y, x, colour);
+            const uint8_t *p = px_at(r, y, x);
+            const int32_t g = p[0] + 2 * p[1] + p[2], c = wt[0] * p[0] + wt[1] * p[1] + wt[2] * p[2];
             sg += g;
             sx += c;
-            sxx += c * c;
+            sxx += c * c; /* < 2^20 each */
             sgx += g * c;
         }
         /* n^2 var and n^2 cov in Q4 (Q2 squared); n <= 2^13, |x| <= 1020: below 2^47 */
-        const int64_t var_n2 = n * sxx - sx * sx;
-        const int64_t cov_n2 = n * sgx - sg * sx;
+        const int64_t var_n2 = n * sxx - (int64_t)sx * sx;
+        const int64_t cov_n2 = n * sgx - (int64_t)sg * sx;
         const int64_t spread = K(MIN_COLOUR_SPREAD);
         if (var_n2 < spread * spread * 16 * n * n) {
             continue;
@@ -381,15 +416,17 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t 
         }
         pfcw_fx_flags_t kfl = 0;
         cand_ch[nc] = flat;
-        cand_k[nc++] = pfcw_div_q(num >> sh, var_n2 >> sh, Q_MIX, &kfl);
+        cand_k[nc++] = div_q(num >> sh, var_n2 >> sh, Q_MIX, &kfl);
     }
-    const int64_t kq = imin64(m - 1, K(SURROUND_PCT) * m / 100); /* = int(0.8 m) for every m */
+    const int32_t kq = imin32(m - 1, K32(SURROUND_PCT) * m / 100); /* = int(0.8 m) for every m */
     int32_t *buf = wk->u.sort;
     for (int c = 0; c < nc; c++) {
         const int ch = cand_ch[c];
-        const int64_t k = cand_k[c];
-        const int64_t p = pfcw_rshift_round(median2_select(buf, fill(r, &in, ch, k, buf)), 1);
-        const int64_t q = pfcw_rshift_round(median2_select(buf, fill(r, &ring, ch, k, buf)), 1);
+        const int32_t k = cand_k[c];
+        const int flat = ch == FLAT_BY || ch == FLAT_GREEN;
+        const int8_t *wt = WEIGHTS[ch == FLAT_BY ? BLUE_YELLOW : ch == FLAT_GREEN ? GREEN : ch];
+        const int64_t p = rshift_round(median2_select(buf, fill(r, &in, ch, k, buf)), 1);
+        const int64_t q = rshift_round(median2_select(buf, fill(r, &ring, ch, k, buf)), 1);
         const int64_t cst = iabs64(p - q);
         const int sign = p >= q ? 1 : -1;
         /* the kq-th smallest of sign x ring (buf holds the ring, partitioned about m / 2) */
@@ -399,8 +436,9 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t 
         const int64_t worst = sign > 0 ? kth : -(int64_t)kth;
         int64_t n_far = n;
         if (cst > 0) {
-            n_far = 0;
-            FOR_SET(&in, y, x) { n_far += 2 * iabs64(cand_value(r, y, x, ch, k) - p) > cst; }
+            int32_t far = 0;
+            FOR_SET(&in, y, x) { far += 2 * iabs64(cand_value(px_at(r, y, x), flat, wt, k) - p) > cst; }
+            n_far = far;
         }
         const int64_t weight = ch == GREY ? 1 : K(COLOUR_WEIGHT);
         const chan_t cc = {ch, sign, sign * p, sign * q, k, imax64(0, sign * p - worst) * (n - n_far) * weight};
@@ -415,42 +453,57 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int64_t 
     return nc;
 }
 
-/* sign x channel over the ROI into plane, rounded half to even to integer levels (as np.rint); the base
- * channels in int32 (|4 x level| <= 2040), the FLAT mix in int64 (Q26) */
+/* sign x channel over the ROI into plane, rounded half to even to integer levels (as np.rint). Base channels:
+ * v = sign x Q2 value (|v| <= 2040), rint(v / 4) = (v + 1 + (bit 2 of v)) >> 2. FLAT: v = sign (grey4 2^24 +
+ * mix col4) (Q26) split as T 2^24 + low with T = sign grey4 + floor(X / 2^24), X = sign col4 mix (a 32 x 32
+ * -> 64-bit product), 0 <= low < 2^24: floor(v / 2^26) = T >> 2 and the remainder is (T & 3) 2^24 + low, above
+ * half iff T & 3 == 3 or (T & 3 == 2 and low > 0), half iff T & 3 == 2 and low == 0 (then to even). */
 static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
 {
     const int flat = cc->channel == FLAT_BY || cc->channel == FLAT_GREEN;
-    const int col = cc->channel == FLAT_BY ? BLUE_YELLOW : GREEN;
-    const int32_t h = (int32_t)r->h, w = (int32_t)r->w, sign = cc->sign;
+    const int8_t *wt = WEIGHTS[cc->channel == FLAT_BY ? BLUE_YELLOW : cc->channel == FLAT_GREEN ? GREEN : cc->channel];
+    const int32_t h = r->h, w = r->w, sign = cc->sign;
+    const int32_t wr = sign * wt[0], wg = sign * wt[1], wb = sign * wt[2];
     for (int32_t y = 0; y < h; y++) {
-        const uint8_t *p = r->rgb + (int32_t)r->stride * y;
+        const uint8_t *p = r->rgb + r->stride * y;
         int16_t *o = plane + y * w;
         if (flat) {
-            const int s = Q_MIX + 2;
-            const int64_t half = (int64_t)1 << (s - 1);
-            for (int32_t x = 0; x < w; x++) {
-                const int64_t v = sign * (shl(base_px(p + 3 * x, GREY), Q_MIX) + cc->mix * base_px(p + 3 * x, col));
-                int64_t q = v >> s;
-                const int64_t rem = v - shl(q, s);
-                if (rem > half || (rem == half && (q & 1) != 0)) {
-                    q++;
-                }
-                o[x] = (int16_t)q;
+            const int32_t mix = cc->mix, gs = sign;
+            for (int32_t x = 0; x < w; x++, p += 3) {
+                const int64_t X = (int64_t)(wr * p[0] + wg * p[1] + wb * p[2]) * mix;
+                const int32_t t = gs * (p[0] + 2 * p[1] + p[2]) + (int32_t)(X >> Q_MIX);
+                const int32_t low = (int32_t)(X & (((int64_t)1 << Q_MIX) - 1));
+                const int32_t q = t >> 2, t3 = t & 3;
+                o[x] = (int16_t)(q + (t3 == 3 || (t3 == 2 && (low != 0 || (q & 1) != 0))));
             }
         } else {
-            const int ch = cc->channel;
-            for (int32_t x = 0; x < w; x++) {
-                const int32_t v = sign * base_px(p + 3 * x, ch);
-                int32_t q = v >> 2;
-                const int32_t rem = v & 3;
-                q += rem > 2 || (rem == 2 && (q & 1) != 0);
-                o[x] = (int16_t)q;
+            for (int32_t x = 0; x < w; x++, p += 3) {
+                const int32_t v = wr * p[0] + wg * p[1] + wb * p[2];
+                o[x] = (int16_t)((v + 1 + ((v >> 2) & 1)) >> 2);
             }
         }
     }
 }
 
 /* ---------------------------------------------------------------- closing (morph.py) */
+
+/* k = 3 along one line of n >= 2 samples step apart, in place: the left neighbour's old value carried along */
+#define DEFINE_RUN3(name, OP)                                                                                \
+    static void name(int16_t *v, int32_t n, int32_t step)                                                    \
+    {                                                                                                        \
+        int32_t left = v[0], here = v[0];                                                                    \
+        int32_t j = 0;                                                                                       \
+        for (int32_t i = 0; i < n - 1; i++, j += step) {                                                     \
+            const int32_t right = v[j + step];                                                               \
+            const int32_t best = left OP here ? left : here;                                                 \
+            v[j] = (int16_t)(best OP right ? best : right);                                                  \
+            left = here;                                                                                     \
+            here = right;                                                                                    \
+        }                                                                                                    \
+        v[j] = (int16_t)(left OP here ? left : here);                                                        \
+    }
+DEFINE_RUN3(run3_max, >)
+DEFINE_RUN3(run3_min, <)
 
 #define EXT(a, b) (take_max ? ((a) > (b) ? (a) : (b)) : ((a) < (b) ? (a) : (b)))
 
@@ -467,16 +520,12 @@ static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, 
     const int32_t step = along_rows ? 1 : w, lstep = along_rows ? w : 1;
     for (int32_t l = 0; l < lines; l++) {
         int16_t *v = img + l * lstep;
-        if (k == 3 && n >= 2) { /* the common case: in place, the left neighbour's old value carried along */
-            int16_t left = v[0], here = v[0];
-            for (int32_t i = 0; i < n - 1; i++) {
-                const int16_t right = v[(i + 1) * step];
-                int16_t best = EXT(left, here);
-                v[i * step] = EXT(best, right);
-                left = here;
-                here = right;
+        if (k == 3 && n >= 2) { /* the common case */
+            if (take_max) {
+                run3_max(v, n, step);
+            } else {
+                run3_min(v, n, step);
             }
-            v[(n - 1) * step] = EXT(left, here);
             continue;
         }
         if (k <= 5 || n <= k) {
@@ -529,20 +578,19 @@ static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, 
 #undef EXT
 
 /* grey closing of the plane with a k x k square: row max, column max, row min, column min */
-static void close_plane(pfcw_corners_work_t *wk, int64_t h, int64_t w, int64_t k)
+static void close_plane(pfcw_corners_work_t *wk, int32_t h, int32_t w, int32_t k)
 {
-    const int32_t hh = (int32_t)h, ww = (int32_t)w, kk = (int32_t)k;
     int16_t *g = wk->line, *e = wk->line + sizeof wk->line / sizeof wk->line[0] / 2;
-    running(wk->u.plane, g, e, hh, ww, kk, 1, 1);
-    running(wk->u.plane, g, e, hh, ww, kk, 0, 1);
-    running(wk->u.plane, g, e, hh, ww, kk, 1, 0);
-    running(wk->u.plane, g, e, hh, ww, kk, 0, 0);
+    running(wk->u.plane, g, e, h, w, k, 1, 1);
+    running(wk->u.plane, g, e, h, w, k, 0, 1);
+    running(wk->u.plane, g, e, h, w, k, 1, 0);
+    running(wk->u.plane, g, e, h, w, k, 0, 0);
 }
 
 /* max(3, 2 round(0.5 (frac bh - 1)) + 1), round half to even on the exact rational */
-static int64_t closing_size(int64_t bh)
+static int32_t closing_size(int32_t bh)
 {
-    return imax64(3, 2 * round_half_even(K(CLOSING_FRAC_PM) * bh - 1000, 2000) + 1);
+    return imax32(3, 2 * round_half_even(K32(CLOSING_FRAC_PM) * bh - 1000, 2000) + 1);
 }
 
 /* ---------------------------------------------------------------- line fits (linefit.py) */
@@ -572,14 +620,14 @@ static int fit_line_tls(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_fla
     }
     int64_t A = n * sxx - sx * sx, B = n * syy - sy * sy, C = n * sxy - sx * sy;
     int64_t h2 = A - B, c2 = 2 * C;
-    int64_t ux, uy;
+    int32_t ux, uy;
     int64_t m = imax64(iabs64(h2), iabs64(c2));
     if (m == 0) {
         if (A + B <= 0) {
             return 0;
         }
-        ux = A >= B ? (int64_t)1 << Q_UNIT : 0;
-        uy = A >= B ? 0 : (int64_t)1 << Q_UNIT;
+        ux = A >= B ? (int32_t)1 << Q_UNIT : 0;
+        uy = A >= B ? 0 : (int32_t)1 << Q_UNIT;
     } else {
         /* hypot of the pair scaled into [2^29, 2^30): squares below 2^61 */
         int s = bit_length((uint64_t)m) - 30;
@@ -587,7 +635,7 @@ static int fit_line_tls(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_fla
         int64_t cc = s > 0 ? shr_sym(c2, s) : shl(c2, -s);
         int64_t hyp = (int64_t)pfcw_isqrt64((uint64_t)(hh * hh + cc * cc));
         int64_t vx = hh >= 0 ? hh + hyp : cc, vy = hh >= 0 ? cc : hyp - hh;
-        if (!unit(vx, vy, fl, &ux, &uy)) {
+        if (!unit(vx, vy, &ux, &uy)) {
             return 0;
         }
     }
@@ -630,14 +678,16 @@ static int line_through_half_medians(const int32_t *xs, const int32_t *ys, int n
         hx[i] = xs[order[n - half + i]];
         hy[i] = ys[order[n - half + i]];
     }
-    int64_t ax = median2(lx, half), ay = median2(ly, half), bx = median2(hx, half), by = median2(hy, half); /* Q13 */
-    int64_t ux, uy;
-    if (!unit(bx - ax, by - ay, fl, &ux, &uy)) {
+    /* the medians fill their copies in place (no further copy) */
+    int64_t ax = median2_select(lx, half), ay = median2_select(ly, half), bx = median2_select(hx, half),
+            by = median2_select(hy, half); /* Q13 */
+    int32_t ux, uy;
+    if (!unit(bx - ax, by - ay, &ux, &uy)) {
         return 0;
     }
     out->a = -uy;
     out->b = ux;
-    out->c = pfcw_sat32(-pfcw_rshift_round(out->a * ax + out->b * ay, SH_DIST + 1), fl); /* Q30 x Q13 -> Q16 */
+    out->c = pfcw_sat32(-rshift_round((int64_t)out->a * ax + (int64_t)out->b * ay, SH_DIST + 1), fl); /* Q30 x Q13 */
     return 1;
 }
 
@@ -689,8 +739,8 @@ static int fit_line_trimmed(const int32_t *xs, const int32_t *ys, int n, int ite
             }
         }
         /* sigma = 1.4826 median |r| (Q17 x Q16 -> Q16); threshold k max(sigma, floor) (Q16 x Q8 -> Q16) */
-        int64_t sigma = pfcw_rshift_round(median2(kx, nkeep) * K(MAD_SIGMA_Q16), Q_DIST + 1);
-        int64_t thr = pfcw_rshift_round(imax64(sigma, K(SIGMA_FLOOR_Q16)) * K(TRIM_K_Q8), 8);
+        int64_t sigma = rshift_round(median2_select(kx, nkeep) * K(MAD_SIGMA_Q16), Q_DIST + 1);
+        int64_t thr = rshift_round(imax64(sigma, K(SIGMA_FLOOR_Q16)) * K(TRIM_K_Q8), 8);
         int cnt = 0;
         for (int i = 0; i < n; i++) {
             nk[i] = (int64_t)r[i] <= thr;
@@ -730,13 +780,13 @@ static int fit_line_trimmed(const int32_t *xs, const int32_t *ys, int n, int ite
  * Q60 (<= 2^61) rounded to Q30 for the divisions; numerators Q46 (< 2^59); clamped to +-CORNERS_MAX_COORD. */
 static int intersect(const line_t *l1, const line_t *l2, pfcw_fx_flags_t *fl, pt_t *out)
 {
-    int64_t det = l1->a * l2->b - l1->b * l2->a;
+    int64_t det = (int64_t)l1->a * l2->b - (int64_t)l1->b * l2->a;
     if (iabs64(det) < shl(K(MIN_SIN_Q30), Q_UNIT)) {
         return 0;
     }
-    int64_t d30 = pfcw_rshift_round(det, Q_UNIT);
-    int64_t x = pfcw_div_round(l1->b * l2->c - l2->b * l1->c, d30, fl);
-    int64_t y = pfcw_div_round(l2->a * l1->c - l1->a * l2->c, d30, fl);
+    int64_t d30 = rshift_round(det, Q_UNIT);
+    int64_t x = pfcw_div_round((int64_t)l1->b * l2->c - (int64_t)l2->b * l1->c, d30, fl);
+    int64_t y = pfcw_div_round((int64_t)l2->a * l1->c - (int64_t)l1->a * l2->c, d30, fl);
     out->x = imax64(-K(MAX_COORD), imin64(K(MAX_COORD), x));
     out->y = imax64(-K(MAX_COORD), imin64(K(MAX_COORD), y));
     return 1;
@@ -745,14 +795,14 @@ static int intersect(const line_t *l1, const line_t *l2, pfcw_fx_flags_t *fl, pt
 /* ---------------------------------------------------------------- coarse outline (coarse.py) */
 
 /* y (Q16) of the line at integer x: -(a x + c) / b, the numerator in Q30 (div_q's range) */
-static int64_t y_at(const line_t *l, int64_t x, pfcw_fx_flags_t *fl)
+static int32_t y_at(const line_t *l, int64_t x, pfcw_fx_flags_t *fl)
 {
-    return pfcw_div_q(-(l->a * x + shl(l->c, Q_UNIT - Q_DIST)), l->b, Q_POS, fl);
+    return div_q(-(l->a * x + shl(l->c, Q_UNIT - Q_DIST)), l->b, Q_POS, fl);
 }
 
-static int64_t x_at(const line_t *l, int64_t y, pfcw_fx_flags_t *fl)
+static int32_t x_at(const line_t *l, int64_t y, pfcw_fx_flags_t *fl)
 {
-    return pfcw_div_q(-(l->b * y + shl(l->c, Q_UNIT - Q_DIST)), l->a, Q_POS, fl);
+    return div_q(-(l->b * y + shl(l->c, Q_UNIT - Q_DIST)), l->a, Q_POS, fl);
 }
 
 /* a run of integer scan lines first..first+count-1, evenly subsampled to at most max_lines (pos[round(
@@ -801,74 +851,76 @@ static int rows_between(int64_t lo, int64_t hi, int64_t skip_pm2, int64_t size, 
 typedef struct {
     const int16_t *img; /* the closed channel, or NULL: |2B - R - G| read from the ROI pixels (step 4b) */
     const roi_t *rgb;
-    int64_t h, w;
-    int16_t *prof; /* one fine-pass profile (the work area's line buffer: max(w, h) samples at least) */
+    int32_t h, w;
+    int16_t *prof; /* one fine-pass profile (the work area's line buffer: 2 max(w, h) samples) */
 } plane_t;
 
 static int32_t plane_at(const plane_t *p, int32_t y, int32_t x)
 {
     if (p->img == NULL) {
-        const uint8_t *px = p->rgb->rgb + (int32_t)p->rgb->stride * y + 3 * x;
+        const uint8_t *px = px_at(p->rgb, y, x);
         const int32_t v = 2 * (int32_t)px[2] - px[0] - px[1];
         return v < 0 ? -v : v;
     }
-    return p->img[y * (int32_t)p->w + x];
+    return p->img[y * p->w + x];
 }
 
-/* sample k of the profile along column (vertical) or row `fixed` from index start by step, clipped (ROI
- * coordinates and profile indices are far inside int32) */
-static int32_t clip32(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
-
-static int32_t sample(const plane_t *p, int vertical, int64_t fixed, int64_t start, int64_t step, int64_t k)
+/* sample k of the profile along row `fixed` from column start by step, clipped (ROI coordinates and profile
+ * indices are far inside int32) */
+static int32_t sample_row(const plane_t *p, int32_t fixed, int32_t start, int32_t step, int32_t k)
 {
-    const int32_t n = (int32_t)(vertical ? p->h : p->w);
-    int32_t i = (int32_t)start + (int32_t)step * (int32_t)k;
-    i = i < 0 ? 0 : i > n - 1 ? n - 1 : i;
-    return vertical ? plane_at(p, i, (int32_t)fixed) : plane_at(p, (int32_t)fixed, i);
+    return plane_at(p, fixed, clip32(start + step * k, 0, p->w - 1));
 }
 
 typedef struct {
-    int64_t scale, contrast, surround; /* scale px; levels Q8 */
+    int32_t scale;             /* px */
+    int64_t contrast, surround; /* levels Q8 */
 } coarse_levels_t;
 
 /* Innermost strong split e in [scale, hi] of one profile pr[0 .. hi + scale) (see the twin's box_step): R(e) =
  * S_in - S_out (scale x the float's difference of means, exact), a local maximum, >= BOX_REL of the largest,
  * outer box like surround; returns whether it was found and reaches the minimum response, and e. Box sums of
- * int16 levels over scale <= 2^11 samples fit int32. */
-static int box_step(const int16_t *pr, int64_t hi, const coarse_levels_t *lv, int64_t *e_out)
+ * int16 levels over scale <= 2^11 samples fit int32; the per-mille comparisons are 64-bit. */
+static int box_step(const int16_t *pr, int32_t hi, const coarse_levels_t *lv, int32_t *e_out)
 {
-    const int32_t scale = (int32_t)lv->scale, ne = (int32_t)hi - scale + 1;
+    const int32_t scale = lv->scale, ne = hi - scale + 1;
     const int64_t out_max = scale * (1000 * lv->surround + K(SURROUND_FRAC_PM) * lv->contrast);
+    int32_t s_out = 0, s_in = 0;
+    for (int32_t k = 0; k < scale; k++) {
+        s_out += pr[k];
+        s_in += pr[scale + k];
+    }
     /* two passes over the sliding box sums (no buffer): the largest response, then the decisions */
-    int32_t rmax = INT32_MIN, best = -1, best_r = 0;
-    for (int pass = 0; pass < 2; pass++) {
-        int32_t s_out = 0, s_in = 0;
-        for (int32_t k = 0; k < scale; k++) {
-            s_out += pr[k];
-            s_in += pr[scale + k];
+    int32_t rmax = INT32_MIN;
+    {
+        int32_t so = s_out, si = s_in;
+        rmax = si - so;
+        for (int32_t e = scale; e < hi; e++) { /* slide both boxes by one sample */
+            so += pr[e] - pr[e - scale];
+            si += pr[e + scale] - pr[e];
+            rmax = si - so > rmax ? si - so : rmax;
         }
-        int32_t prev = 0, cur = s_in - s_out, out_cur = s_out;
-        for (int32_t i = 0; i < ne; i++) {
-            const int32_t e = scale + i;
-            int32_t next = 0, out_next = 0;
-            if (i + 1 < ne) { /* slide both boxes by one sample */
-                s_out += pr[e] - pr[e - scale];
-                s_in += pr[e + scale] - pr[e];
-                next = s_in - s_out;
-                out_next = s_out;
-            }
-            if (pass == 0) {
-                rmax = cur > rmax ? cur : rmax;
-            } else if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next))
-                       && 1000 * (int64_t)cur >= K(BOX_REL_PM) * rmax
-                       && ((int64_t)1000 << Q_LEVEL) * out_cur <= out_max) {
-                best = i;
-                best_r = cur;
-            }
-            prev = cur;
-            cur = next;
-            out_cur = out_next;
+    }
+    const int64_t rel = K(BOX_REL_PM) * rmax, out_lim = out_max;
+    int32_t best = -1, best_r = 0;
+    int32_t prev = 0, cur = s_in - s_out, out_cur = s_out;
+    for (int32_t i = 0; i < ne; i++) {
+        const int32_t e = scale + i;
+        int32_t next = 0, out_next = 0;
+        if (i + 1 < ne) {
+            s_out += pr[e] - pr[e - scale];
+            s_in += pr[e + scale] - pr[e];
+            next = s_in - s_out;
+            out_next = s_out;
         }
+        if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next)) && 1000 * (int64_t)cur >= rel
+            && ((int64_t)1000 << Q_LEVEL) * out_cur <= out_lim) {
+            best = i;
+            best_r = cur;
+        }
+        prev = cur;
+        cur = next;
+        out_cur = out_next;
     }
     if (best < 0) {
         return 0;
@@ -879,44 +931,42 @@ static int box_step(const int16_t *pr, int64_t hi, const coarse_levels_t *lv, in
 
 /* scan lines from index outer to inner: those with a strong split and its coordinate (Q12, on the half pixel).
  * Each profile is read once into pr (2 max(w, h) samples: hi + scale <= 1.4 max(w, h)). */
-static int coarse_splits(const plane_t *pl, int16_t *pr, const int32_t *lines, int nl, int64_t outer, int64_t inner,
+static int coarse_splits(const plane_t *pl, int16_t *pr, const int32_t *lines, int nl, int32_t outer, int32_t inner,
                          int vertical, const coarse_levels_t *lv, int32_t *fixed, int32_t *coord)
 {
-    const int64_t step = inner >= outer ? 1 : -1;
-    const int64_t start = outer - step * lv->scale;
-    const int64_t hi = lv->scale + iabs64(inner - outer);
-    const int32_t len = (int32_t)(hi + lv->scale), n_px = (int32_t)(vertical ? pl->h : pl->w);
-    const int32_t stride = vertical ? (int32_t)pl->w : 1;
+    const int32_t step = inner >= outer ? 1 : -1;
+    const int32_t start = outer - step * lv->scale;
+    const int32_t hi = lv->scale + iabs32(inner - outer);
+    const int32_t len = hi + lv->scale, n_px = vertical ? pl->h : pl->w;
+    const int32_t stride = vertical ? pl->w : 1;
     int n = 0;
     for (int i = 0; i < nl; i++) {
-        const int16_t *src = pl->img + (vertical ? lines[i] : lines[i] * (int32_t)pl->w);
+        const int16_t *src = pl->img + (vertical ? lines[i] : lines[i] * pl->w);
         for (int32_t k = 0; k < len; k++) {
-            int32_t j = (int32_t)start + (int32_t)step * k;
-            j = j < 0 ? 0 : j > n_px - 1 ? n_px - 1 : j;
-            pr[k] = src[j * stride];
+            pr[k] = src[clip32(start + step * k, 0, n_px - 1) * stride];
         }
-        int64_t e;
+        int32_t e;
         if (box_step(pr, hi, lv, &e)) {
-            fixed[n] = (int32_t)shl(lines[i], Q_PX);
-            coord[n++] = (int32_t)(shl(start, Q_PX) + step * (shl(e, Q_PX) - ONE_PX / 2));
+            fixed[n] = lines[i] * (int32_t)ONE_PX;
+            coord[n++] = start * (int32_t)ONE_PX + step * (e * (int32_t)ONE_PX - (int32_t)ONE_PX / 2);
         }
     }
     return n;
 }
 
 /* coarse top, right, bottom, left (ROI coordinates); 0 means NO_EDGES */
-static int coarse_outline(const plane_t *pl, int16_t *pr, const int64_t box[4], const coarse_levels_t *lv,
+static int coarse_outline(const plane_t *pl, int16_t *pr, const int32_t box[4], const coarse_levels_t *lv,
                           pfcw_fx_flags_t *fl, line_t lines[4])
 {
-    const int64_t h = pl->h, w = pl->w;
-    const int64_t x0 = box[0], y0 = box[1], x1 = box[2], y1 = box[3];
-    const int64_t bw = x1 - x0 + 1;
-    const int64_t yc = (y0 + y1) / 2, xc = (x0 + x1) / 2;
+    const int32_t h = pl->h, w = pl->w;
+    const int32_t x0 = box[0], y0 = box[1], x1 = box[2], y1 = box[3];
+    const int32_t bw = x1 - x0 + 1;
+    const int32_t yc = (y0 + y1) / 2, xc = (x0 + x1) / 2;
     const int minp = (int)K(MIN_POINTS_LR);
     const int it = (int)K(COARSE_TRIM_ITERATIONS);
-    const int64_t mid = K(COARSE_MIDDLE_PM);
-    const int64_t skip = round_half_even((1000 - mid) * bw, 2000);
-    int64_t first = imax64(x0 + skip, 0), last = imin64(x1 - skip, w - 1);
+    const int32_t mid = K32(COARSE_MIDDLE_PM);
+    const int32_t skip = round_half_even((1000 - mid) * bw, 2000);
+    int32_t first = imax32(x0 + skip, 0), last = imin32(x1 - skip, w - 1);
     int32_t cols[PFCW_CORNERS_COARSE_MAX_LINES];
     int ncols = subsample(first, last - first + 1, (int)PFCW_CORNERS_COARSE_MAX_LINES, cols);
     if (yc < 2 || h - 1 - yc < 2 || xc < 2 || w - 1 - xc < 2 || ncols < minp) {
@@ -927,7 +977,7 @@ static int coarse_outline(const plane_t *pl, int16_t *pr, const int64_t box[4], 
     for (int k = 0; k < 2; k++) { /* top, bottom */
         int n = coarse_splits(pl, pr, cols, ncols, k == 0 ? 0 : h - 1, yc, 1, lv, fa, fb);
         if (!fit_line_trimmed(fa, fb, n, it, minp, NULL, 0, fl, &fit)
-            || iabs64(fit.line.b) < K(COARSE_MIN_NORMAL_Q30)) {
+            || iabs32(fit.line.b) < K32(COARSE_MIN_NORMAL_Q30)) {
             return 0;
         }
         lines[k == 0 ? TOP : BOTTOM] = fit.line;
@@ -935,7 +985,7 @@ static int coarse_outline(const plane_t *pl, int16_t *pr, const int64_t box[4], 
     int32_t rows[2][PFCW_CORNERS_COARSE_MAX_LINES];
     int nrows[2];
     for (int k = 0; k < 2; k++) { /* left (x0), right (x1) */
-        const int64_t xb = k == 0 ? x0 : x1;
+        const int32_t xb = k == 0 ? x0 : x1;
         int64_t yt = y_at(&lines[TOP], xb, fl), yb = y_at(&lines[BOTTOM], xb, fl);
         nrows[k] = rows_between(imin64(yt, yb), imax64(yt, yb), 1000 - mid, h, minp,
                                 (int)PFCW_CORNERS_COARSE_MAX_LINES, rows[k]);
@@ -944,9 +994,10 @@ static int coarse_outline(const plane_t *pl, int16_t *pr, const int64_t box[4], 
         }
     }
     const line_t *t = &lines[TOP], *b = &lines[BOTTOM];
-    const int64_t dot = t->a * b->a + t->b * b->b;
-    int64_t ux, uy;
-    int have_u = dot >= 0 ? unit(t->a + b->a, t->b + b->b, fl, &ux, &uy) : unit(t->a - b->a, t->b - b->b, fl, &ux, &uy);
+    const int64_t dot = (int64_t)t->a * b->a + (int64_t)t->b * b->b;
+    int32_t ux, uy;
+    int have_u = dot >= 0 ? unit((int64_t)t->a + b->a, (int64_t)t->b + b->b, &ux, &uy)
+                          : unit((int64_t)t->a - b->a, (int64_t)t->b - b->b, &ux, &uy);
     int64_t yt = y_at(t, xc, fl), yb = y_at(b, xc, fl);
     /* tol = max(1 px, 0.1 |yb - yt|): corners_coord has corners_dist's 16 bits */
     int64_t tol = imax64((int64_t)1 << Q_DIST, pfcw_div_round(iabs64(yb - yt) * K(COARSE_TOL_PM), 1000, fl));
@@ -959,11 +1010,11 @@ static int coarse_outline(const plane_t *pl, int16_t *pr, const int64_t box[4], 
             st.a = uy;
             st.b = -ux;
             int64_t mx2 = median2(fb, n), my2 = median2(fa, n); /* Q13 */
-            st.c = pfcw_sat32(-pfcw_rshift_round(st.a * mx2 + st.b * my2, SH_DIST + 1), fl);
+            st.c = pfcw_sat32(-rshift_round((int64_t)st.a * mx2 + (int64_t)st.b * my2, SH_DIST + 1), fl);
             stp = &st;
         }
         if (!fit_line_trimmed(fb, fa, n, it, minp, stp, tol, fl, &fit)
-            || iabs64(fit.line.a) < K(COARSE_MIN_NORMAL_Q30)) {
+            || iabs32(fit.line.a) < K32(COARSE_MIN_NORMAL_Q30)) {
             return 0;
         }
         lines[k == 0 ? LEFT : RIGHT] = fit.line;
@@ -973,73 +1024,84 @@ static int coarse_outline(const plane_t *pl, int16_t *pr, const int64_t box[4], 
 
 /* ---------------------------------------------------------------- fine pass (edges.py refine_step) */
 
+/* how far the tests read around a candidate k: D and its neighbours k - 2 .. k + 2, `ahead` to k + 2 +
+ * AHEAD_SLACK, the positive run k - HALF_WINDOW .. k + HALF_WINDOW */
+#define READ_LO ((int32_t)(K(HALF_WINDOW) > 2 ? K(HALF_WINDOW) : 2))
+#define READ_HI ((int32_t)(K(HALF_WINDOW) > 2 + K(AHEAD_SLACK) ? K(HALF_WINDOW) : 2 + K(AHEAD_SLACK)))
+/* the profile buffer holds n_px + 1 + READ_LO + READ_HI <= 2 max(w, h) samples: max(w, h) >= MIN_BOX_W */
+_Static_assert(1 + READ_LO + READ_HI <= (int)PFCW_CORNERS_MIN_BOX_W, "fine-pass profile fits the line buffer");
+
 /* Sub-pixel border (Q12 samples from the profile start) near `expected` (Q16) within `radius` (Q16), on a
- * profile of n samples (see the twin): the outermost strong local maximum of D[k] = p[k+1] - p[k-1] leading
- * into plate level, then the centroid of the positive forward differences around it. */
-static int refine_step(const plane_t *pl, int vertical, int64_t fixed, int64_t start, int64_t step, int64_t n,
+ * profile p[k] = plane[clip(start + step k)] (step +-1) of n samples (see the twin): the outermost strong local
+ * maximum of D[k] = p[k+1] - p[k-1] leading into plate level, then the centroid of the positive forward
+ * differences around it. Where start + step k leaves the ROI the profile is constant; a k whose p[k-2 .. k+1]
+ * are all equal fails the local-maximum test (D = 0, not > 0), so only k in [kA, kB + 1] are tried, kA..kB the
+ * k inside the ROI, and the profile is read once for them and the samples the tests reach. */
+static int refine_step(const plane_t *pl, int vertical, int32_t fixed, int32_t start, int32_t step, int32_t n,
                        int64_t expected, int64_t radius, int64_t min_pm_c, int64_t level_x2, pfcw_fx_flags_t *fl,
                        int64_t *at)
 {
-    const int64_t lo = imax64(2, ceil_pos(expected - radius)), hi = imin64(n - 3, floor_pos(expected + radius));
-    if (lo > hi) {
+    const int64_t lo64 = imax64(2, ceil_pos(expected - radius)), hi64 = imin64(n - 3, floor_pos(expected + radius));
+    const int32_t n_px = vertical ? pl->h : pl->w;
+    const int32_t ka = step > 0 ? -start : start - (n_px - 1), kb = ka + n_px - 1;
+    if (lo64 > hi64 || lo64 > kb + 1 || hi64 < ka) {
         return 0;
     }
-    /* the profile read once: the ROI samples j in [jlo, jhi] that the clipped indices start + step k reach */
-    const int32_t n_px = (int32_t)(vertical ? pl->h : pl->w), s0 = (int32_t)start, st = (int32_t)step;
-    int32_t ja = s0, jb = s0 + st * (int32_t)(n - 1);
-    ja = ja < 0 ? 0 : ja > n_px - 1 ? n_px - 1 : ja;
-    jb = jb < 0 ? 0 : jb > n_px - 1 ? n_px - 1 : jb;
-    const int32_t jlo = ja < jb ? ja : jb, jhi = ja < jb ? jb : ja;
+    const int32_t lo = (int32_t)imax64(lo64, ka), hi = (int32_t)imin64(hi64, kb + 1);
+    /* samples b0 .. b1 of the profile into pr[0 .. b1 - b0] (within 0 .. n - 1: lo >= 2, hi <= n - 3) */
+    const int32_t b0 = imax32(0, lo - READ_LO), b1 = imin32(n - 1, hi + READ_HI);
     int16_t *pr = pl->prof;
-    for (int32_t j = jlo; j <= jhi; j++) {
-        pr[j - jlo] = (int16_t)(vertical ? plane_at(pl, j, (int32_t)fixed) : plane_at(pl, (int32_t)fixed, j));
+    for (int32_t k = b0; k <= b1; k++) {
+        const int32_t j = clip32(start + step * k, 0, n_px - 1);
+        pr[k - b0] = (int16_t)(vertical ? plane_at(pl, j, fixed) : plane_at(pl, fixed, j));
     }
-#define P(k) ((int64_t)pr[clip32(s0 + st * (int32_t)(k), jlo, jhi) - jlo])
-    int64_t top = INT64_MIN;
+#define P(k) ((int32_t)pr[(k) - b0])
+    int32_t top = INT32_MIN;
     int any = 0;
     for (int pass = 0; pass < 2; pass++) { /* pass 0: the strongest candidate; pass 1: the first strong one */
-        for (int64_t k = lo; k <= hi; k++) {
-            const int64_t d = P(k + 1) - P(k - 1);
+        for (int32_t k = lo; k <= hi; k++) {
+            const int32_t d = P(k + 1) - P(k - 1);
             if (!(d > P(k) - P(k - 2) && d >= P(k + 2) - P(k))) {
                 continue;
             }
-            int64_t ahead = P(k + 2);
-            for (int64_t x = 1; x <= K(AHEAD_SLACK) && k + 2 + x <= n - 1; x++) {
-                ahead = imax64(ahead, P(k + 2 + x));
+            int32_t ahead = P(k + 2);
+            for (int32_t x = 1; x <= K32(AHEAD_SLACK) && k + 2 + x <= n - 1; x++) {
+                ahead = imax32(ahead, P(k + 2 + x));
             }
-            if ((2 << Q_LEVEL) * ahead < level_x2) {
+            if ((2 << Q_LEVEL) * (int64_t)ahead < level_x2) {
                 continue;
             }
             if (pass == 0) {
-                top = imax64(top, d);
+                top = imax32(top, d);
                 any = 1;
                 continue;
             }
-            if ((1000 << Q_LEVEL) * d >= min_pm_c && 256 * d >= K(REFINE_REL_Q8) * top) {
+            if (((int64_t)1000 << Q_LEVEL) * d >= min_pm_c && 256 * (int64_t)d >= K(REFINE_REL_Q8) * top) {
                 /* forward differences g[j] = p[j+1] - p[j]; the run of positive ones around the peak */
-                const int64_t mg = n - 1;
-                const int64_t ii = imin64(imax64(k, 1), mg - 1);
-                int64_t num = 0, total = 0;
+                const int32_t mg = n - 1;
+                const int32_t ii = imin32(imax32(k, 1), mg - 1);
+                int64_t num = 0;
+                int32_t total = 0;
                 int grow_l = P(ii) - P(ii - 1) > 0, grow_r = P(ii + 1) - P(ii) > 0;
                 if (grow_l) {
                     total += P(ii) - P(ii - 1);
-                    num += (P(ii) - P(ii - 1)) * (2 * (ii - 1) + 1);
+                    num += (int64_t)(P(ii) - P(ii - 1)) * (2 * (ii - 1) + 1);
                 }
                 if (grow_r) {
                     total += P(ii + 1) - P(ii);
-                    num += (P(ii + 1) - P(ii)) * (2 * ii + 1);
+                    num += (int64_t)(P(ii + 1) - P(ii)) * (2 * ii + 1);
                 }
-                for (int64_t s = 1; s < K(HALF_WINDOW); s++) {
-                    const int64_t lk = ii - 1 - s, rk = ii + s;
+                for (int32_t s = 1; s < K32(HALF_WINDOW); s++) {
+                    const int32_t lk = ii - 1 - s, rk = ii + s;
                     grow_l = grow_l && lk >= 0 && P(lk + 1) - P(lk) > 0;
                     grow_r = grow_r && rk <= mg - 1 && P(rk + 1) - P(rk) > 0;
                     if (grow_l) {
                         total += P(lk + 1) - P(lk);
-                        num += (P(lk + 1) - P(lk)) * (2 * lk + 1);
+                        num += (int64_t)(P(lk + 1) - P(lk)) * (2 * lk + 1);
                     }
                     if (grow_r) {
                         total += P(rk + 1) - P(rk);
-                        num += (P(rk + 1) - P(rk)) * (2 * rk + 1);
+                        num += (int64_t)(P(rk + 1) - P(rk)) * (2 * rk + 1);
                     }
                 }
                 if (total <= 0) {
@@ -1059,7 +1121,7 @@ static int refine_step(const plane_t *pl, int vertical, int64_t fixed, int64_t s
 }
 
 /* the side's scan lines between its corners (Q16 quad), skipping the rounded corners, and the crossings (Q16) */
-static int scan_lines(int side, const line_t *line, const pt_t quad[4], int64_t h, int64_t w, pfcw_fx_flags_t *fl,
+static int scan_lines(int side, const line_t *line, const pt_t quad[4], int32_t h, int32_t w, pfcw_fx_flags_t *fl,
                       int32_t *pos, int32_t *expected)
 {
     const int horizontal = side == TOP || side == BOTTOM;
@@ -1071,7 +1133,7 @@ static int scan_lines(int side, const line_t *line, const pt_t quad[4], int64_t 
     const int need = (int)(horizontal ? K(MIN_POINTS_TB) : K(MIN_POINTS_LR));
     int n = hi >= lo ? rows_between(lo, hi, 2 * skip_pm, size, need, MAXL, pos) : 0;
     for (int i = 0; i < n; i++) {
-        expected[i] = (int32_t)(horizontal ? y_at(line, pos[i], fl) : x_at(line, pos[i], fl)); /* div_q: int32 */
+        expected[i] = horizontal ? y_at(line, pos[i], fl) : x_at(line, pos[i], fl); /* div_q: int32 */
     }
     return n;
 }
@@ -1080,15 +1142,15 @@ static int scan_lines(int side, const line_t *line, const pt_t quad[4], int64_t 
 static int scan_side(const plane_t *pl, int side, const int32_t *pos, const int32_t *expected, int n, int64_t band,
                      int64_t min_pm_c, int64_t level_x2, pfcw_fx_flags_t *fl, int32_t *xs, int32_t *ys)
 {
-    const int64_t inw = side == TOP || side == LEFT ? 1 : -1;
+    const int32_t inw = side == TOP || side == LEFT ? 1 : -1;
     const int vertical = side == TOP || side == BOTTOM;
     const int64_t half = ceil_pos(band) + 3;
     int m = 0;
     for (int i = 0; i < n; i++) {
-        const int64_t start = round_half_even(expected[i], ONE_POS) - inw * half;
+        const int64_t start = rint_pos(expected[i]) - inw * half;
         int64_t at;
-        if (refine_step(pl, vertical, pos[i], start, inw, 2 * half + 1, (expected[i] - shl(start, Q_POS)) * inw, band,
-                        min_pm_c, level_x2, fl, &at)) {
+        if (refine_step(pl, vertical, pos[i], (int32_t)start, inw, (int32_t)(2 * half + 1),
+                        (expected[i] - shl(start, Q_POS)) * inw, band, min_pm_c, level_x2, fl, &at)) {
             const int64_t c = shl(start, Q_PX) + inw * at;
             const int64_t f = shl(pos[i], Q_PX);
             xs[m] = (int32_t)(vertical ? f : c);
@@ -1122,17 +1184,17 @@ static void side_lengths(const pt_t c[4], int64_t ln[4])
 }
 
 /* angle(u, v) <= limit: the unit vectors' dot product (Q60) >= cos(limit) (Q30 << 30) */
-static int converge_ok(int64_t ux, int64_t uy, int64_t vx, int64_t vy, int64_t cos_q30, pfcw_fx_flags_t *fl)
+static int converge_ok(int64_t ux, int64_t uy, int64_t vx, int64_t vy, int64_t cos_q30)
 {
-    int64_t ax, ay, bx, by;
-    if (!unit(ux, uy, fl, &ax, &ay) || !unit(vx, vy, fl, &bx, &by)) {
+    int32_t ax, ay, bx, by;
+    if (!unit(ux, uy, &ax, &ay) || !unit(vx, vy, &bx, &by)) {
         return 0;
     }
-    return ax * bx + ay * by >= shl(cos_q30, Q_UNIT);
+    return (int64_t)ax * bx + (int64_t)ay * by >= shl(cos_q30, Q_UNIT);
 }
 
 static pfcw_corners_status_t check_quad(const pt_t c[4], const int32_t rms[4], const int64_t region[4], int64_t W,
-                                        int64_t H, pfcw_fx_flags_t *fl)
+                                        int64_t H)
 {
     int64_t ex[4], ey[4];
     for (int i = 0; i < 4; i++) {
@@ -1161,8 +1223,8 @@ static pfcw_corners_status_t check_quad(const pt_t c[4], const int32_t rms[4], c
     if (2000 * rmax > 2000 * K(MAX_RMS_Q16) + K(MAX_RMS_FRAC_PM) * h2) {
         return PFCW_CORNERS_STATUS_BAD_FIT;
     }
-    if (!converge_ok(ex[0], ey[0], -ex[2], -ey[2], K(COS_CONVERGENCE_TB_Q30), fl)
-        || !converge_ok(ex[1], ey[1], -ex[3], -ey[3], K(COS_CONVERGENCE_LR_Q30), fl)) {
+    if (!converge_ok(ex[0], ey[0], -ex[2], -ey[2], K(COS_CONVERGENCE_TB_Q30))
+        || !converge_ok(ex[1], ey[1], -ex[3], -ey[3], K(COS_CONVERGENCE_LR_Q30))) {
         return PFCW_CORNERS_STATUS_BAD_FIT;
     }
     for (int i = 0; i < 4; i++) {
@@ -1206,7 +1268,7 @@ static int64_t quality(const pfcw_corners_result_t *res, const pt_t c[4], int64_
 /* ---------------------------------------------------------------- the extraction (corners.py) */
 
 typedef struct {
-    int64_t box[4];    /* candidate box in ROI coordinates */
+    int32_t box[4];    /* candidate box in ROI coordinates */
     int64_t origin[4]; /* ROI in the frame, inclusive */
     int64_t mx, my, W, H;
 } geometry_t;
@@ -1214,7 +1276,7 @@ typedef struct {
 /* Step 4a: one more fine pass in a FLAT channel within CORNERS_FLAT_BAND of the lines; a side takes the new
  * line if enough scan lines give inliers, it moves the side's ends at most the band and it is not more ragged
  * than the colour channel's (plus the slack). Overwrites plane[0] (the colour channel is no longer needed). */
-static void flat_pass(const roi_t *r, pfcw_corners_work_t *wk, const chan_t *flat, int64_t closing, line_t lines[4],
+static void flat_pass(const roi_t *r, pfcw_corners_work_t *wk, const chan_t *flat, int32_t closing, line_t lines[4],
                       fit_t fits[4], pfcw_fx_flags_t *fl)
 {
     pt_t quad[4];
@@ -1246,7 +1308,7 @@ static void flat_pass(const roi_t *r, pfcw_corners_work_t *wk, const chan_t *fla
         int64_t moved = 0;
         for (int e = 0; e < 2; e++) {
             const pt_t *q = &quad[SIDE_CORNERS[side][e]];
-            moved = imax64(moved, iabs64(pfcw_rshift_round(f.line.a * q->x + f.line.b * q->y, Q_UNIT) + f.line.c));
+            moved = imax64(moved, iabs64(rshift_round(f.line.a * q->x + f.line.b * q->y, Q_UNIT) + f.line.c));
         }
         if (moved <= band && f.rms <= fits[side].rms + K(FLAT_RMS_SLACK_Q16)) {
             fits[side] = f;
@@ -1272,9 +1334,9 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
     int32_t *v = wk->u.sort; /* 3 n <= 3 MAX_LINES samples; the plane is not needed at this step */
     int nv = 0;
     for (int i = 0; i < n; i++) {
-        starts[i] = (int32_t)(round_half_even(border_x[i], ONE_POS) - outward); /* one sample inside the side */
-        for (int64_t k = 1; k < 4; k++) {
-            v[nv++] = sample(col, 0, rows[i], starts[i], outward, k);
+        starts[i] = (int32_t)(rint_pos(border_x[i]) - outward); /* one sample inside the side */
+        for (int32_t k = 1; k < 4; k++) {
+            v[nv++] = sample_row(col, rows[i], starts[i], (int32_t)outward, k);
         }
     }
     sort_i32(v, nv);
@@ -1286,7 +1348,7 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
     int32_t *outers = wk->scan.start[1];
     int m = 0;
     for (int i = 0; i < n; i++) {
-#define STRONG(k) (200 * (int64_t)sample(col, 0, rows[i], starts[i], outward, (k)) >= thr400)
+#define STRONG(k) (200 * (int64_t)sample_row(col, rows[i], starts[i], (int32_t)outward, (int32_t)(k)) >= thr400)
         int64_t first = -1;
         for (int64_t k = 0; k < 4 && first < 0; k++) {
             if (STRONG(k)) {
@@ -1320,7 +1382,8 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
         const int64_t st = outers[i] + outward * half;
         int64_t at;
         /* min strength 0.25 thr on d = D / 4 (col): 400 D >= thr400, i.e. 1000 2^8 D >= 640 thr400 */
-        if (refine_step(col, 0, keep_rows[i], st, -outward, 2 * half + 1, shl(half, Q_POS), shl(half - 1, Q_POS),
+        if (refine_step(col, 0, keep_rows[i], (int32_t)st, (int32_t)-outward, (int32_t)(2 * half + 1), shl(half, Q_POS),
+                        shl(half - 1, Q_POS),
                         ((int64_t)1000 << Q_LEVEL) / 400 * thr400, INT64_MIN / 4, fl, &at)) {
             xs[np] = (int32_t)(shl(st, Q_PX) - outward * at);
             ys[np++] = (int32_t)shl(keep_rows[i], Q_PX);
@@ -1340,12 +1403,12 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
     if (contrast < K(MIN_CONTRAST)) {
         return;
     }
-    const int64_t bh = g->box[3] - g->box[1] + 1;
-    const int64_t closing = closing_size(bh);
+    const int32_t bh = g->box[3] - g->box[1] + 1;
+    const int32_t closing = closing_size(bh);
     channel_plane(r, cc, wk->u.plane);
     close_plane(wk, r->h, r->w, closing);
     const plane_t pl = {wk->u.plane, r, r->h, r->w, wk->line};
-    const coarse_levels_t lv = {imax64(2, round_half_even(K(BOX_FRAC_PM) * bh, 1000)), contrast, cc->surround_level};
+    const coarse_levels_t lv = {imax32(2, round_half_even(K32(BOX_FRAC_PM) * bh, 1000)), contrast, cc->surround_level};
     line_t lines[4];
     if (!coarse_outline(&pl, wk->line, g->box, &lv, fl, lines)) {
         res->status = PFCW_CORNERS_STATUS_NO_EDGES;
@@ -1443,7 +1506,7 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
         res->lines[3 * side + 2] = pfcw_sat32(ci, fl);
     }
     const int64_t region[4] = {g->origin[0] - g->mx, g->origin[1] - g->my, g->origin[2] + g->mx, g->origin[3] + g->my};
-    res->status = check_quad(corners, res->rms, region, g->W, g->H, fl);
+    res->status = check_quad(corners, res->rms, region, g->W, g->H);
     if (res->status == PFCW_CORNERS_STATUS_OK || res->status == PFCW_CORNERS_STATUS_OUT_OF_IMAGE) {
         res->quality = (int32_t)quality(res, corners, contrast, fl);
     }
@@ -1479,10 +1542,10 @@ pfcw_corners_status_t pfcw_corners_extract(const uint8_t *rgb, int32_t roi_x0, i
     }
     const roi_t r = {rgb, stride, roi_w, roi_h};
     geometry_t g;
-    g.box[0] = imax64(box_x0, 0) - rect.x0;
-    g.box[1] = imax64(box_y0, 0) - rect.y0;
-    g.box[2] = imin64(box_x1, frame_w - 1) - rect.x0;
-    g.box[3] = imin64(box_y1, frame_h - 1) - rect.y0;
+    g.box[0] = imax32(box_x0, 0) - rect.x0;
+    g.box[1] = imax32(box_y0, 0) - rect.y0;
+    g.box[2] = imin32(box_x1, frame_w - 1) - rect.x0;
+    g.box[3] = imin32(box_y1, frame_h - 1) - rect.y0;
     g.origin[0] = rect.x0;
     g.origin[1] = rect.y0;
     g.origin[2] = rect.x1;
@@ -1491,11 +1554,11 @@ pfcw_corners_status_t pfcw_corners_extract(const uint8_t *rgb, int32_t roi_x0, i
     g.my = rect.my;
     g.W = frame_w;
     g.H = frame_h;
-    const int64_t bw = g.box[2] - g.box[0] + 1, bh = g.box[3] - g.box[1] + 1;
-    const int64_t yc = (g.box[1] + g.box[3]) / 2, xc = (g.box[0] + g.box[2]) / 2;
-    const int64_t inner[4] = {yc - bh / 8, yc + bh / 8, xc - bw / 5, xc + bw / 5};
+    const int32_t bw = g.box[2] - g.box[0] + 1, bh = g.box[3] - g.box[1] + 1;
+    const int32_t yc = (g.box[1] + g.box[3]) / 2, xc = (g.box[0] + g.box[2]) / 2;
+    const int32_t inner[4] = {yc - bh / 8, yc + bh / 8, xc - bw / 5, xc + bw / 5};
     chan_t chans[5];
-    const int nc = rank_channels(&r, work, inner, imax64(1, imin64(rect.mx, rect.my) / 2), chans);
+    const int nc = rank_channels(&r, work, inner, imax32(1, imin32(rect.mx, rect.my) / 2), chans);
     if (nc < 0) {
         return fail(out, PFCW_CORNERS_STATUS_TOO_LARGE);
     }

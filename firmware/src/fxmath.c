@@ -37,38 +37,6 @@ static uint64_t magnitude(int64_t v)
     return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
 }
 
-/* (u1 2^32 + u0) / v for u1 < v (the quotient fits 32 bits), exact, with 32-bit divisions only: Knuth's
- * algorithm D on 16-bit digits, the divisor normalised (Hacker's Delight, divlu); *r the remainder */
-static uint32_t divlu(uint32_t u1, uint32_t u0, uint32_t v, uint32_t *r)
-{
-    const uint32_t b = 65536u;
-    const int s = __builtin_clz(v); /* v > u1 >= 0 */
-    const uint32_t vn = v << s, vn1 = vn >> 16, vn0 = vn & 0xFFFFu;
-    const uint32_t un32 = (u1 << s) | ((u0 >> 1) >> (31 - s)); /* (u0 >> (32 - s)), defined for s = 0 */
-    const uint32_t un10 = u0 << s, un1 = un10 >> 16, un0 = un10 & 0xFFFFu;
-    uint32_t q1 = un32 / vn1, rhat = un32 - q1 * vn1;
-    while (q1 >= b || q1 * vn0 > b * rhat + un1) {
-        q1--;
-        rhat += vn1;
-        if (rhat >= b) {
-            break;
-        }
-    }
-    const uint32_t un21 = un32 * b + un1 - q1 * vn; /* mod 2^32: the partial remainder is below vn */
-    uint32_t q0 = un21 / vn1;
-    rhat = un21 - q0 * vn1;
-    while (q0 >= b || q0 * vn0 > b * rhat + un0) {
-        q0--;
-        rhat += vn1;
-        if (rhat >= b) {
-            break;
-        }
-    }
-    const uint32_t q = q1 * b + q0;
-    *r = u0 - q * v; /* the remainder is below v < 2^32: exact mod 2^32 */
-    return q;
-}
-
 int64_t pfcw_div_round(int64_t num, int64_t den, pfcw_fx_flags_t *fl)
 {
     if (den == 0) {
@@ -86,7 +54,7 @@ int64_t pfcw_div_round(int64_t num, int64_t den, pfcw_fx_flags_t *fl)
             q = (uint32_t)n / (uint32_t)d;
             r32 = (uint32_t)n - (uint32_t)q * (uint32_t)d;
         } else {
-            q = divlu((uint32_t)(n >> 32), (uint32_t)n, (uint32_t)d, &r32);
+            q = pfcw_udiv64_32((uint32_t)(n >> 32), (uint32_t)n, (uint32_t)d, &r32);
         }
         r = r32;
     } else {
