@@ -193,36 +193,62 @@ static void sort_i32(int32_t *v, int n)
 }
 
 /* The k-th smallest (0-based) of v[lo..hi) into v[k], the values before it <= it <= those after it (in place:
- * quickselect, Hoare partition about the median of three; the order statistic does not depend on how). */
+ * quickselect with the median of three moved next to the range's start, Hoare partition with sentinels: the
+ * scans stay inside the range; Numerical Recipes' select). The order statistic does not depend on how, and
+ * every caller reads only order statistics or this partition property. */
 static int32_t select_i32(int32_t *v, int lo, int hi, int k)
 {
-    hi--;
-    while (hi > lo) {
-        const int32_t a = v[lo], b = v[lo + (hi - lo) / 2], c = v[hi];
-        const int32_t pivot = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
-        int i = lo, j = hi;
-        while (i <= j) {
-            while (v[i] < pivot) {
-                i++;
+    int32_t *l = v + lo, *r = v + hi - 1;
+    int32_t *const t = v + k;
+#define SWAP(p, q)                                                                                           \
+    do {                                                                                                     \
+        const int32_t s_ = *(p);                                                                             \
+        *(p) = *(q);                                                                                         \
+        *(q) = s_;                                                                                           \
+    } while (0)
+    for (;;) {
+        if (r <= l + 1) {
+            if (r == l + 1 && *r < *l) {
+                SWAP(l, r);
             }
-            while (v[j] > pivot) {
-                j--;
-            }
-            if (i <= j) {
-                const int32_t t = v[i];
-                v[i++] = v[j];
-                v[j--] = t;
-            }
+            return *t;
         }
-        if (k <= j) {
-            hi = j;
-        } else if (k >= i) {
-            lo = i;
-        } else {
-            break; /* j < k < i: v[k] equals the pivot */
+        int32_t *const m = l + (r - l) / 2;
+        SWAP(m, l + 1);
+        if (*l > *r) {
+            SWAP(l, r);
+        }
+        if (l[1] > *r) {
+            SWAP(l + 1, r);
+        }
+        if (*l > l[1]) {
+            SWAP(l, l + 1);
+        }
+        /* *l <= pivot = l[1] <= *r: the scans stop at r and at l + 1 at the latest */
+        const int32_t pivot = l[1];
+        int32_t *i = l + 1, *j = r;
+        for (;;) {
+            do {
+                i++;
+            } while (*i < pivot);
+            do {
+                j--;
+            } while (*j > pivot);
+            if (j < i) {
+                break;
+            }
+            SWAP(i, j);
+        }
+        l[1] = *j;
+        *j = pivot;
+        if (j >= t) {
+            r = j - 1;
+        }
+        if (j <= t) {
+            l = i;
         }
     }
-    return v[k];
+#undef SWAP
 }
 
 /* twice the median of v[0..n) (the sum of the two middle ones for an even count): exact; leaves v partitioned
@@ -305,13 +331,25 @@ typedef struct {
     int64_t score;                       /* diff (Q8) x (interior samples within half the contrast) x weight */
 } chan_t;
 
+/* a channel's Q2 weights of R, G, B in registers (the tables and structures are copied to locals in the loops:
+ * the int32 stores of the sample buffers could otherwise alias them, and they would be read again each time) */
+typedef struct {
+    int32_t r, g, b;
+} wts_t;
+
+static wts_t weights(int ch, int32_t sign)
+{
+    const int8_t *wt = WEIGHTS[ch == FLAT_BY ? BLUE_YELLOW : ch == FLAT_GREEN ? GREEN : ch];
+    return (wts_t){sign * wt[0], sign * wt[1], sign * wt[2]};
+}
+
 /* a candidate channel's value in Q8 at pixel p: a base channel's Q2 value times 2^6; a FLAT one GREY + k x
  * colour, (grey4 2^24 + k col4 + 2^17) >> 18 (Q26 rounded by a shift to Q8) taken as grey4 2^6 + ((k col4 +
  * 2^17) >> 18): the grey term is a multiple of 2^18, so the floor splits exactly; k col4 is a 32 x 32 -> 64-bit
  * product (|.| < 2^41), the value |.| <= 256 x 1530 < 2^19 for |k| <= 5 */
-static int32_t cand_value(const uint8_t *p, int flat, const int8_t *wt, int32_t k)
+static int32_t cand_value(const uint8_t *p, int flat, wts_t wt, int32_t k)
 {
-    const int32_t c4 = wt[0] * p[0] + wt[1] * p[1] + wt[2] * p[2];
+    const int32_t c4 = wt.r * p[0] + wt.g * p[1] + wt.b * p[2];
     if (!flat) {
         return c4 * (1 << (Q_LEVEL - 2));
     }
@@ -339,33 +377,36 @@ static int32_t set_count(const sampleset_t *s)
     return n;
 }
 
+/* every sample (y, x) of the set s (a local copy, see wts_t) */
 #define FOR_SET(s, y, x)                                                                                    \
-    for (int ri_ = 0; ri_ < (s)->nrect; ri_++)                                                              \
-        for (int32_t y = (s)->rect[ri_][0]; y < (s)->rect[ri_][1]; y += (s)->step)                           \
-            for (int32_t x = (s)->rect[ri_][2]; x < (s)->rect[ri_][3]; x += (s)->step)
+    for (int ri_ = 0; ri_ < (s).nrect; ri_++)                                                               \
+        for (int32_t y = (s).rect[ri_][0]; y < (s).rect[ri_][1]; y += (s).step)                              \
+            for (int32_t x = (s).rect[ri_][2]; x < (s).rect[ri_][3]; x += (s).step)
 
 static const uint8_t *px_at(const roi_t *r, int32_t y, int32_t x) { return r->rgb + r->stride * y + 3 * x; }
 
 /* the set's values of a channel into buf (the samples are read from the ROI, not stored); their count */
-static int fill(const roi_t *r, const sampleset_t *s, int ch, int32_t k, int32_t *buf)
+static int fill(const roi_t *rp, const sampleset_t *sp, int ch, int32_t k, int32_t *buf)
 {
-    const int flat = ch == FLAT_BY || ch == FLAT_GREEN;
-    const int8_t *wt = WEIGHTS[ch == FLAT_BY ? BLUE_YELLOW : ch == FLAT_GREEN ? GREEN : ch];
+    const roi_t r = *rp;
+    const sampleset_t s = *sp;
+    const wts_t wt = weights(ch, 1);
     int n = 0;
-    if (flat) {
-        FOR_SET(s, y, x) { buf[n++] = cand_value(px_at(r, y, x), 1, wt, k); }
+    if (ch == FLAT_BY || ch == FLAT_GREEN) {
+        FOR_SET(s, y, x) { buf[n++] = cand_value(px_at(&r, y, x), 1, wt, k); }
     } else {
-        FOR_SET(s, y, x) { buf[n++] = cand_value(px_at(r, y, x), 0, wt, 0); }
+        FOR_SET(s, y, x) { buf[n++] = cand_value(px_at(&r, y, x), 0, wt, 0); }
     }
     return n;
 }
 
 /* The candidate channels best first into chans[]; returns their count, or -1 if a sample set would exceed
  * CORNERS_MAX_SAMPLES. Levels are exact medians of the Q2 samples (in Q8). */
-static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int32_t inner[4], int32_t frame_px,
+static int rank_channels(const roi_t *rp, pfcw_corners_work_t *wk, const int32_t inner[4], int32_t frame_px,
                          chan_t chans[5])
 {
-    const int32_t h = r->h, w = r->w;
+    const roi_t r = *rp;
+    const int32_t h = r.h, w = r.w;
     const int32_t r0 = inner[0], r1 = inner[1], c0 = inner[2], c1 = imin32(inner[3], w - 1);
     const int32_t n_lv = K32(LEVEL_SAMPLES);
     const int32_t f = imax32(1, imin32(frame_px, (imin32(h, w) - 1) / 2));
@@ -386,13 +427,13 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int32_t 
         cand_k[nc++] = 0;
     }
     for (int flat = FLAT_BY; flat <= FLAT_GREEN; flat++) {
-        const int8_t *wt = WEIGHTS[flat == FLAT_BY ? BLUE_YELLOW : GREEN];
+        const wts_t wt = weights(flat, 1);
         int32_t sg = 0, sx = 0; /* n <= 2^13 samples of |.| <= 1020 */
         int64_t sxx = 0, sgx = 0;
-        FOR_SET(&in, y, x)
+        FOR_SET(in, y, x)
         {
-            const uint8_t *p = px_at(r, y, x);
-            const int32_t g = p[0] + 2 * p[1] + p[2], c = wt[0] * p[0] + wt[1] * p[1] + wt[2] * p[2];
+            const uint8_t *p = px_at(&r, y, x);
+            const int32_t g = p[0] + 2 * p[1] + p[2], c = wt.r * p[0] + wt.g * p[1] + wt.b * p[2];
             sg += g;
             sx += c;
             sxx += c * c; /* < 2^20 each */
@@ -424,9 +465,9 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int32_t 
         const int ch = cand_ch[c];
         const int32_t k = cand_k[c];
         const int flat = ch == FLAT_BY || ch == FLAT_GREEN;
-        const int8_t *wt = WEIGHTS[ch == FLAT_BY ? BLUE_YELLOW : ch == FLAT_GREEN ? GREEN : ch];
-        const int64_t p = rshift_round(median2_select(buf, fill(r, &in, ch, k, buf)), 1);
-        const int64_t q = rshift_round(median2_select(buf, fill(r, &ring, ch, k, buf)), 1);
+        const wts_t wt = weights(ch, 1);
+        const int64_t p = rshift_round(median2_select(buf, fill(&r, &in, ch, k, buf)), 1);
+        const int64_t q = rshift_round(median2_select(buf, fill(&r, &ring, ch, k, buf)), 1);
         const int64_t cst = iabs64(p - q);
         const int sign = p >= q ? 1 : -1;
         /* the kq-th smallest of sign x ring (buf holds the ring, partitioned about m / 2) */
@@ -437,7 +478,7 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int32_t 
         int64_t n_far = n;
         if (cst > 0) {
             int32_t far = 0;
-            FOR_SET(&in, y, x) { far += 2 * iabs64(cand_value(px_at(r, y, x), flat, wt, k) - p) > cst; }
+            FOR_SET(in, y, x) { far += 2 * iabs64(cand_value(px_at(&r, y, x), flat, wt, k) - p) > cst; }
             n_far = far;
         }
         const int64_t weight = ch == GREY ? 1 : K(COLOUR_WEIGHT);
@@ -461,9 +502,9 @@ static int rank_channels(const roi_t *r, pfcw_corners_work_t *wk, const int32_t 
 static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
 {
     const int flat = cc->channel == FLAT_BY || cc->channel == FLAT_GREEN;
-    const int8_t *wt = WEIGHTS[cc->channel == FLAT_BY ? BLUE_YELLOW : cc->channel == FLAT_GREEN ? GREEN : cc->channel];
     const int32_t h = r->h, w = r->w, sign = cc->sign;
-    const int32_t wr = sign * wt[0], wg = sign * wt[1], wb = sign * wt[2];
+    const wts_t wt = weights(cc->channel, sign);
+    const int32_t wr = wt.r, wg = wt.g, wb = wt.b;
     for (int32_t y = 0; y < h; y++) {
         const uint8_t *p = r->rgb + r->stride * y;
         int16_t *o = plane + y * w;
