@@ -11,6 +11,9 @@
 #include "pfcw_corners.h"
 
 #include <string.h>
+#if defined(__ARM_FEATURE_SIMD32)
+#include <arm_acle.h> /* __ssub16, __sel: the closing's lane-wise max and min */
+#endif
 
 #include "pfcw_fxmath.h"
 
@@ -528,23 +531,103 @@ static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
 
 /* ---------------------------------------------------------------- closing (morph.py) */
 
-/* k = 3 along one line of n >= 2 samples step apart, in place: the left neighbour's old value carried along */
-#define DEFINE_RUN3(name, OP)                                                                                \
-    static void name(int16_t *v, int32_t n, int32_t step)                                                    \
+/* k = 3, the common case, two samples at a time: a uint32 holds two int16 levels (lane 0 at the lower address,
+ * little-endian on the host and on the M4); on the Cortex-M4 a lane-wise max or min is SSUB16 (the GE flags per
+ * lane) and SEL, elsewhere two compares. Same values as the scalar passes, only faster. */
+static uint32_t ld2(const int16_t *p)
+{
+    uint32_t v;
+    memcpy(&v, p, sizeof v); /* an unaligned LDR on the M4 */
+    return v;
+}
+
+static void st2(int16_t *p, uint32_t v) { memcpy(p, &v, sizeof v); }
+
+#if defined(__ARM_FEATURE_SIMD32)
+static uint32_t max2(uint32_t a, uint32_t b)
+{
+    (void)__ssub16((int16x2_t)a, (int16x2_t)b);
+    return __sel(a, b);
+}
+
+static uint32_t min2(uint32_t a, uint32_t b)
+{
+    (void)__ssub16((int16x2_t)a, (int16x2_t)b);
+    return __sel(b, a);
+}
+#else
+static int32_t lane(uint32_t v, int i) { return (int16_t)(uint16_t)(v >> (16 * i)); }
+static uint32_t pack2(int32_t lo, int32_t hi) { return (uint32_t)(uint16_t)lo | (uint32_t)(uint16_t)hi << 16; }
+static uint32_t max2(uint32_t a, uint32_t b)
+{
+    return pack2(imax32(lane(a, 0), lane(b, 0)), imax32(lane(a, 1), lane(b, 1)));
+}
+
+static uint32_t min2(uint32_t a, uint32_t b)
+{
+    return pack2(imin32(lane(a, 0), lane(b, 0)), imin32(lane(a, 1), lane(b, 1)));
+}
+#endif
+
+/* in place along every row (n = w >= 2 samples), the border repeated: per pair X = (v[i], v[i+1]) the
+ * neighbours L = (v[i-1], v[i]) and R = (v[i+1], v[i+2]) by shifts of the words before and after, all read
+ * before they are overwritten */
+#define DEFINE_ROWS3(name, EXT2, EXT1)                                                                       \
+    static void name(int16_t *img, int32_t h, int32_t w)                                                     \
     {                                                                                                        \
-        int32_t left = v[0], here = v[0];                                                                    \
-        int32_t j = 0;                                                                                       \
-        for (int32_t i = 0; i < n - 1; i++, j += step) {                                                     \
-            const int32_t right = v[j + step];                                                               \
-            const int32_t best = left OP here ? left : here;                                                 \
-            v[j] = (int16_t)(best OP right ? best : right);                                                  \
-            left = here;                                                                                     \
-            here = right;                                                                                    \
+        for (int32_t y = 0; y < h; y++) {                                                                    \
+            int16_t *v = img + y * w;                                                                        \
+            uint32_t x = ld2(v);                                                                             \
+            uint32_t p = x << 16 | (x & 0xFFFFu); /* (v[0], v[0]): v[-1] = v[0] */                            \
+            int32_t i = 0;                                                                                   \
+            for (; i + 3 < w; i += 2) {                                                                      \
+                const uint32_t nx = ld2(v + i + 2);                                                          \
+                st2(v + i, EXT2(EXT2(x << 16 | p >> 16, x), x >> 16 | nx << 16));                           \
+                p = x;                                                                                       \
+                x = nx;                                                                                      \
+            }                                                                                                \
+            /* two or three samples left: v[i + 2] is the last one or v[i + 1] is repeated */                 \
+            const int32_t last = i + 2 < w ? v[i + 2] : (int16_t)(x >> 16);                                  \
+            const int32_t mid = (int16_t)(x >> 16);                                                          \
+            st2(v + i, EXT2(EXT2(x << 16 | p >> 16, x), x >> 16 | (uint32_t)last << 16));                   \
+            if (i + 2 < w) {                                                                                 \
+                v[i + 2] = (int16_t)EXT1(mid, last);                                                         \
+            }                                                                                                \
         }                                                                                                    \
-        v[j] = (int16_t)(left OP here ? left : here);                                                        \
     }
-DEFINE_RUN3(run3_max, >)
-DEFINE_RUN3(run3_min, <)
+/* in place down every pair of columns (n = h >= 2 rows), the border repeated; an odd last column alone */
+#define DEFINE_COLS3(name, EXT2, EXT1)                                                                       \
+    static void name(int16_t *img, int32_t h, int32_t w)                                                     \
+    {                                                                                                        \
+        int32_t x = 0;                                                                                       \
+        for (; x + 1 < w; x += 2) {                                                                          \
+            int16_t *v = img + x;                                                                            \
+            uint32_t a = ld2(v), b = a; /* rows y - 1 and y, the border repeated */                          \
+            int32_t o = 0;                                                                                   \
+            for (int32_t y = 0; y < h - 1; y++, o += w) {                                                    \
+                const uint32_t c = ld2(v + o + w);                                                           \
+                st2(v + o, EXT2(EXT2(a, b), c));                                                             \
+                a = b;                                                                                       \
+                b = c;                                                                                       \
+            }                                                                                                \
+            st2(v + o, EXT2(a, b));                                                                          \
+        }                                                                                                    \
+        if (x < w) {                                                                                         \
+            int16_t *v = img + x;                                                                            \
+            int32_t a = v[0], b = a, o = 0;                                                                  \
+            for (int32_t y = 0; y < h - 1; y++, o += w) {                                                    \
+                const int32_t c = v[o + w];                                                                  \
+                v[o] = (int16_t)EXT1(EXT1(a, b), c);                                                         \
+                a = b;                                                                                       \
+                b = c;                                                                                       \
+            }                                                                                                \
+            v[o] = (int16_t)EXT1(a, b);                                                                      \
+        }                                                                                                    \
+    }
+DEFINE_ROWS3(rows3_max, max2, imax32)
+DEFINE_ROWS3(rows3_min, min2, imin32)
+DEFINE_COLS3(cols3_max, max2, imax32)
+DEFINE_COLS3(cols3_min, min2, imin32)
 
 #define EXT(a, b) (take_max ? ((a) > (b) ? (a) : (b)) : ((a) < (b) ? (a) : (b)))
 
@@ -561,14 +644,6 @@ static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, 
     const int32_t step = along_rows ? 1 : w, lstep = along_rows ? w : 1;
     for (int32_t l = 0; l < lines; l++) {
         int16_t *v = img + l * lstep;
-        if (k == 3 && n >= 2) { /* the common case */
-            if (take_max) {
-                run3_max(v, n, step);
-            } else {
-                run3_min(v, n, step);
-            }
-            continue;
-        }
         if (k <= 5 || n <= k) {
             for (int32_t i = 0; i < n; i++) {
                 g[i] = v[i * step];
@@ -621,6 +696,13 @@ static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, 
 /* grey closing of the plane with a k x k square: row max, column max, row min, column min */
 static void close_plane(pfcw_corners_work_t *wk, int32_t h, int32_t w, int32_t k)
 {
+    if (k == 3 && h >= 2 && w >= 2) {
+        rows3_max(wk->u.plane, h, w);
+        cols3_max(wk->u.plane, h, w);
+        rows3_min(wk->u.plane, h, w);
+        cols3_min(wk->u.plane, h, w);
+        return;
+    }
     int16_t *g = wk->line, *e = wk->line + sizeof wk->line / sizeof wk->line[0] / 2;
     running(wk->u.plane, g, e, h, w, k, 1, 1);
     running(wk->u.plane, g, e, h, w, k, 0, 1);
