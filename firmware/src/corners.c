@@ -537,11 +537,11 @@ static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
 static uint32_t ld2(const int16_t *p)
 {
     uint32_t v;
-    memcpy(&v, p, sizeof v); /* an unaligned LDR on the M4 */
+    __builtin_memcpy(&v, p, sizeof v); /* an unaligned LDR on the M4 (the builtin: -ffreestanding) */
     return v;
 }
 
-static void st2(int16_t *p, uint32_t v) { memcpy(p, &v, sizeof v); }
+static void st2(int16_t *p, uint32_t v) { __builtin_memcpy(p, &v, sizeof v); }
 
 #if defined(__ARM_FEATURE_SIMD32)
 static uint32_t max2(uint32_t a, uint32_t b)
