@@ -107,6 +107,19 @@ static int64_t shr_sym(int64_t v, int s) { return v < 0 ? -((-v) >> s) : v >> s;
 /* pfcw_rshift_round for s >= 1, inline */
 static int64_t rshift_round(int64_t x, int s) { return (x + ((int64_t)1 << (s - 1))) >> s; }
 
+/* pfcw_div_round(num, den, fl), the same value and flags; inline when both magnitudes fit 32 bits (then no
+ * flag can arise), else the library's */
+static int64_t div_round(int64_t num, int64_t den, pfcw_fx_flags_t *fl)
+{
+    const uint64_t n = magnitude(num), d = magnitude(den);
+    if (den != 0 && ((n | d) >> 32) == 0) {
+        const uint32_t q0 = (uint32_t)n / (uint32_t)d, r = (uint32_t)n - q0 * (uint32_t)d;
+        const int64_t q = (int64_t)q0 + (r >= (uint32_t)d - r);
+        return (num < 0) == (den < 0) ? q : -q;
+    }
+    return pfcw_div_round(num, den, fl);
+}
+
 /* pfcw_div_q(v, d, Q_UNIT) for |v| <= d < 2^31: no flag can arise (|v| < 2^32: no DOMAIN; the quotient <=
  * 2^30: no saturation), so the rounded quotient of |v| 2^30 by d, ties away from zero, with the sign of v */
 static int32_t div_unit(int32_t v, uint32_t d)
@@ -765,7 +778,7 @@ static int fit_line_tls(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_fla
     out->a = -uy;
     out->b = ux;
     /* c = -(a mean x + b mean y): Q30 x Q12 sums (< 2^59) over n, to Q16 */
-    out->c = pfcw_sat32(-pfcw_div_round(out->a * sx + out->b * sy, shl(n, SH_DIST), fl), fl);
+    out->c = pfcw_sat32(-div_round(out->a * sx + out->b * sy, shl(n, SH_DIST), fl), fl);
     return 1;
 }
 
@@ -895,7 +908,7 @@ static int fit_line_trimmed(const int32_t *xs, const int32_t *ys, int n, int ite
     out->line = line;
     memcpy(out->keep, keep, sizeof keep);
     out->n_inliers = nin;
-    out->rms = (int64_t)pfcw_isqrt64((uint64_t)pfcw_div_round(ss, nin, fl));
+    out->rms = (int64_t)pfcw_isqrt64((uint64_t)div_round(ss, nin, fl));
     return 1;
 }
 
@@ -954,7 +967,7 @@ static int rows_between(int64_t lo, int64_t hi, int64_t skip_pm2, int64_t size, 
                         int32_t *out)
 {
     pfcw_fx_flags_t none = 0;
-    int64_t s = pfcw_div_round((hi - lo) * skip_pm2, 2000, &none);
+    int64_t s = div_round((hi - lo) * skip_pm2, 2000, &none);
     int64_t first = ceil_pos(lo + s), last = floor_pos(hi - s);
     if (last - first + 1 < min_points) {
         first = ceil_pos(lo);
@@ -996,35 +1009,43 @@ static int32_t sample_row(const plane_t *p, int32_t fixed, int32_t start, int32_
 }
 
 typedef struct {
-    int32_t scale;             /* px */
+    int32_t scale;              /* px */
     int64_t contrast, surround; /* levels Q8 */
+    int32_t out_lim;            /* outer box like surround: 1000 2^8 S_out <= scale (1000 surround + frac contrast) */
 } coarse_levels_t;
+
+/* the outer-box test as S_out <= floor(rhs / (1000 2^8)) (exact for integers); |S_out| < 2^23 (scale <= 2^11
+ * int16 levels), so the bound is clamped to +-2^30 and compared in int32 */
+static int32_t out_limit(int32_t scale, int64_t contrast, int64_t surround)
+{
+    const int64_t rhs = scale * (1000 * surround + K(SURROUND_FRAC_PM) * contrast), a = (int64_t)1000 << Q_LEVEL;
+    const int64_t q = rhs >= 0 ? rhs / a : -((-rhs + a - 1) / a);
+    return (int32_t)imax64(-((int64_t)1 << 30), imin64((int64_t)1 << 30, q));
+}
 
 /* Innermost strong split e in [scale, hi] of one profile pr[0 .. hi + scale) (see the twin's box_step): R(e) =
  * S_in - S_out (scale x the float's difference of means, exact), a local maximum, >= BOX_REL of the largest,
  * outer box like surround; returns whether it was found and reaches the minimum response, and e. Box sums of
- * int16 levels over scale <= 2^11 samples fit int32; the per-mille comparisons are 64-bit. */
+ * int16 levels over scale <= 2^11 samples fit int32; the per-mille comparisons of responses are 64-bit. */
 static int box_step(const int16_t *pr, int32_t hi, const coarse_levels_t *lv, int32_t *e_out)
 {
-    const int32_t scale = lv->scale, ne = hi - scale + 1;
-    const int64_t out_max = scale * (1000 * lv->surround + K(SURROUND_FRAC_PM) * lv->contrast);
+    const int32_t scale = lv->scale, ne = hi - scale + 1, out_lim = lv->out_lim;
     int32_t s_out = 0, s_in = 0;
     for (int32_t k = 0; k < scale; k++) {
         s_out += pr[k];
         s_in += pr[scale + k];
     }
     /* two passes over the sliding box sums (no buffer): the largest response, then the decisions */
-    int32_t rmax = INT32_MIN;
+    int32_t rmax = s_in - s_out;
     {
         int32_t so = s_out, si = s_in;
-        rmax = si - so;
         for (int32_t e = scale; e < hi; e++) { /* slide both boxes by one sample */
             so += pr[e] - pr[e - scale];
             si += pr[e + scale] - pr[e];
             rmax = si - so > rmax ? si - so : rmax;
         }
     }
-    const int64_t rel = K(BOX_REL_PM) * rmax, out_lim = out_max;
+    const int64_t rel = K(BOX_REL_PM) * rmax;
     int32_t best = -1, best_r = 0;
     int32_t prev = 0, cur = s_in - s_out, out_cur = s_out;
     for (int32_t i = 0; i < ne; i++) {
@@ -1036,8 +1057,8 @@ static int box_step(const int16_t *pr, int32_t hi, const coarse_levels_t *lv, in
             next = s_in - s_out;
             out_next = s_out;
         }
-        if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next)) && 1000 * (int64_t)cur >= rel
-            && ((int64_t)1000 << Q_LEVEL) * out_cur <= out_lim) {
+        if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next)) && out_cur <= out_lim
+            && 1000 * (int64_t)cur >= rel) {
             best = i;
             best_r = cur;
         }
@@ -1174,9 +1195,17 @@ static int refine_step(const plane_t *pl, int vertical, int32_t fixed, int32_t s
     /* samples b0 .. b1 of the profile into pr[0 .. b1 - b0] (within 0 .. n - 1: lo >= 2, hi <= n - 3) */
     const int32_t b0 = imax32(0, lo - READ_LO), b1 = imin32(n - 1, hi + READ_HI);
     int16_t *pr = pl->prof;
-    for (int32_t k = b0; k <= b1; k++) {
-        const int32_t j = clip32(start + step * k, 0, n_px - 1);
-        pr[k - b0] = (int16_t)(vertical ? plane_at(pl, j, fixed) : plane_at(pl, fixed, j));
+    if (pl->img != NULL) {
+        const int32_t stride = vertical ? pl->w : 1;
+        const int16_t *src = pl->img + (vertical ? fixed : fixed * pl->w);
+        for (int32_t k = b0; k <= b1; k++) {
+            pr[k - b0] = src[clip32(start + step * k, 0, n_px - 1) * stride];
+        }
+    } else {
+        for (int32_t k = b0; k <= b1; k++) {
+            const int32_t j = clip32(start + step * k, 0, n_px - 1);
+            pr[k - b0] = (int16_t)(vertical ? plane_at(pl, j, fixed) : plane_at(pl, fixed, j));
+        }
     }
 #define P(k) ((int32_t)pr[(k) - b0])
     int32_t top = INT32_MIN;
@@ -1231,7 +1260,7 @@ static int refine_step(const plane_t *pl, int vertical, int32_t fixed, int32_t s
                     return 0;
                 }
                 /* sum g (j + 1/2) / sum g in Q12: the numerator sum g (2 j + 1) 2^11 */
-                *at = pfcw_div_round(shl(num, Q_PX - 1), total, fl);
+                *at = div_round(shl(num, Q_PX - 1), total, fl);
                 return 1;
             }
         }
@@ -1531,7 +1560,8 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
     channel_plane(r, cc, wk->u.plane);
     close_plane(wk, r->h, r->w, closing);
     const plane_t pl = {wk->u.plane, r, r->h, r->w, wk->line};
-    const coarse_levels_t lv = {imax32(2, round_half_even(K32(BOX_FRAC_PM) * bh, 1000)), contrast, cc->surround_level};
+    const int32_t scale = imax32(2, round_half_even(K32(BOX_FRAC_PM) * bh, 1000));
+    const coarse_levels_t lv = {scale, contrast, cc->surround_level, out_limit(scale, contrast, cc->surround_level)};
     line_t lines[4];
     if (!coarse_outline(&pl, wk->line, g->box, &lv, fl, lines)) {
         res->status = PFCW_CORNERS_STATUS_NO_EDGES;
