@@ -1011,70 +1011,72 @@ static int32_t sample_row(const plane_t *p, int32_t fixed, int32_t start, int32_
 typedef struct {
     int32_t scale;              /* px */
     int64_t contrast, surround; /* levels Q8 */
-    int32_t out_lim;            /* outer box like surround: 1000 2^8 S_out <= scale (1000 surround + frac contrast) */
+    int32_t out_lim, r_min;     /* the outer-box and minimum-response tests as bounds (coarse_setup) */
 } coarse_levels_t;
 
-/* the outer-box test as S_out <= floor(rhs / (1000 2^8)) (exact for integers); |S_out| < 2^23 (scale <= 2^11
- * int16 levels), so the bound is clamped to +-2^30 and compared in int32 */
-static int32_t out_limit(int32_t scale, int64_t contrast, int64_t surround)
+/* floor(a / b) for b > 0, clamped to +-2^30: a bound for a box sum (|.| < 2^23: scale <= 2^11 int16 levels),
+ * exact there */
+static int32_t floor_bound(int64_t a, int64_t b)
 {
-    const int64_t rhs = scale * (1000 * surround + K(SURROUND_FRAC_PM) * contrast), a = (int64_t)1000 << Q_LEVEL;
-    const int64_t q = rhs >= 0 ? rhs / a : -((-rhs + a - 1) / a);
+    const int64_t q = a / b - (a % b < 0);
     return (int32_t)imax64(-((int64_t)1 << 30), imin64((int64_t)1 << 30, q));
+}
+
+/* outer box like surround, 1000 2^8 S_out <= scale (1000 surround + frac contrast), as S_out <= out_lim; the
+ * minimum response 1000 2^8 R >= min_pm scale contrast as R >= r_min = -floor(-rhs / (1000 2^8)) */
+static coarse_levels_t coarse_setup(int32_t scale, int64_t contrast, int64_t surround)
+{
+    const int64_t a = (int64_t)1000 << Q_LEVEL;
+    return (coarse_levels_t){scale, contrast, surround,
+                             floor_bound(scale * (1000 * surround + K(SURROUND_FRAC_PM) * contrast), a),
+                             -floor_bound(-(K(MIN_BOX_STEP_PM) * scale * contrast), a)};
 }
 
 /* Innermost strong split e in [scale, hi] of one profile pr[0 .. hi + scale) (see the twin's box_step): R(e) =
  * S_in - S_out (scale x the float's difference of means, exact), a local maximum, >= BOX_REL of the largest,
  * outer box like surround; returns whether it was found and reaches the minimum response, and e. Box sums of
- * int16 levels over scale <= 2^11 samples fit int32; the per-mille comparisons of responses are 64-bit. */
+ * int16 levels over scale <= 2^11 samples fit int32. The largest response first (sliding the boxes inwards),
+ * then the decisions from the inner end outwards (sliding them back): the first that holds is the innermost. */
 static int box_step(const int16_t *pr, int32_t hi, const coarse_levels_t *lv, int32_t *e_out)
 {
-    const int32_t scale = lv->scale, ne = hi - scale + 1, out_lim = lv->out_lim;
+    const int32_t scale = lv->scale, ne = hi - scale + 1;
     int32_t s_out = 0, s_in = 0;
     for (int32_t k = 0; k < scale; k++) {
         s_out += pr[k];
         s_in += pr[scale + k];
     }
-    /* two passes over the sliding box sums (no buffer): the largest response, then the decisions */
     int32_t rmax = s_in - s_out;
-    {
-        int32_t so = s_out, si = s_in;
-        for (int32_t e = scale; e < hi; e++) { /* slide both boxes by one sample */
-            so += pr[e] - pr[e - scale];
-            si += pr[e + scale] - pr[e];
-            rmax = si - so > rmax ? si - so : rmax;
-        }
+    for (int32_t e = scale; e < hi; e++) {
+        s_out += pr[e] - pr[e - scale];
+        s_in += pr[e + scale] - pr[e];
+        rmax = s_in - s_out > rmax ? s_in - s_out : rmax;
     }
     const int64_t rel = K(BOX_REL_PM) * rmax;
-    int32_t best = -1, best_r = 0;
-    int32_t prev = 0, cur = s_in - s_out, out_cur = s_out;
-    for (int32_t i = 0; i < ne; i++) {
-        const int32_t e = scale + i;
-        int32_t next = 0, out_next = 0;
-        if (i + 1 < ne) {
-            s_out += pr[e] - pr[e - scale];
-            s_in += pr[e + scale] - pr[e];
-            next = s_in - s_out;
-            out_next = s_out;
+    int32_t cur = s_in - s_out, out_cur = s_out, next = 0;
+    for (int32_t i = ne - 1; i >= 0; i--) {
+        int32_t prev = 0, out_prev = 0;
+        if (i > 0) { /* the boxes of i - 1 */
+            const int32_t e = scale + i - 1;
+            s_out -= pr[e] - pr[e - scale];
+            s_in -= pr[e + scale] - pr[e];
+            prev = s_in - s_out;
+            out_prev = s_out;
         }
-        if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next)) && out_cur <= out_lim
+        if (!(i > 0 && cur < prev) && !(i + 1 < ne && !(cur > next)) && out_cur <= lv->out_lim
             && 1000 * (int64_t)cur >= rel) {
-            best = i;
-            best_r = cur;
+            *e_out = scale + i;
+            return cur >= lv->r_min;
         }
-        prev = cur;
-        cur = next;
-        out_cur = out_next;
+        next = cur;
+        cur = prev;
+        out_cur = out_prev;
     }
-    if (best < 0) {
-        return 0;
-    }
-    *e_out = scale + best;
-    return ((int64_t)1000 << Q_LEVEL) * best_r >= K(MIN_BOX_STEP_PM) * scale * lv->contrast;
+    return 0;
 }
 
 /* scan lines from index outer to inner: those with a strong split and its coordinate (Q12, on the half pixel).
- * Each profile is read once into pr (2 max(w, h) samples: hi + scale <= 1.4 max(w, h)). */
+ * Each profile is read once into pr (2 max(w, h) samples: hi + scale <= 1.4 max(w, h)): the samples inside
+ * the ROI directly, those beyond its edges (clipped) apart. */
 static int coarse_splits(const plane_t *pl, int16_t *pr, const int32_t *lines, int nl, int32_t outer, int32_t inner,
                          int vertical, const coarse_levels_t *lv, int32_t *fixed, int32_t *coord)
 {
@@ -1083,10 +1085,19 @@ static int coarse_splits(const plane_t *pl, int16_t *pr, const int32_t *lines, i
     const int32_t hi = lv->scale + iabs32(inner - outer);
     const int32_t len = hi + lv->scale, n_px = vertical ? pl->h : pl->w;
     const int32_t stride = vertical ? pl->w : 1;
+    /* k in [k0, k1) read start + step k inside the ROI */
+    const int32_t ka = step > 0 ? -start : start - (n_px - 1);
+    const int32_t k0 = clip32(ka, 0, len), k1 = clip32(ka + n_px, k0, len);
     int n = 0;
     for (int i = 0; i < nl; i++) {
         const int16_t *src = pl->img + (vertical ? lines[i] : lines[i] * pl->w);
-        for (int32_t k = 0; k < len; k++) {
+        for (int32_t k = 0; k < k0; k++) {
+            pr[k] = src[clip32(start + step * k, 0, n_px - 1) * stride];
+        }
+        for (int32_t k = k0; k < k1; k++) {
+            pr[k] = src[(start + step * k) * stride];
+        }
+        for (int32_t k = k1; k < len; k++) {
             pr[k] = src[clip32(start + step * k, 0, n_px - 1) * stride];
         }
         int32_t e;
@@ -1175,36 +1186,66 @@ static int coarse_outline(const plane_t *pl, int16_t *pr, const int32_t box[4], 
 /* the profile buffer holds n_px + 1 + READ_LO + READ_HI <= 2 max(w, h) samples: max(w, h) >= MIN_BOX_W */
 _Static_assert(1 + READ_LO + READ_HI <= (int)PFCW_CORNERS_MIN_BOX_W, "fine-pass profile fits the line buffer");
 
-/* Sub-pixel border (Q12 samples from the profile start) near `expected` (Q16) within `radius` (Q16), on a
- * profile p[k] = plane[clip(start + step k)] (step +-1) of n samples (see the twin): the outermost strong local
- * maximum of D[k] = p[k+1] - p[k-1] leading into plate level, then the centroid of the positive forward
- * differences around it. Where start + step k leaves the ROI the profile is constant; a k whose p[k-2 .. k+1]
- * are all equal fails the local-maximum test (D = 0, not > 0), so only k in [kA, kB + 1] are tried, kA..kB the
- * k inside the ROI, and the profile is read once for them and the samples the tests reach. */
-static int refine_step(const plane_t *pl, int vertical, int32_t fixed, int32_t start, int32_t step, int32_t n,
-                       int64_t expected, int64_t radius, int64_t min_pm_c, int64_t level_x2, pfcw_fx_flags_t *fl,
-                       int64_t *at)
+/* ceil(a / b) for b > 0, clamped to +-2^20: a bound for a level difference (|.| < 2^17), exact there */
+static int32_t ceil_bound(int64_t a, int64_t b)
 {
-    const int64_t lo64 = imax64(2, ceil_pos(expected - radius)), hi64 = imin64(n - 3, floor_pos(expected + radius));
-    const int32_t n_px = vertical ? pl->h : pl->w;
+    const int64_t q = a / b + (a % b > 0);
+    return (int32_t)imax64(-((int64_t)1 << 20), imin64((int64_t)1 << 20, q));
+}
+
+/* what a side's fine pass holds fixed: the plane, the profile direction (vertical: along a column), step
+ * (+-1) and length n, and the tests as level bounds: strong 1000 2^8 D >= min_pm_c as D >= dmin, plate level
+ * 2^9 ahead >= level_x2 as ahead >= amin (integers: exact) */
+typedef struct {
+    const plane_t *pl;
+    int vertical;
+    int32_t step, n, dmin, amin;
+} fine_t;
+
+static fine_t fine_setup(const plane_t *pl, int vertical, int32_t step, int32_t n, int64_t min_pm_c, int64_t level_x2)
+{
+    return (fine_t){pl, vertical, step, n, ceil_bound(min_pm_c, (int64_t)1000 << Q_LEVEL),
+                    ceil_bound(level_x2, 2 << Q_LEVEL)};
+}
+
+/* the candidate range of a profile: k in [max(2, ceil(expected - radius)), min(n - 3, floor(expected +
+ * radius))] (Q16 expected and radius); empty if lo > hi */
+static void fine_range(int32_t n, int64_t expected, int64_t radius, int32_t *lo, int32_t *hi)
+{
+    *lo = (int32_t)imax64(2, imin64(n, ceil_pos(expected - radius)));
+    *hi = (int32_t)imin64(n - 3, imax64(-1, floor_pos(expected + radius)));
+}
+
+/* Sub-pixel border (Q12 samples from the profile start) at a candidate k in [lo, hi] (fine_range), on the
+ * profile p[k] = plane[clip(start + step k)] of f->n samples along line `fixed` (see the twin): the outermost
+ * strong local maximum of D[k] = p[k+1] - p[k-1] leading into plate level, then the centroid of the positive
+ * forward differences around it. Where start + step k leaves the ROI the profile is constant; a k whose
+ * p[k-2 .. k+1] are all equal fails the local-maximum test (D = 0, not > 0), so only k in [kA, kB + 1] are
+ * tried, kA..kB the k inside the ROI, and the profile is read once for them and the samples the tests reach. */
+static int refine_step(const fine_t *f, int32_t fixed, int32_t start, int32_t lo, int32_t hi, pfcw_fx_flags_t *fl,
+                       int32_t *at)
+{
+    const plane_t *pl = f->pl;
+    const int32_t step = f->step, n = f->n, n_px = f->vertical ? pl->h : pl->w;
     const int32_t ka = step > 0 ? -start : start - (n_px - 1), kb = ka + n_px - 1;
-    if (lo64 > hi64 || lo64 > kb + 1 || hi64 < ka) {
+    lo = imax32(lo, ka);
+    hi = imin32(hi, kb + 1);
+    if (lo > hi) {
         return 0;
     }
-    const int32_t lo = (int32_t)imax64(lo64, ka), hi = (int32_t)imin64(hi64, kb + 1);
     /* samples b0 .. b1 of the profile into pr[0 .. b1 - b0] (within 0 .. n - 1: lo >= 2, hi <= n - 3) */
     const int32_t b0 = imax32(0, lo - READ_LO), b1 = imin32(n - 1, hi + READ_HI);
     int16_t *pr = pl->prof;
     if (pl->img != NULL) {
-        const int32_t stride = vertical ? pl->w : 1;
-        const int16_t *src = pl->img + (vertical ? fixed : fixed * pl->w);
+        const int32_t stride = f->vertical ? pl->w : 1;
+        const int16_t *src = pl->img + (f->vertical ? fixed : fixed * pl->w);
         for (int32_t k = b0; k <= b1; k++) {
             pr[k - b0] = src[clip32(start + step * k, 0, n_px - 1) * stride];
         }
     } else {
         for (int32_t k = b0; k <= b1; k++) {
             const int32_t j = clip32(start + step * k, 0, n_px - 1);
-            pr[k - b0] = (int16_t)(vertical ? plane_at(pl, j, fixed) : plane_at(pl, fixed, j));
+            pr[k - b0] = (int16_t)(f->vertical ? plane_at(pl, j, fixed) : plane_at(pl, fixed, j));
         }
     }
 #define P(k) ((int32_t)pr[(k) - b0])
@@ -1220,7 +1261,7 @@ static int refine_step(const plane_t *pl, int vertical, int32_t fixed, int32_t s
             for (int32_t x = 1; x <= K32(AHEAD_SLACK) && k + 2 + x <= n - 1; x++) {
                 ahead = imax32(ahead, P(k + 2 + x));
             }
-            if ((2 << Q_LEVEL) * (int64_t)ahead < level_x2) {
+            if (ahead < f->amin) {
                 continue;
             }
             if (pass == 0) {
@@ -1228,7 +1269,7 @@ static int refine_step(const plane_t *pl, int vertical, int32_t fixed, int32_t s
                 any = 1;
                 continue;
             }
-            if (((int64_t)1000 << Q_LEVEL) * d >= min_pm_c && 256 * (int64_t)d >= K(REFINE_REL_Q8) * top) {
+            if (d >= f->dmin && 256 * d >= K32(REFINE_REL_Q8) * top) { /* |d|, |top| < 2^17 */
                 /* forward differences g[j] = p[j+1] - p[j]; the run of positive ones around the peak */
                 const int32_t mg = n - 1;
                 const int32_t ii = imin32(imax32(k, 1), mg - 1);
@@ -1259,8 +1300,9 @@ static int refine_step(const plane_t *pl, int vertical, int32_t fixed, int32_t s
                 if (total <= 0) {
                     return 0;
                 }
-                /* sum g (j + 1/2) / sum g in Q12: the numerator sum g (2 j + 1) 2^11 */
-                *at = div_round(shl(num, Q_PX - 1), total, fl);
+                /* sum g (j + 1/2) / sum g in Q12: the numerator sum g (2 j + 1) 2^11; the centroid lies in the
+                 * profile, below n 2^12 < 2^31 */
+                *at = (int32_t)div_round(shl(num, Q_PX - 1), total, fl);
                 return 1;
             }
         }
@@ -1297,12 +1339,13 @@ static int scan_side(const plane_t *pl, int side, const int32_t *pos, const int3
     const int32_t inw = side == TOP || side == LEFT ? 1 : -1;
     const int vertical = side == TOP || side == BOTTOM;
     const int64_t half = ceil_pos(band) + 3;
+    const fine_t fs = fine_setup(pl, vertical, inw, (int32_t)(2 * half + 1), min_pm_c, level_x2);
     int m = 0;
     for (int i = 0; i < n; i++) {
         const int64_t start = rint_pos(expected[i]) - inw * half;
-        int64_t at;
-        if (refine_step(pl, vertical, pos[i], (int32_t)start, inw, (int32_t)(2 * half + 1),
-                        (expected[i] - shl(start, Q_POS)) * inw, band, min_pm_c, level_x2, fl, &at)) {
+        int32_t at, lo, hi;
+        fine_range(fs.n, (expected[i] - shl(start, Q_POS)) * inw, band, &lo, &hi);
+        if (lo <= hi && refine_step(&fs, pos[i], (int32_t)start, lo, hi, fl, &at)) {
             const int64_t c = shl(start, Q_PX) + inw * at;
             const int64_t f = shl(pos[i], Q_PX);
             xs[m] = (int32_t)(vertical ? f : c);
@@ -1530,13 +1573,15 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
     const int64_t half = K(EUBAND_HALF);
     int32_t *xs = wk->scan.xs, *ys = wk->scan.ys;
     int np = 0;
+    /* min strength 0.25 thr on d = D / 4 (col): 400 D >= thr400, i.e. 1000 2^8 D >= 640 thr400 */
+    const fine_t fs = fine_setup(col, 0, (int32_t)-outward, (int32_t)(2 * half + 1),
+                                ((int64_t)1000 << Q_LEVEL) / 400 * thr400, INT64_MIN / 4);
+    int32_t klo, khi;
+    fine_range(fs.n, shl(half, Q_POS), shl(half - 1, Q_POS), &klo, &khi);
     for (int i = 0; i < m; i++) {
         const int64_t st = outers[i] + outward * half;
-        int64_t at;
-        /* min strength 0.25 thr on d = D / 4 (col): 400 D >= thr400, i.e. 1000 2^8 D >= 640 thr400 */
-        if (refine_step(col, 0, keep_rows[i], (int32_t)st, (int32_t)-outward, (int32_t)(2 * half + 1), shl(half, Q_POS),
-                        shl(half - 1, Q_POS),
-                        ((int64_t)1000 << Q_LEVEL) / 400 * thr400, INT64_MIN / 4, fl, &at)) {
+        int32_t at;
+        if (klo <= khi && refine_step(&fs, keep_rows[i], (int32_t)st, klo, khi, fl, &at)) {
             xs[np] = (int32_t)(shl(st, Q_PX) - outward * at);
             ys[np++] = (int32_t)shl(keep_rows[i], Q_PX);
         }
@@ -1560,8 +1605,8 @@ static void fit_in_channel(const roi_t *r, pfcw_corners_work_t *wk, const geomet
     channel_plane(r, cc, wk->u.plane);
     close_plane(wk, r->h, r->w, closing);
     const plane_t pl = {wk->u.plane, r, r->h, r->w, wk->line};
-    const int32_t scale = imax32(2, round_half_even(K32(BOX_FRAC_PM) * bh, 1000));
-    const coarse_levels_t lv = {scale, contrast, cc->surround_level, out_limit(scale, contrast, cc->surround_level)};
+    const coarse_levels_t lv = coarse_setup(imax32(2, round_half_even(K32(BOX_FRAC_PM) * bh, 1000)), contrast,
+                                            cc->surround_level);
     line_t lines[4];
     if (!coarse_outline(&pl, wk->line, g->box, &lv, fl, lines)) {
         res->status = PFCW_CORNERS_STATUS_NO_EDGES;
