@@ -416,6 +416,41 @@ static int fill(const roi_t *rp, const sampleset_t *sp, int ch, int32_t k, int32
     return n;
 }
 
+/* the Q2 values of GREY, BLUE_YELLOW, GREEN at every sample of the set: q2[ch cnt + j] (int16: |.| <= 1020),
+ * read once for the five channels' levels */
+static void base_values(const roi_t *rp, const sampleset_t *sp, int32_t cnt, int16_t *q2)
+{
+    const roi_t r = *rp;
+    const sampleset_t s = *sp;
+    int32_t j = 0;
+    FOR_SET(s, y, x)
+    {
+        const uint8_t *p = px_at(&r, y, x);
+        const int32_t R = p[0], G = p[1], B = p[2];
+        q2[j] = (int16_t)(R + 2 * G + B);
+        q2[cnt + j] = (int16_t)(4 * B - 2 * R - 2 * G);
+        q2[2 * cnt + j] = (int16_t)(4 * G - 2 * R - 2 * B);
+        j++;
+    }
+}
+
+/* fill from base_values: the same values (cand_value) */
+static int fill_q2(const int16_t *q2, int32_t cnt, int ch, int32_t k, int32_t *buf)
+{
+    const int16_t *c = q2 + (ch == FLAT_BY ? BLUE_YELLOW : ch == FLAT_GREEN ? GREEN : ch) * cnt;
+    if (ch == FLAT_BY || ch == FLAT_GREEN) {
+        const int sh = Q_MIX + 2 - Q_LEVEL;
+        for (int32_t j = 0; j < cnt; j++) {
+            buf[j] = q2[j] * (1 << (Q_LEVEL - 2)) + (int32_t)(((int64_t)k * c[j] + ((int64_t)1 << (sh - 1))) >> sh);
+        }
+    } else {
+        for (int32_t j = 0; j < cnt; j++) {
+            buf[j] = c[j] * (1 << (Q_LEVEL - 2));
+        }
+    }
+    return (int)cnt;
+}
+
 /* The candidate channels best first into chans[]; returns their count, or -1 if a sample set would exceed
  * CORNERS_MAX_SAMPLES. Levels are exact medians of the Q2 samples (in Q8). */
 static int rank_channels(const roi_t *rp, pfcw_corners_work_t *wk, const int32_t inner[4], int32_t frame_px,
@@ -477,13 +512,25 @@ static int rank_channels(const roi_t *rp, pfcw_corners_work_t *wk, const int32_t
     }
     const int32_t kq = imin32(m - 1, K32(SURROUND_PCT) * m / 100); /* = int(0.8 m) for every m */
     int32_t *buf = wk->u.sort;
+    /* the base values behind the sample buffer (int16 slots from 2 max(n, m)) when they fit, else each fill
+     * reads the ROI again */
+    const int32_t q2_at = 2 * imax32(n, m);
+    int16_t *q2in = NULL, *q2ring = NULL;
+    if (q2_at + 3 * (n + m) <= (int32_t)(sizeof wk->u.plane / sizeof wk->u.plane[0])) {
+        q2in = wk->u.plane + q2_at;
+        q2ring = q2in + 3 * n;
+        base_values(&r, &in, n, q2in);
+        base_values(&r, &ring, m, q2ring);
+    }
     for (int c = 0; c < nc; c++) {
         const int ch = cand_ch[c];
         const int32_t k = cand_k[c];
         const int flat = ch == FLAT_BY || ch == FLAT_GREEN;
         const wts_t wt = weights(ch, 1);
-        const int64_t p = rshift_round(median2_select(buf, fill(&r, &in, ch, k, buf)), 1);
-        const int64_t q = rshift_round(median2_select(buf, fill(&r, &ring, ch, k, buf)), 1);
+        const int n_in = q2in != NULL ? fill_q2(q2in, n, ch, k, buf) : fill(&r, &in, ch, k, buf);
+        const int64_t p = rshift_round(median2_select(buf, n_in), 1);
+        const int n_ring = q2ring != NULL ? fill_q2(q2ring, m, ch, k, buf) : fill(&r, &ring, ch, k, buf);
+        const int64_t q = rshift_round(median2_select(buf, n_ring), 1);
         const int64_t cst = iabs64(p - q);
         const int sign = p >= q ? 1 : -1;
         /* the kq-th smallest of sign x ring (buf holds the ring, partitioned about m / 2) */
