@@ -286,16 +286,22 @@ static int64_t median2_select(int32_t *v, int n)
 static int64_t median2(const int32_t *v, int n)
 {
     int32_t s[PFCW_CORNERS_MAX_LINES];
-    memcpy(s, v, (size_t)n * sizeof s[0]);
+    for (int i = 0; i < n; i++) {
+        s[i] = v[i];
+    }
     return median2_select(s, n);
 }
 
 /* a x + b y + c of a Q12 point in Q16: Q42 products (|a x| <= 2^30 x 2^31, 32 x 32 -> 64-bit multiplies)
- * rounded by a shift (rshift_round) */
-static int64_t residual(const line_t *l, int32_t x, int32_t y)
+ * rounded by a shift (rshift_round); off = c 2^26 + 2^25 (line_offset), the same for every point */
+static int64_t line_offset(const line_t *l) { return shl(l->c, SH_DIST) + ((int64_t)1 << (SH_DIST - 1)); }
+
+static int64_t residual_at(const line_t *l, int64_t off, int32_t x, int32_t y)
 {
-    return rshift_round((int64_t)l->a * x + (int64_t)l->b * y + shl(l->c, SH_DIST), SH_DIST);
+    return ((int64_t)l->a * x + (int64_t)l->b * y + off) >> SH_DIST;
 }
+
+static int64_t residual(const line_t *l, int32_t x, int32_t y) { return residual_at(l, line_offset(l), x, y); }
 
 /* ---------------------------------------------------------------- ROI (corners.py step 1) */
 
@@ -780,8 +786,7 @@ static int32_t closing_size(int32_t bh)
 
 typedef struct {
     line_t line;
-    uint8_t keep[PFCW_CORNERS_MAX_LINES];
-    int n_inliers;
+    int n_inliers; /* the points the trimmed fit kept */
     int64_t rms; /* Q16 */
 } fit_t;
 
@@ -793,7 +798,8 @@ static int fit_line_tls(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_fla
     if (n < 2) {
         return 0;
     }
-    int64_t sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    int32_t sx = 0, sy = 0; /* n <= 64 points of |.| < 2^24 */
+    int64_t sxx = 0, syy = 0, sxy = 0;
     for (int i = 0; i < n; i++) {
         sx += xs[i];
         sy += ys[i];
@@ -801,7 +807,7 @@ static int fit_line_tls(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_fla
         syy += (int64_t)ys[i] * ys[i];
         sxy += (int64_t)xs[i] * ys[i];
     }
-    int64_t A = n * sxx - sx * sx, B = n * syy - sy * sy, C = n * sxy - sx * sy;
+    int64_t A = n * sxx - (int64_t)sx * sx, B = n * syy - (int64_t)sy * sy, C = n * sxy - (int64_t)sx * sy;
     int64_t h2 = A - B, c2 = 2 * C;
     int32_t ux, uy;
     int64_t m = imax64(iabs64(h2), iabs64(c2));
@@ -825,7 +831,7 @@ static int fit_line_tls(const int32_t *xs, const int32_t *ys, int n, pfcw_fx_fla
     out->a = -uy;
     out->b = ux;
     /* c = -(a mean x + b mean y): Q30 x Q12 sums (< 2^59) over n, to Q16 */
-    out->c = pfcw_sat32(-div_round(out->a * sx + out->b * sy, shl(n, SH_DIST), fl), fl);
+    out->c = pfcw_sat32(-div_round((int64_t)out->a * sx + (int64_t)out->b * sy, shl(n, SH_DIST), fl), fl);
     return 1;
 }
 
@@ -909,24 +915,31 @@ static int fit_line_trimmed(const int32_t *xs, const int32_t *ys, int n, int ite
         }
         line = hm;
     }
-    uint8_t keep[PFCW_CORNERS_MAX_LINES], nk[PFCW_CORNERS_MAX_LINES];
-    memset(keep, 1, sizeof keep);
+    /* the kept set and the next one: two buffers, swapped when a refit is taken */
+    uint8_t kbuf[2][PFCW_CORNERS_MAX_LINES];
+    uint8_t *keep = kbuf[0], *nk = kbuf[1];
+    for (int i = 0; i < n; i++) {
+        keep[i] = 1;
+    }
     int32_t r[PFCW_CORNERS_MAX_LINES], kx[PFCW_CORNERS_MAX_LINES], ky[PFCW_CORNERS_MAX_LINES];
     for (int it = 0; it < iterations; it++) {
         int nkeep = 0;
+        const int64_t off = line_offset(&line);
         for (int i = 0; i < n; i++) {
-            int64_t v = iabs64(residual(&line, xs[i], ys[i]));
+            int64_t v = iabs64(residual_at(&line, off, xs[i], ys[i]));
             r[i] = (int32_t)imin64(v, INT32_MAX);
             if (keep[i]) {
                 kx[nkeep++] = r[i];
             }
         }
-        /* sigma = 1.4826 median |r| (Q17 x Q16 -> Q16); threshold k max(sigma, floor) (Q16 x Q8 -> Q16) */
+        /* sigma = 1.4826 median |r| (Q17 x Q16 -> Q16); threshold k max(sigma, floor) (Q16 x Q8 -> Q16), > 0:
+         * compared with the clamped residuals in int32 */
         int64_t sigma = rshift_round(median2_select(kx, nkeep) * K(MAD_SIGMA_Q16), Q_DIST + 1);
         int64_t thr = rshift_round(imax64(sigma, K(SIGMA_FLOOR_Q16)) * K(TRIM_K_Q8), 8);
+        const int32_t thr32 = (int32_t)imin64(thr, INT32_MAX);
         int cnt = 0;
         for (int i = 0; i < n; i++) {
-            nk[i] = (int64_t)r[i] <= thr;
+            nk[i] = r[i] <= thr32;
             if (nk[i]) {
                 kx[cnt] = xs[i];
                 ky[cnt++] = ys[i];
@@ -940,20 +953,22 @@ static int fit_line_trimmed(const int32_t *xs, const int32_t *ys, int n, int ite
             break;
         }
         line = refit;
-        memcpy(keep, nk, sizeof keep);
+        uint8_t *t = keep;
+        keep = nk;
+        nk = t;
     }
     /* RMS: Q16 residuals squared (Q32; |r| < 2^27, 64 of them < 2^60), mean rounded, integer root -> Q16 */
     int64_t ss = 0;
     int nin = 0;
+    const int64_t off = line_offset(&line);
     for (int i = 0; i < n; i++) {
         if (keep[i]) {
-            int64_t v = residual(&line, xs[i], ys[i]);
+            int64_t v = residual_at(&line, off, xs[i], ys[i]);
             ss += v * v;
             nin++;
         }
     }
     out->line = line;
-    memcpy(out->keep, keep, sizeof keep);
     out->n_inliers = nin;
     out->rms = (int64_t)pfcw_isqrt64((uint64_t)div_round(ss, nin, fl));
     return 1;
