@@ -1299,9 +1299,19 @@ static int refine_step(const fine_t *f, int32_t fixed, int32_t start, int32_t lo
     const int32_t b0 = imax32(0, lo - READ_LO), b1 = imin32(n - 1, hi + READ_HI);
     int16_t *pr = pl->prof;
     if (pl->img != NULL) {
+        /* k in [c0, c1] inside the ROI read directly, the clipped ones (at most READ_LO, READ_HI) apart */
         const int32_t stride = f->vertical ? pl->w : 1;
         const int16_t *src = pl->img + (f->vertical ? fixed : fixed * pl->w);
-        for (int32_t k = b0; k <= b1; k++) {
+        const int32_t c0 = imax32(b0, ka), c1 = imin32(b1, kb);
+        for (int32_t k = b0; k < c0; k++) {
+            pr[k - b0] = src[clip32(start + step * k, 0, n_px - 1) * stride];
+        }
+        const int32_t d = step * stride;
+        int32_t o = (start + step * c0) * stride;
+        for (int32_t k = c0; k <= c1; k++, o += d) {
+            pr[k - b0] = src[o];
+        }
+        for (int32_t k = imax32(c1 + 1, c0); k <= b1; k++) {
             pr[k - b0] = src[clip32(start + step * k, 0, n_px - 1) * stride];
         }
     } else {
