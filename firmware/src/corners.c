@@ -1413,10 +1413,22 @@ static int scan_side(const plane_t *pl, int side, const int32_t *pos, const int3
     const int64_t half = ceil_pos(band) + 3;
     const fine_t fs = fine_setup(pl, vertical, inw, (int32_t)(2 * half + 1), min_pm_c, level_x2);
     int m = 0;
+    /* per line in int32 while the band is below 2^27 px (side lengths < 2^30.5: always): expected - start 2^16
+     * = frac + inw half 2^16, frac = expected - rint(expected) 2^16 in [-2^15, 2^15] */
+    const int small = band < ((int64_t)1 << 27);
+    const int32_t b32 = (int32_t)imin64(band, (int64_t)1 << 27), h32 = (int32_t)imin64(half, (int64_t)1 << 14);
     for (int i = 0; i < n; i++) {
-        const int64_t start = rint_pos(expected[i]) - inw * half;
+        const int32_t e = expected[i], q = rint_pos(e);
+        const int64_t start = q - inw * half;
         int32_t at, lo, hi;
-        fine_range(fs.n, (expected[i] - shl(start, Q_POS)) * inw, band, &lo, &hi);
+        if (small) {
+            const int32_t frac = (e & (int32_t)(ONE_POS - 1)) - (q - (e >> Q_POS)) * (int32_t)ONE_POS;
+            const int32_t rel = frac * inw + h32 * (int32_t)ONE_POS;
+            lo = imax32(2, -((b32 - rel) >> Q_POS));
+            hi = imin32(fs.n - 3, (rel + b32) >> Q_POS);
+        } else {
+            fine_range(fs.n, (e - shl(start, Q_POS)) * inw, band, &lo, &hi);
+        }
         if (lo <= hi && refine_step(&fs, pos[i], (int32_t)start, lo, hi, fl, &at)) {
             const int64_t c = shl(start, Q_PX) + inw * at;
             const int64_t f = shl(pos[i], Q_PX);
