@@ -180,34 +180,6 @@ static int unit(int64_t vx, int64_t vy, int32_t *ux, int32_t *uy)
     return 1;
 }
 
-/* heapsort: in place, O(n log n), no recursion */
-static void sort_i32(int32_t *v, int n)
-{
-    for (int pass = 0; pass < 2; pass++) {
-        for (int it = pass == 0 ? n / 2 - 1 : n - 1; pass == 0 ? it >= 0 : it > 0; it--) {
-            const int end = pass == 0 ? n : it;
-            int root = pass == 0 ? it : 0;
-            if (pass == 1) {
-                const int32_t t = v[0];
-                v[0] = v[it];
-                v[it] = t;
-            }
-            for (int child = 2 * root + 1; child < end; child = 2 * root + 1) {
-                if (child + 1 < end && v[child + 1] > v[child]) {
-                    child++;
-                }
-                if (v[root] >= v[child]) {
-                    break;
-                }
-                const int32_t t = v[root];
-                v[root] = v[child];
-                v[child] = t;
-                root = child;
-            }
-        }
-    }
-}
-
 /* The k-th smallest (0-based) of v[lo..hi) into v[k], the values before it <= it <= those after it (in place:
  * quickselect with the median of three moved next to the range's start, Hoare partition with sentinels: the
  * scans stay inside the range; Numerical Recipes' select). The order statistic does not depend on how, and
@@ -698,7 +670,7 @@ DEFINE_COLS3(cols3_min, min2, imin32)
 #define EXT(a, b) (take_max ? ((a) > (b) ? (a) : (b)) : ((a) < (b) ? (a) : (b)))
 
 /* max (min) over the k samples (k odd) centred on each one along the rows (or the columns) of img, the border
- * value repeated, i.e. over the window clipped to the line. Small k directly; larger k by van Herk / Gil-Werman:
+ * value repeated, i.e. over the window clipped to the line (k = 3: rows3 / cols3). Any k by van Herk / Gil-Werman:
  * in blocks of k samples the extremes from each block's start (g) and to its end (e); a window of k samples
  * (or a clipped one, which starts a block or ends the line) is one of them or spans two blocks: about three
  * comparisons a sample for any k. g and e: line buffers of max(w, h) samples. */
@@ -710,20 +682,6 @@ static void running(int16_t *img, int16_t *g, int16_t *e, int32_t h, int32_t w, 
     const int32_t step = along_rows ? 1 : w, lstep = along_rows ? w : 1;
     for (int32_t l = 0; l < lines; l++) {
         int16_t *v = img + l * lstep;
-        if (k <= 5 || n <= k) {
-            for (int32_t i = 0; i < n; i++) {
-                g[i] = v[i * step];
-            }
-            for (int32_t i = 0; i < n; i++) {
-                const int32_t lo = i - rad > 0 ? i - rad : 0, hi = i + rad < n - 1 ? i + rad : n - 1;
-                int16_t best = g[lo];
-                for (int32_t j = lo + 1; j <= hi; j++) {
-                    best = EXT(best, g[j]);
-                }
-                v[i * step] = best;
-            }
-            continue;
-        }
         for (int32_t b0 = 0; b0 < n; b0 += k) {
             const int32_t b1 = b0 + k < n ? b0 + k : n;
             g[b0] = v[b0 * step];
@@ -1618,10 +1576,19 @@ static int colour_band_side(pfcw_corners_work_t *wk, const plane_t *col, const i
             v[nv++] = sample_row(col, rows[i], starts[i], (int32_t)outward, k);
         }
     }
-    sort_i32(v, nv);
-    const int64_t pct = K(EUBAND_PERCENTILE);
-    const int64_t lo = (nv - 1) * pct / 100, rem = (nv - 1) * pct % 100;
-    const int64_t p100 = 100 * (int64_t)v[lo] + (rem ? rem * ((int64_t)v[lo + 1] - v[lo]) : 0);
+    /* the two order statistics the linear percentile needs: the lo-th by selection, the next one the
+     * smallest of those after it (v is partitioned about lo) */
+    const int32_t pct = K32(EUBAND_PERCENTILE);
+    const int32_t lo = (nv - 1) * pct / 100, rem = (nv - 1) * pct % 100;
+    const int32_t vlo = select_i32(v, 0, nv, lo);
+    int32_t vnext = vlo;
+    if (rem) {
+        vnext = v[lo + 1];
+        for (int32_t i = lo + 2; i < nv; i++) {
+            vnext = imin32(vnext, v[i]);
+        }
+    }
+    const int64_t p100 = 100 * (int64_t)vlo + (rem ? rem * ((int64_t)vnext - vlo) : 0);
     const int64_t thr400 = imax64(400 * K(EUBAND_MIN_COLOUR), p100);
     int32_t *keep_rows = wk->scan.rows;
     int32_t *outers = wk->scan.start[1];
