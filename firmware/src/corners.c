@@ -618,6 +618,13 @@ static uint32_t min2(uint32_t a, uint32_t b)
             uint32_t x = ld2(v);                                                                             \
             uint32_t p = x << 16 | (x & 0xFFFFu); /* (v[0], v[0]): v[-1] = v[0] */                            \
             int32_t i = 0;                                                                                   \
+            for (; i + 5 < w; i += 4) { /* four samples a step: x, nx and the word after */                   \
+                const uint32_t nx = ld2(v + i + 2), nnx = ld2(v + i + 4);                                    \
+                st2(v + i, EXT2(EXT2(x << 16 | p >> 16, x), x >> 16 | nx << 16));                           \
+                st2(v + i + 2, EXT2(EXT2(nx << 16 | x >> 16, nx), nx >> 16 | nnx << 16));                  \
+                p = nx;                                                                                      \
+                x = nnx;                                                                                     \
+            }                                                                                                \
             for (; i + 3 < w; i += 2) {                                                                      \
                 const uint32_t nx = ld2(v + i + 2);                                                          \
                 st2(v + i, EXT2(EXT2(x << 16 | p >> 16, x), x >> 16 | nx << 16));                           \
@@ -641,8 +648,15 @@ static uint32_t min2(uint32_t a, uint32_t b)
         for (; x + 1 < w; x += 2) {                                                                          \
             int16_t *v = img + x;                                                                            \
             uint32_t a = ld2(v), b = a; /* rows y - 1 and y, the border repeated */                          \
-            int32_t o = 0;                                                                                   \
-            for (int32_t y = 0; y < h - 1; y++, o += w) {                                                    \
+            int32_t o = 0, y = 0;                                                                            \
+            for (; y + 2 < h; y += 2, o += 2 * w) { /* two rows a step, sharing the middle pair's extreme */  \
+                const uint32_t c = ld2(v + o + w), d = ld2(v + o + 2 * w), m = EXT2(b, c);                   \
+                st2(v + o, EXT2(a, m));                                                                      \
+                st2(v + o + w, EXT2(m, d));                                                                  \
+                a = c;                                                                                       \
+                b = d;                                                                                       \
+            }                                                                                                \
+            for (; y < h - 1; y++, o += w) {                                                                 \
                 const uint32_t c = ld2(v + o + w);                                                           \
                 st2(v + o, EXT2(EXT2(a, b), c));                                                             \
                 a = b;                                                                                       \
