@@ -538,8 +538,7 @@ static int rank_channels(const roi_t *rp, pfcw_corners_work_t *wk, const int32_t
 /* sign x channel over the ROI into plane, rounded half to even to integer levels (as np.rint). Base channels:
  * v = sign x Q2 value (|v| <= 2040), rint(v / 4) = (v + 1 + (bit 2 of v)) >> 2. FLAT: v = sign (grey4 2^24 +
  * mix col4) (Q26) split as T 2^24 + low with T = sign grey4 + floor(X / 2^24), X = sign col4 mix (a 32 x 32
- * -> 64-bit product), 0 <= low < 2^24: floor(v / 2^26) = T >> 2 and the remainder is (T & 3) 2^24 + low, above
- * half iff T & 3 == 3 or (T & 3 == 2 and low > 0), half iff T & 3 == 2 and low == 0 (then to even). */
+ * -> 64-bit product), 0 <= low < 2^24: floor(v / 2^26) = T >> 2, rounded as below. */
 static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
 {
     const int flat = cc->channel == FLAT_BY || cc->channel == FLAT_GREEN;
@@ -554,9 +553,11 @@ static void channel_plane(const roi_t *r, const chan_t *cc, int16_t *plane)
             for (int32_t x = 0; x < w; x++, p += 3) {
                 const int64_t X = (int64_t)(wr * p[0] + wg * p[1] + wb * p[2]) * mix;
                 const int32_t t = gs * (p[0] + 2 * p[1] + p[2]) + (int32_t)(X >> Q_MIX);
-                const int32_t low = (int32_t)(X & (((int64_t)1 << Q_MIX) - 1));
-                const int32_t q = t >> 2, t3 = t & 3;
-                o[x] = (int16_t)(q + (t3 == 3 || (t3 == 2 && (low != 0 || (q & 1) != 0))));
+                const uint32_t low = (uint32_t)X & (((uint32_t)1 << Q_MIX) - 1u);
+                /* (v + 2^25 - 1 + parity) >> 26 (half to even; parity = bit 0 of floor(v / 2^26) = bit 2 of t):
+                 * (t 2^24 + L) >> 26 = (t + (L >> 24)) >> 2 for 0 <= L = low + 2^25 - 1 + parity < 2^26 */
+                const uint32_t l = low + (((uint32_t)1 << (Q_MIX + 1)) - 1u) + ((uint32_t)t >> 2 & 1u);
+                o[x] = (int16_t)((t + (int32_t)(l >> Q_MIX)) >> 2);
             }
         } else {
             for (int32_t x = 0; x < w; x++, p += 3) {
