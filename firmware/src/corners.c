@@ -400,15 +400,14 @@ static void base_values(const roi_t *rp, const sampleset_t *sp, int32_t cnt, int
 {
     const roi_t r = *rp;
     const sampleset_t s = *sp;
-    int32_t j = 0;
+    int16_t *grey = q2, *by = q2 + cnt, *gr = q2 + 2 * cnt;
     FOR_SET(s, y, x)
     {
         const uint8_t *p = px_at(&r, y, x);
-        const int32_t R = p[0], G = p[1], B = p[2];
-        q2[j] = (int16_t)(R + 2 * G + B);
-        q2[cnt + j] = (int16_t)(4 * B - 2 * R - 2 * G);
-        q2[2 * cnt + j] = (int16_t)(4 * G - 2 * R - 2 * B);
-        j++;
+        const int32_t R = p[0], G = p[1], B = p[2], S = R + G + B;
+        *grey++ = (int16_t)(S + G);          /* R + 2G + B */
+        *by++ = (int16_t)(2 * (3 * B - S));  /* 4B - 2R - 2G */
+        *gr++ = (int16_t)(2 * (3 * G - S));  /* 4G - 2R - 2B */
     }
 }
 
