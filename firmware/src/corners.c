@@ -7,7 +7,12 @@
  * integers (exact); the roundings are the border centroids, line fits, intersections and the FLAT mix.
  * Every int64 intermediate is bounded by the ROI limits (coordinates < 2^11 px inside the ROI, corners
  * clamped to CORNERS_MAX_COORD); the bounds are stated where they are tight. Done: every step of the float
- * reference with its default CornerParams (FLAT refinement and EU band included), as in the twin. */
+ * reference with its default CornerParams (FLAT refinement and EU band included), as in the twin.
+ *
+ * Speed (Cortex-M4): the per-pixel and per-sample loops run in int32 where the bounds allow (32 x 32 -> 64-bit
+ * multiplies where they do not), the fixed-point helpers they need are inlined with the library's values and
+ * flags, tests against per-mille constants become precomputed integer bounds, and the k = 3 closing works on
+ * two levels at a time (SSUB16 / SEL). Every change gives the same bits as the twin. */
 #include "pfcw_corners.h"
 
 #include <string.h>
