@@ -191,6 +191,9 @@ static int unit(int64_t vx, int64_t vy, int32_t *ux, int32_t *uy)
  * every caller reads only order statistics or this partition property. */
 static int32_t select_i32(int32_t *v, int lo, int hi, int k)
 {
+    if (hi - lo < 2) {
+        return v[k];
+    }
     int32_t *l = v + lo, *r = v + hi - 1;
     int32_t *const t = v + k;
 #define SWAP(p, q)                                                                                           \
