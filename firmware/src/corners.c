@@ -1301,10 +1301,11 @@ static int refine_step(const fine_t *f, int32_t fixed, int32_t start, int32_t lo
         }
     }
 #define P(k) ((int32_t)pr[(k) - b0])
-    int32_t top = INT32_MIN;
-    int any = 0;
-    for (int pass = 0; pass < 2; pass++) { /* pass 0: the strongest candidate; pass 1: the first strong one */
-        for (int32_t k = lo; k <= hi; k++) {
+    /* pass 0: the strongest candidate (top) and the first that reaches dmin; pass 1, the first strong one, only
+     * when that one falls short of REL x top, and only after it (those before it do not reach dmin) */
+    int32_t top = INT32_MIN, first = -1, first_d = 0, found = -1;
+    for (int pass = 0; pass < 2 && found < 0; pass++) {
+        for (int32_t k = pass == 0 ? lo : first + 1; k <= hi; k++) {
             const int32_t d = P(k + 1) - P(k - 1);
             if (!(d > P(k) - P(k - 2) && d >= P(k + 2) - P(k))) {
                 continue;
@@ -1318,51 +1319,61 @@ static int refine_step(const fine_t *f, int32_t fixed, int32_t start, int32_t lo
             }
             if (pass == 0) {
                 top = imax32(top, d);
-                any = 1;
-                continue;
-            }
-            if (d >= f->dmin && 256 * d >= K32(REFINE_REL_Q8) * top) { /* |d|, |top| < 2^17 */
-                /* forward differences g[j] = p[j+1] - p[j]; the run of positive ones around the peak */
-                const int32_t mg = n - 1;
-                const int32_t ii = imin32(imax32(k, 1), mg - 1);
-                int64_t num = 0;
-                int32_t total = 0;
-                int grow_l = P(ii) - P(ii - 1) > 0, grow_r = P(ii + 1) - P(ii) > 0;
-                if (grow_l) {
-                    total += P(ii) - P(ii - 1);
-                    num += (int64_t)(P(ii) - P(ii - 1)) * (2 * (ii - 1) + 1);
+                if (first < 0 && d >= f->dmin) {
+                    first = k;
+                    first_d = d;
                 }
-                if (grow_r) {
-                    total += P(ii + 1) - P(ii);
-                    num += (int64_t)(P(ii + 1) - P(ii)) * (2 * ii + 1);
-                }
-                for (int32_t s = 1; s < K32(HALF_WINDOW); s++) {
-                    const int32_t lk = ii - 1 - s, rk = ii + s;
-                    grow_l = grow_l && lk >= 0 && P(lk + 1) - P(lk) > 0;
-                    grow_r = grow_r && rk <= mg - 1 && P(rk + 1) - P(rk) > 0;
-                    if (grow_l) {
-                        total += P(lk + 1) - P(lk);
-                        num += (int64_t)(P(lk + 1) - P(lk)) * (2 * lk + 1);
-                    }
-                    if (grow_r) {
-                        total += P(rk + 1) - P(rk);
-                        num += (int64_t)(P(rk + 1) - P(rk)) * (2 * rk + 1);
-                    }
-                }
-                if (total <= 0) {
-                    return 0;
-                }
-                /* sum g (j + 1/2) / sum g in Q12: the numerator sum g (2 j + 1) 2^11; the centroid lies in the
-                 * profile, below n 2^12 < 2^31 */
-                *at = (int32_t)div_round(shl(num, Q_PX - 1), total, fl);
-                return 1;
+            } else if (d >= f->dmin && 256 * d >= K32(REFINE_REL_Q8) * top) { /* |d|, |top| < 2^17 */
+                found = k;
+                break;
             }
         }
-        if (!any) {
-            return 0;
+        if (pass == 0) {
+            if (first < 0) {
+                return 0;
+            }
+            if (256 * first_d >= K32(REFINE_REL_Q8) * top) {
+                found = first;
+            }
         }
     }
-    return 0;
+    if (found < 0) {
+        return 0;
+    }
+    /* forward differences g[j] = p[j+1] - p[j]; the run of positive ones around the peak */
+    const int32_t mg = n - 1;
+    const int32_t ii = imin32(imax32(found, 1), mg - 1);
+    int64_t num = 0;
+    int32_t total = 0;
+    int grow_l = P(ii) - P(ii - 1) > 0, grow_r = P(ii + 1) - P(ii) > 0;
+    if (grow_l) {
+        total += P(ii) - P(ii - 1);
+        num += (int64_t)(P(ii) - P(ii - 1)) * (2 * (ii - 1) + 1);
+    }
+    if (grow_r) {
+        total += P(ii + 1) - P(ii);
+        num += (int64_t)(P(ii + 1) - P(ii)) * (2 * ii + 1);
+    }
+    for (int32_t s = 1; s < K32(HALF_WINDOW); s++) {
+        const int32_t lk = ii - 1 - s, rk = ii + s;
+        grow_l = grow_l && lk >= 0 && P(lk + 1) - P(lk) > 0;
+        grow_r = grow_r && rk <= mg - 1 && P(rk + 1) - P(rk) > 0;
+        if (grow_l) {
+            total += P(lk + 1) - P(lk);
+            num += (int64_t)(P(lk + 1) - P(lk)) * (2 * lk + 1);
+        }
+        if (grow_r) {
+            total += P(rk + 1) - P(rk);
+            num += (int64_t)(P(rk + 1) - P(rk)) * (2 * rk + 1);
+        }
+    }
+    if (total <= 0) {
+        return 0;
+    }
+    /* sum g (j + 1/2) / sum g in Q12: the numerator sum g (2 j + 1) 2^11; the centroid lies in the profile,
+     * below n 2^12 < 2^31 */
+    *at = (int32_t)div_round(shl(num, Q_PX - 1), total, fl);
+    return 1;
 #undef P
 }
 
