@@ -299,20 +299,21 @@ pfcw_corners_status_t pfcw_corners_roi(int32_t x0, int32_t y0, int32_t x1, int32
     if (x1 < 0 || y1 < 0 || x0 > frame_w - 1 || y0 > frame_h - 1) {
         return PFCW_CORNERS_STATUS_OUT_OF_IMAGE;
     }
-    int64_t cx0 = imax64(x0, 0), cy0 = imax64(y0, 0), cx1 = imin64(x1, frame_w - 1), cy1 = imin64(y1, frame_h - 1);
-    int64_t bw = cx1 - cx0 + 1, bh = cy1 - cy0 + 1;
-    if (bw < K(MIN_BOX_W) || bh < K(MIN_BOX_H)) {
+    /* clipped to the frame (<= MAX_WIDTH x MAX_HEIGHT): int32 from here on */
+    const int32_t cx0 = imax32(x0, 0), cy0 = imax32(y0, 0), cx1 = imin32(x1, frame_w - 1), cy1 = imin32(y1, frame_h - 1);
+    const int32_t bw = cx1 - cx0 + 1, bh = cy1 - cy0 + 1;
+    if (bw < K32(MIN_BOX_W) || bh < K32(MIN_BOX_H)) {
         return PFCW_CORNERS_STATUS_TOO_SMALL;
     }
     /* ceil(margin x size) as (pm size + 999) / 1000: equal to the float ceil for every size <= 8192 */
-    int64_t mx = imax64(K(MIN_MARGIN_PX), (K(MARGIN_X_PM) * bw + 999) / 1000);
-    int64_t my = imax64(K(MIN_MARGIN_PX), (K(MARGIN_Y_PM) * bh + 999) / 1000);
-    roi->x0 = (int32_t)imax64(0, cx0 - mx);
-    roi->y0 = (int32_t)imax64(0, cy0 - my);
-    roi->x1 = (int32_t)imin64(frame_w - 1, cx1 + mx);
-    roi->y1 = (int32_t)imin64(frame_h - 1, cy1 + my);
-    roi->mx = (int32_t)mx;
-    roi->my = (int32_t)my;
+    const int32_t mx = imax32(K32(MIN_MARGIN_PX), (K32(MARGIN_X_PM) * bw + 999) / 1000);
+    const int32_t my = imax32(K32(MIN_MARGIN_PX), (K32(MARGIN_Y_PM) * bh + 999) / 1000);
+    roi->x0 = imax32(0, cx0 - mx);
+    roi->y0 = imax32(0, cy0 - my);
+    roi->x1 = imin32(frame_w - 1, cx1 + mx);
+    roi->y1 = imin32(frame_h - 1, cy1 + my);
+    roi->mx = mx;
+    roi->my = my;
     return PFCW_CORNERS_STATUS_OK;
 }
 
@@ -1404,27 +1405,21 @@ static int scan_side(const plane_t *pl, int side, const int32_t *pos, const int3
     const int64_t half = ceil_pos(band) + 3;
     const fine_t fs = fine_setup(pl, vertical, inw, (int32_t)(2 * half + 1), min_pm_c, level_x2);
     int m = 0;
-    /* per line in int32 while the band is below 2^27 px (side lengths < 2^30.5: always): expected - start 2^16
-     * = frac + inw half 2^16, frac = expected - rint(expected) 2^16 in [-2^15, 2^15] */
-    const int small = band < ((int64_t)1 << 27);
-    const int32_t b32 = (int32_t)imin64(band, (int64_t)1 << 27), h32 = (int32_t)imin64(half, (int64_t)1 << 14);
+    /* per line in int32: the band is below 2^28 (Q16; side lengths of a quad clamped to +-CORNERS_MAX_COORD are
+     * below 2^30.5, a tenth of two of them below 2^27.2), so half <= 2^12 + 3, |start| < 2^16, the profile
+     * coordinates below 2^29.1 (Q16) and 2^28 (Q12); expected - start 2^16 = frac + inw half 2^16 with frac =
+     * expected - rint(expected) 2^16 in [-2^15, 2^15] */
+    const int32_t b32 = (int32_t)band, h32 = (int32_t)half;
     for (int i = 0; i < n; i++) {
-        const int32_t e = expected[i], q = rint_pos(e);
-        const int64_t start = q - inw * half;
-        int32_t at, lo, hi;
-        if (small) {
-            const int32_t frac = (e & (int32_t)(ONE_POS - 1)) - (q - (e >> Q_POS)) * (int32_t)ONE_POS;
-            const int32_t rel = frac * inw + h32 * (int32_t)ONE_POS;
-            lo = imax32(2, -((b32 - rel) >> Q_POS));
-            hi = imin32(fs.n - 3, (rel + b32) >> Q_POS);
-        } else {
-            fine_range(fs.n, (e - shl(start, Q_POS)) * inw, band, &lo, &hi);
-        }
-        if (lo <= hi && refine_step(&fs, pos[i], (int32_t)start, lo, hi, fl, &at)) {
-            const int64_t c = shl(start, Q_PX) + inw * at;
-            const int64_t f = shl(pos[i], Q_PX);
-            xs[m] = (int32_t)(vertical ? f : c);
-            ys[m++] = (int32_t)(vertical ? c : f);
+        const int32_t e = expected[i], q = rint_pos(e), start = q - inw * h32;
+        const int32_t frac = (e & (int32_t)(ONE_POS - 1)) - (q - (e >> Q_POS)) * (int32_t)ONE_POS;
+        const int32_t rel = frac * inw + h32 * (int32_t)ONE_POS;
+        const int32_t lo = imax32(2, -((b32 - rel) >> Q_POS)), hi = imin32(fs.n - 3, (rel + b32) >> Q_POS);
+        int32_t at;
+        if (lo <= hi && refine_step(&fs, pos[i], start, lo, hi, fl, &at)) {
+            const int32_t c = start * (int32_t)ONE_PX + inw * at, f = pos[i] * (int32_t)ONE_PX;
+            xs[m] = vertical ? f : c;
+            ys[m++] = vertical ? c : f;
         }
     }
     return m;
