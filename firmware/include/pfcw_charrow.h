@@ -27,24 +27,38 @@ typedef struct pfcw_charrow {
     int32_t labels;      /* most provisional labels any binary image needed */
 } pfcw_charrow_t;
 
-/* Per provisional label: bounding box and pixel count (merged into the root after the pass). */
+/* Per provisional label: bounding box and pixel count (kept on the root: merged when two labels join). */
 typedef struct pfcw_charrow_stat {
     int16_t x0, y0, x1, y1;
     int32_t area;
 } pfcw_charrow_stat_t;
 
-/* The work area (81 KB with the table's sizes, 48 KB of it the search image). Give it static storage. */
+/* A run of one row of the search image: pixels x0 .. x1 - 1, its label. */
+typedef struct pfcw_charrow_run {
+    uint16_t x0, x1, lab;
+} pfcw_charrow_run_t;
+
+/* Runs one row of the search image can hold (every other pixel). */
+#define PFCW_CHARROW_MAX_RUNS (PFCW_RANK_MAX_ROI_W / 2 + 1)
+
+/* The work area (22.5 KB with the table's sizes, 8 KB of it the search image). Give it static storage. */
 typedef struct pfcw_charrow_work {
     union {                                            /* never at the same time: */
-        uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];      /* the search image */
+        uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];      /* the search image, */
+        uint32_t planes[PFCW_RANK_MAX_SEARCH_PIXELS / 4]; /* or its grey levels as 3 bit planes */
         uint16_t counts[PFCW_MAX_HEIGHT];              /* per-row counts of a band, for the median (before it) */
     } u;
-    uint16_t lab[2][PFCW_RANK_MAX_ROI_W];              /* labels of the previous and the current row */
     uint16_t parent[PFCW_RANK_MAX_LABELS + 1];         /* union-find, parent[l] <= l */
     pfcw_charrow_stat_t stat[PFCW_RANK_MAX_LABELS + 1];
-    uint16_t blobs[PFCW_RANK_MAX_LABELS];              /* character-like components, then the kept ones */
-    uint16_t tmp[PFCW_RANK_MAX_LABELS];                /* merge-sort buffer */
-    uint32_t hist[256];
+    union {
+        pfcw_charrow_run_t run[2][PFCW_CHARROW_MAX_RUNS]; /* while labelling: the runs of the upper and the
+                                                          * current row */
+        struct {                                       /* then: character-like components, the kept ones */
+            uint16_t blobs[PFCW_RANK_MAX_LABELS];
+            uint16_t tmp[PFCW_RANK_MAX_LABELS];        /* merge-sort buffer */
+        } sel;
+    } v;
+    uint32_t hist[256];                                /* a grey histogram, or the grey -> level code table */
 } pfcw_charrow_work_t;
 
 /* char_row of the ROI's grey around the box (x0, y0, x1, y1: ROI pixels, inclusive). rgb: the ROI's top-left

@@ -1,7 +1,15 @@
 /* Character-row evidence in integers; the twin is golden/fixed/charrow_q.py (see pfcw_charrow.h). Every ratio of
  * golden/plate/charrow.py is an integer fraction RANK_*_NUM / _DEN of the formats table, so each of its float
  * comparisons is an exact cross-multiplication here; medians of counts are halves, exact in rank_count (Q16);
- * percentiles are numpy's linear ones held in exact hundredths. */
+ * percentiles are numpy's linear ones held in exact hundredths.
+ *
+ * Speed (the M4 runs it per candidate): the texture thirds are only measured when the whole box alone does not
+ * reach MIN_TRANSITIONS (the maximum is only compared with it); histograms are read from the end nearer the rank
+ * wanted and Otsu stops at the highest level; the search image is labelled at its (at most N_LEVELS) thresholds
+ * from 3 bit planes of its grey level index (built once, in place), 32 pixels a word, and labelled in runs: a
+ * run's ends come from the mask words (count trailing zeros), and it is joined with the runs of the row above
+ * that touch it (8-connected). The results are the pixel-by-pixel labelling's: the same components, the same
+ * provisional label count and the same order of roots (see label). */
 #include "pfcw_charrow.h"
 
 #define I(c) ((int32_t)(c))
@@ -9,16 +17,34 @@
 #define ST(s) PFCW_RANK_CHARROW_STATUS_##s
 #define QC I(PFCW_Q_RANK_COUNT_FRAC_BITS)
 
+_Static_assert(PFCW_RANK_N_LEVELS <= 7, "a level index (0 .. N_LEVELS) must fit the 3 bit planes");
+_Static_assert(PFCW_RANK_MAX_ROI_W <= 1024, "a search-image row is at most 32 mask words");
+_Static_assert(PFCW_RANK_MAX_SEARCH_PIXELS % 4 == 0, "the planes view of the search image");
+_Static_assert(PFCW_RANK_MAX_SEARCH_PIXELS < 65536, "a component's area and a coordinate fit 16 bits");
+_Static_assert(PFCW_MAX_WIDTH * PFCW_MAX_HEIGHT / 2 < (1 << 24), "a band's pixel count is below 2^24");
+_Static_assert(255 * 100 * PFCW_RANK_STROKE_REL_DEN < INT32_MAX / 2 && 100 * PFCW_RANK_STROKE_REL_NUM < 65536,
+               "the stroke step's fraction fits int32");
+
 typedef struct {
     const uint8_t *rgb;
     int32_t stride;
 } src_t;
 
 /* (R + 2G + B) >> 2: golden.plate.rank._grey; the sum is below 2^10, so no rounding question. */
-static int32_t grey_at(const src_t *s, int32_t x, int32_t y)
+static inline int32_t grey3(const uint8_t *p) { return (I(p[0]) + 2 * I(p[1]) + I(p[2])) >> 2; }
+
+static inline const uint8_t *px_at(const src_t *s, int32_t x, int32_t y)
 {
-    const uint8_t *p = s->rgb + (size_t)y * (size_t)s->stride + 3u * (size_t)x;
-    return (I(p[0]) + 2 * I(p[1]) + I(p[2])) >> 2;
+    return s->rgb + (size_t)y * (size_t)s->stride + 3u * (size_t)x;
+}
+
+static int32_t grey_at(const src_t *s, int32_t x, int32_t y) { return grey3(px_at(s, x, y)); }
+
+static void clear_hist(uint32_t *hist)
+{
+    for (int32_t v = 0; v < 256; v++) {
+        hist[v] = 0;
+    }
 }
 
 /* Shell sort of uint16 counts (ascending); deterministic, in place. */
@@ -47,27 +73,46 @@ static int32_t median_q(uint16_t *a, int32_t n)
     return (I(a[(n - 1) / 2]) + I(a[n / 2])) * (1 << (QC - 1));
 }
 
-/* The k-th smallest (0-based) value of a 256-bin histogram. */
-static int32_t kth(const uint32_t *hist, int64_t k)
+/* numpy's linear percentile q (integer percent) of the n (< 2^24) values of a 256-bin histogram, times 100:
+ * position q (n - 1) / 100 (< 2^31, exact) between the sorted values a[i] and a[i + 1]. The two values are found
+ * in one scan from the end nearer to rank i (counts below 2^24: uint32). */
+static int32_t percentile100(const uint32_t *hist, uint32_t n, int32_t q)
 {
-    int64_t cum = 0;
-    for (int32_t v = 0; v < 256; v++) {
-        cum += hist[v];
-        if (cum > k) {
-            return v;
+    const uint32_t pos = (uint32_t)q * (n - 1u), i = pos / 100u, frac = pos % 100u;
+    uint32_t cum = 0;
+    int32_t a, b;
+    if (i < n / 2u) { /* a: the first v with more than i values <= v; b: rank i + 1 (< n when frac > 0) */
+        int32_t v = 0;
+        while ((cum += hist[v]) <= i) {
+            v++;
+        }
+        a = b = v;
+        if (frac) {
+            while (cum <= i + 1u) {
+                cum += hist[++v];
+            }
+            b = v;
+        }
+    } else { /* from the top: rank i is the (n - 1 - i)-th largest, rank i + 1 the (n - 2 - i)-th */
+        int32_t v = 255;
+        const uint32_t ja = n - 1u - i;
+        if (frac) {
+            while ((cum += hist[v]) <= ja - 1u) {
+                v--;
+            }
+            b = v;
+            while (cum <= ja) {
+                cum += hist[--v];
+            }
+            a = v;
+        } else {
+            while ((cum += hist[v]) <= ja) {
+                v--;
+            }
+            a = b = v;
         }
     }
-    return 255;
-}
-
-/* numpy's linear percentile q (integer percent) of n values, times 100: position q (n - 1) / 100, exact. */
-static int64_t percentile100(const uint32_t *hist, int64_t n, int32_t q)
-{
-    int64_t pos = I64(q) * (n - 1);
-    int64_t i = pos / 100, frac = pos % 100;
-    int64_t a = kth(hist, i);
-    int64_t b = frac ? kth(hist, i + 1) : a;
-    return 100 * a + frac * (b - a);
+    return 100 * a + I(frac) * (b - a);
 }
 
 /* round(num / den) with ties to even (Python's round of the float reference's exact quarters), num >= 0. */
@@ -126,54 +171,55 @@ static int cmp_limbs(const uint32_t *a, const uint32_t *b, int n)
 /* bit length of v (0 for 0) */
 static int bits(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
 
-/* Otsu: the first t maximising (mt w0 - n m0)^2 / (w0 w1) over thresholds with both classes non-empty, compared
- * as d1^2 b2 > d2^2 b1 in 192 bits (exact; the float reference's rounding may split exact ties); 0 if none.
- * n < 2^24 (the frame limit): mt w0 < 2^56, so d fits int64. */
-static int32_t otsu(const uint32_t *hist)
+/* The Otsu threshold of a histogram of n values (level sum mt): the first t maximising (mt w0 - n m0)^2 / (w0 w1)
+ * over thresholds with both classes non-empty, compared as d1^2 b2 > d2^2 b1 exactly (the float reference's
+ * rounding may split exact ties). Fills *o with t and the lower class's count w0 and level sum m0 there; returns
+ * 0 if no threshold has both classes non-empty. Counts below 2^24, level sums below 2^32: uint32; d = m1 w0 -
+ * m0 w1 lies in [w0 w1, 255 w0 w1] (the upper class's levels are above t, the lower's not), so d < 2^56. For
+ * n < 512 both products are below 2^10 n^6 < 2^64 (b <= n^2 / 4), else they are sized (192-bit limbs when
+ * needed). An empty bin repeats the previous threshold's (d, b), which cannot beat the best strictly: skipped.
+ * The scan stops at the highest level (its upper class is empty). */
+typedef struct {
+    int32_t t;
+    uint32_t w0, m0;
+} otsu_t;
+
+static int otsu(const uint32_t *hist, uint32_t n, uint32_t mt, otsu_t *o)
 {
-    /* counts below 2^24, level sums below 2^32: uint32; the thresholds with both classes non-empty lie in
-     * [lowest level, highest level) */
-    uint32_t n = 0, mt = 0;
-    int32_t vlo = 256, vhi = -1;
-    for (int32_t v = 0; v < 256; v++) {
-        if (hist[v]) {
-            n += hist[v];
-            mt += (uint32_t)v * hist[v];
-            vlo = v < vlo ? v : vlo;
-            vhi = v;
-        }
-    }
+    const int small = n < 512u;
     uint32_t w0 = 0, m0 = 0;
-    int32_t best_t = 0;
     int have = 0;
     uint64_t best_d = 0, best_b = 1;
-    for (int32_t t = vlo; t < vhi; t++) {
-        /* an empty bin repeats the previous threshold's (d, b), which cannot beat the best strictly */
-        if (hist[t] == 0) {
+    for (int32_t t = 0; t < 255; t++) {
+        const uint32_t c = hist[t];
+        if (c == 0) {
             continue;
         }
-        w0 += hist[t];
-        m0 += (uint32_t)t * hist[t];
-        const uint32_t w1 = n - w0;
-        int64_t d = (int64_t)((uint64_t)mt * w0) - (int64_t)((uint64_t)n * m0);
-        uint64_t ad = (uint64_t)(d < 0 ? -d : d), b = (uint64_t)w0 * w1;
+        w0 += c;
+        if (w0 == n) {
+            break;
+        }
+        m0 += (uint32_t)t * c;
+        const uint64_t d = (uint64_t)mt * w0 - (uint64_t)n * m0, b = (uint64_t)w0 * (n - w0);
         int better = !have;
-        if (have && 2 * bits(ad) + bits(best_b) <= 64 && 2 * bits(best_d) + bits(b) <= 64) {
-            better = ad * ad * best_b > best_d * best_d * b; /* both products exact in 64 bits */
+        if (have && (small || (2 * bits(d) + bits(best_b) <= 64 && 2 * bits(best_d) + bits(b) <= 64))) {
+            better = d * d * best_b > best_d * best_d * b; /* both products exact in 64 bits */
         } else if (have) {
             uint32_t lhs[6], rhs[6];
-            sq_times(ad, best_b, lhs);
+            sq_times(d, best_b, lhs);
             sq_times(best_d, b, rhs);
             better = cmp_limbs(lhs, rhs, 6) > 0;
         }
         if (better) {
             have = 1;
-            best_t = t;
-            best_d = ad;
+            o->t = t;
+            o->w0 = w0;
+            o->m0 = m0;
+            best_d = d;
             best_b = b;
         }
     }
-    return best_t;
+    return have;
 }
 
 /* The band of a (bw x bh at bx, by) box: middle rows, all but a tenth of the columns at each end. */
@@ -189,16 +235,20 @@ static band_t band_of(int32_t bx, int32_t by, int32_t bw, int32_t bh)
     return b;
 }
 
-static void band_hist(const src_t *s, band_t b, uint32_t *hist)
+/* The grey histogram of a band (cleared first); returns the level sum (< 255 2^24). */
+static uint32_t band_hist(const src_t *s, band_t b, uint32_t *hist)
 {
-    for (int32_t v = 0; v < 256; v++) {
-        hist[v] = 0;
-    }
+    clear_hist(hist);
+    uint32_t sum = 0;
     for (int32_t y = b.y0; y < b.y0 + b.h; y++) {
-        for (int32_t x = b.x0; x < b.x0 + b.w; x++) {
-            hist[grey_at(s, x, y)]++;
+        const uint8_t *p = px_at(s, b.x0, y);
+        for (int32_t x = 0; x < b.w; x++, p += 3) {
+            const int32_t v = grey3(p);
+            hist[v]++;
+            sum += (uint32_t)v;
         }
     }
+    return sum;
 }
 
 /* band_transitions of a box (rank_count): the class means must differ by MIN_CONTRAST (cross-multiplied). */
@@ -208,30 +258,24 @@ static int32_t transitions_of(const src_t *s, int32_t bx, int32_t by, int32_t bw
         return 0;
     }
     band_t b = band_of(bx, by, bw, bh);
-    band_hist(s, b, wk->hist);
-    int32_t t = otsu(wk->hist);
-    int64_t n_up = 0, n_lo = 0, s_up = 0, s_lo = 0;
-    for (int32_t v = 0; v < 256; v++) {
-        if (v > t) {
-            n_up += wk->hist[v];
-            s_up += I64(v) * wk->hist[v];
-        } else {
-            n_lo += wk->hist[v];
-            s_lo += I64(v) * wk->hist[v];
-        }
-    }
-    if (n_up == 0 || n_lo == 0) {
+    const uint32_t mt = band_hist(s, b, wk->hist), n = (uint32_t)b.w * (uint32_t)b.h;
+    otsu_t o;
+    if (!otsu(wk->hist, n, mt, &o)) { /* one grey level: a class is empty at every threshold */
         return 0;
     }
     /* mean_up - mean_lo < MIN_CONTRAST; sums < 2^32, counts < 2^24: products < 2^56 */
+    const int64_t n_lo = o.w0, s_lo = o.m0, n_up = n - o.w0, s_up = mt - o.m0;
     if (s_up * n_lo - s_lo * n_up < I64(PFCW_RANK_MIN_CONTRAST) * n_up * n_lo) {
         return 0;
     }
+    const int32_t t = o.t;
     for (int32_t r = 0; r < b.h; r++) {
-        int32_t c = 0, prev = grey_at(s, b.x0, b.y0 + r) > t;
-        for (int32_t x = b.x0 + 1; x < b.x0 + b.w; x++) {
-            int32_t u = grey_at(s, x, b.y0 + r) > t;
-            c += u != prev;
+        const uint8_t *p = px_at(s, b.x0, b.y0 + r);
+        int32_t c = 0, prev = grey3(p) > t;
+        for (int32_t x = 1; x < b.w; x++) {
+            p += 3;
+            const int32_t u = grey3(p) > t;
+            c += u ^ prev;
             prev = u;
         }
         wk->u.counts[r] = (uint16_t)c;
@@ -239,26 +283,29 @@ static int32_t transitions_of(const src_t *s, int32_t bx, int32_t by, int32_t bw
     return median_q(wk->u.counts, b.h);
 }
 
-/* Turning points of a band row with hysteresis num / den grey levels (charrow._turns, exact). */
-static int32_t turns_of(const src_t *s, int32_t x0, int32_t y, int32_t w, int64_t num, int64_t den)
+/* Turning points of a band row with hysteresis num / den grey levels (charrow._turns, exact): differences times
+ * den stay below 255 den < 2^31. */
+static int32_t turns_of(const src_t *s, int32_t x0, int32_t y, int32_t w, int32_t num, int32_t den)
 {
+    const uint8_t *p = px_at(s, x0, y);
     int32_t count = 0, direction = 0;
-    int32_t lo = grey_at(s, x0, y), hi = lo, extreme = lo;
-    for (int32_t x = x0 + 1; x < x0 + w; x++) {
-        int32_t v = grey_at(s, x, y);
+    int32_t lo = grey3(p), hi = lo, extreme = lo;
+    for (int32_t x = 1; x < w; x++) {
+        p += 3;
+        const int32_t v = grey3(p);
         if (direction == 0) {
             lo = v < lo ? v : lo;
             hi = v > hi ? v : hi;
-            if (I64(v - lo) * den >= num) {
+            if ((v - lo) * den >= num) {
                 direction = 1;
                 extreme = v;
-            } else if (I64(hi - v) * den >= num) {
+            } else if ((hi - v) * den >= num) {
                 direction = -1;
                 extreme = v;
             }
         } else if ((v - extreme) * direction > 0) {
             extreme = v;
-        } else if (I64(v > extreme ? v - extreme : extreme - v) * den >= num) {
+        } else if ((v > extreme ? v - extreme : extreme - v) * den >= num) {
             count++;
             direction = -direction;
             extreme = v;
@@ -268,20 +315,19 @@ static int32_t turns_of(const src_t *s, int32_t x0, int32_t y, int32_t w, int64_
 }
 
 /* stroke_extrema of a box (rank_count): step max(STROKE_REL (p90 - p10), STROKE_MIN_LEVELS) as a fraction over
- * 100 STROKE_REL_DEN (percentiles in hundredths): no rounding. */
+ * 100 STROKE_REL_DEN (percentiles in hundredths, <= 25500): no rounding, int32. */
 static int32_t strokes_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, int32_t bh, pfcw_charrow_work_t *wk)
 {
     if (bh < 2 || bw < 4) {
         return 0;
     }
     band_t b = band_of(bx, by, bw, bh);
-    band_hist(s, b, wk->hist);
-    int64_t n = I64(b.w) * b.h;
-    int64_t lo = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_LO_PCT));
-    int64_t hi = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_HI_PCT));
-    int64_t den = 100 * I64(PFCW_RANK_STROKE_REL_DEN);
-    int64_t num = I64(PFCW_RANK_STROKE_REL_NUM) * (hi - lo);
-    int64_t floor_num = I64(PFCW_RANK_STROKE_MIN_LEVELS) * den;
+    (void)band_hist(s, b, wk->hist);
+    const uint32_t n = (uint32_t)b.w * (uint32_t)b.h;
+    const int32_t lo = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_LO_PCT));
+    const int32_t hi = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_HI_PCT));
+    const int32_t den = 100 * I(PFCW_RANK_STROKE_REL_DEN), floor_num = I(PFCW_RANK_STROKE_MIN_LEVELS) * den;
+    int32_t num = I(PFCW_RANK_STROKE_REL_NUM) * (hi - lo);
     num = num > floor_num ? num : floor_num;
     for (int32_t r = 0; r < b.h; r++) {
         wk->u.counts[r] = (uint16_t)turns_of(s, b.x0, b.y0 + r, b.w, num, den);
@@ -290,6 +336,15 @@ static int32_t strokes_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, in
 }
 
 /* ---- labelling ---- */
+
+/* How the binary image of one threshold is formed: from the level planes (grey level index > k: brighter than
+ * the k-th threshold t), or where they are not built from the grey (> t). */
+typedef struct {
+    int32_t W, H, nw; /* nw: 32-bit words a row */
+    int planes;
+    int32_t k, t;
+    int dark; /* foreground: grey <= t (else > t) */
+} mask_t;
 
 static uint16_t find(uint16_t *parent, uint16_t l)
 {
@@ -305,95 +360,113 @@ static uint16_t find(uint16_t *parent, uint16_t l)
     return r;
 }
 
-/* Adds the pixels x0..x1 of row y to label l's stats (rows only grow). */
-static void add_run(pfcw_charrow_work_t *wk, uint16_t l, int32_t x0, int32_t x1, int32_t y)
+/* One-pass 8-connected labelling of the threshold's binary image (W x H) in runs; roots are the smallest label of
+ * their component, so the roots in increasing order are the components in raster order of their first pixel.
+ * Returns the provisional label count (or PFCW_RANK_MAX_LABELS + 1 when exceeded); the stats end up on the roots.
+ * A row's foreground is formed as nw mask words (pixel x at bit x % 32 of word x / 32, bits beyond W clear; from
+ * the planes: level L = (b2 b1 b0) > k bit-sliced, k's bits as all-0 / all-1 masks), its runs read off as the set
+ * bits of m ^ (m << 1): a run's first pixel and the pixel after its last (W when the run ends a full last word).
+ * A run's pixels are one component, so the run is joined with every upper-row run from one column before it to
+ * one after it. A label is made where the pixel-by-pixel scan makes one: at the run's first pixel when its upper
+ * left, upper and upper right are background (no upper run reaches [x0 - 1, x0 + 1]; the upper runs are sorted
+ * and apart, so the first one not ending before x0 - 1 decides). A component's first run makes the smallest of
+ * its labels, so the roots (and their order) and the label count are the pixel scan's. A run takes the label of
+ * the run it continues (no root search unless two labels meet), and each label's stats are merged into its root
+ * at the end. Not inlined: alone it keeps its loop state in registers. */
+__attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const mask_t *mk)
 {
-    pfcw_charrow_stat_t *s = &wk->stat[l];
-    s->x0 = (int16_t)(x0 < s->x0 ? x0 : s->x0);
-    s->x1 = (int16_t)(x1 > s->x1 ? x1 : s->x1);
-    s->y1 = (int16_t)y;
-    s->area += x1 - x0 + 1;
-}
-
-/* One-pass 8-connected labelling of (img <= t) == dark over W x H; roots keep the smaller label, so the roots in
- * increasing order are the components in raster order of their first pixel. Returns the provisional label count
- * (or PFCW_RANK_MAX_LABELS + 1 when exceeded); stats end up on the roots. Row by row in runs of foreground: a
- * run's pixels are one component, so the run is joined with every upper-row label from one column before it to
- * one after it. A provisional label is made where the pixel-by-pixel scan makes one, at the run's first pixel
- * when its upper left, upper and upper right are background: the same label numbers, the same components and
- * so the same roots (the smallest label of each) and label count. Stats are added per run. */
-static int32_t label(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t t, int dark)
-{
+    const int32_t nw = mk->nw, W = mk->W, H = mk->H, t = mk->t, planes = mk->planes;
+    uint16_t *const parent = wk->parent;
+    pfcw_charrow_stat_t *const stat = wk->stat;
+    pfcw_charrow_run_t *prev = wk->v.run[0], *cur = wk->v.run[1], *pend = prev;
+    const uint32_t inv = mk->dark ? ~0u : 0u, last = (W & 31) ? (1u << (W & 31)) - 1u : ~0u;
+    const uint32_t k0 = 0u - (uint32_t)(mk->k & 1), k1 = 0u - (uint32_t)((mk->k >> 1) & 1),
+                   k2 = 0u - (uint32_t)((mk->k >> 2) & 1);
+    const uint32_t *pw = wk->u.planes;
+    const uint8_t *row = wk->u.img;
     int32_t n = 0;
-    uint16_t *prev = wk->lab[0], *cur = wk->lab[1], *parent = wk->parent;
-    for (int32_t x = 0; x < W; x++) {
-        prev[x] = 0;
-    }
     for (int32_t y = 0; y < H; y++) {
-        const uint8_t *row = wk->u.img + (size_t)y * (size_t)W;
-        int32_t x = 0;
-        while (x < W) {
-            if (dark) {
-                while (x < W && I(row[x]) > t) {
-                    cur[x++] = 0;
-                }
+        /* the row's runs */
+        pfcw_charrow_run_t *c = cur;
+        uint32_t carry = 0, open = 0;
+        for (int32_t w = 0; w < nw; w++) {
+            uint32_t mw;
+            if (planes) {
+                mw = (pw[2] & ~k2) | (~(pw[2] ^ k2) & ((pw[1] & ~k1) | (~(pw[1] ^ k1) & pw[0] & ~k0)));
+                pw += 3;
             } else {
-                while (x < W && I(row[x]) <= t) {
-                    cur[x++] = 0;
+                mw = 0;
+                for (int32_t b = 0; b < 32 && 32 * w + b < W; b++) {
+                    mw |= (uint32_t)(I(row[32 * w + b]) > t) << b;
                 }
             }
-            if (x >= W) {
-                break;
+            mw ^= inv;
+            if (w == nw - 1) {
+                mw &= last;
             }
-            const int32_t x0 = x;
-            if (dark) {
-                while (x < W && I(row[x]) <= t) {
-                    x++;
+            uint32_t edges = mw ^ (mw << 1 | carry);
+            carry = mw >> 31;
+            while (edges) {
+                const uint16_t x = (uint16_t)((w << 5) + __builtin_ctz(edges));
+                if (open) {
+                    c->x1 = x;
+                    c++;
+                } else {
+                    c->x0 = x;
                 }
-            } else {
-                while (x < W && I(row[x]) > t) {
-                    x++;
-                }
+                open ^= 1u;
+                edges &= edges - 1u;
             }
-            const int32_t x1 = x - 1, lo = x0 > 0 ? x0 - 1 : 0, hi = x1 + 1 < W ? x1 + 1 : W - 1;
-            uint16_t m = 0;
-            if (!prev[lo] && !prev[x0] && !prev[x0 + 1 < W ? x0 + 1 : x0]) {
+        }
+        row += W;
+        if (open) { /* the last run reaches the last pixel of a full last word */
+            c->x1 = (uint16_t)W;
+            c++;
+        }
+        /* joined with the upper runs */
+        const pfcw_charrow_run_t *q = prev;
+        for (pfcw_charrow_run_t *r = cur; r < c; r++) {
+            const int32_t s = r->x0, e1 = r->x1; /* pixels s .. e1 - 1 */
+            while (q < pend && I(q->x1) < s) { /* upper runs ending before s - 1 touch no later run */
+                q++;
+            }
+            uint16_t l = 0;
+            if (q == pend || I(q->x0) > s + 1) {
                 if (n >= I(PFCW_RANK_MAX_LABELS)) {
                     return n + 1;
                 }
-                m = (uint16_t)++n;
-                parent[m] = m;
-                pfcw_charrow_stat_t z = {(int16_t)x0, (int16_t)y, (int16_t)x0, (int16_t)y, 0};
-                wk->stat[m] = z;
+                l = (uint16_t)++n;
+                parent[l] = l;
+                pfcw_charrow_stat_t z = {(int16_t)s, (int16_t)y, (int16_t)s, (int16_t)y, 0};
+                stat[l] = z;
             }
-            uint16_t last = 0;
-            for (int32_t k = lo; k <= hi; k++) {
-                const uint16_t l = prev[k];
-                if (l == 0 || l == last) { /* an upper run carries one label */
-                    continue;
-                }
-                last = l;
-                const uint16_t r = find(parent, l);
-                if (m == 0) {
-                    m = r;
-                } else if (r != m) {
-                    parent[r > m ? r : m] = r > m ? m : r;
-                    m = r > m ? m : r;
+            for (const pfcw_charrow_run_t *u = q; u < pend && I(u->x0) <= e1; u++) {
+                if (l == 0) {
+                    l = u->lab;
+                } else if (u->lab != l) { /* two labels meet: the larger root goes under the smaller */
+                    const uint16_t a = find(parent, l), b = find(parent, u->lab);
+                    if (a != b) {
+                        parent[a > b ? a : b] = a > b ? b : a;
+                    }
                 }
             }
-            add_run(wk, m, x0, x1, y);
-            for (int32_t k = x0; k <= x1; k++) {
-                cur[k] = m;
-            }
+            pfcw_charrow_stat_t *st = &stat[l]; /* rows only grow */
+            st->x0 = (int16_t)(s < st->x0 ? s : st->x0);
+            st->x1 = (int16_t)(e1 - 1 > st->x1 ? e1 - 1 : st->x1);
+            st->y1 = (int16_t)y;
+            st->area += e1 - s;
+            r->lab = l;
         }
-        uint16_t *sw = prev;
+        pfcw_charrow_run_t *const sw = prev;
         prev = cur;
         cur = sw;
+        pend = c;
     }
-    for (int32_t l = 1; l <= n; l++) {
-        uint16_t r = find(wk->parent, (uint16_t)l);
+    for (int32_t l = 2; l <= n; l++) { /* ascending: a root (smaller) is never merged away */
+        const uint16_t r = find(parent, (uint16_t)l);
         if (r != l) {
-            pfcw_charrow_stat_t *a = &wk->stat[r], *b = &wk->stat[l];
+            pfcw_charrow_stat_t *a = &stat[r];
+            const pfcw_charrow_stat_t *b = &stat[l];
             a->x0 = b->x0 < a->x0 ? b->x0 : a->x0;
             a->y0 = b->y0 < a->y0 ? b->y0 : a->y0;
             a->x1 = b->x1 > a->x1 ? b->x1 : a->x1;
@@ -402,6 +475,50 @@ static int32_t label(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t t, i
         }
     }
     return n;
+}
+
+/* The grey level index of every pixel of the search image (the number of thresholds below its grey, 0 .. nt) as
+ * 3 bit planes, in place: row y's words (b0, b1, b2 of pixels 32 w .. 32 w + 31) at planes[3 (nw y + w)]. A
+ * row's 12 nw bytes never reach pixels not yet read when 12 nw <= W. code[v]: the index's bits at 0, 8, 16, so 8
+ * pixels gather into one word. */
+static void to_planes(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nw, const int32_t *thr, int32_t nt)
+{
+    uint32_t *code = wk->hist;
+    int32_t v = 0;
+    for (int32_t l = 0; l <= nt; l++) {
+        const int32_t end = l < nt ? thr[l] : 255;
+        const uint32_t c = (uint32_t)(l & 1) | (uint32_t)((l >> 1) & 1) << 8 | (uint32_t)((l >> 2) & 1) << 16;
+        for (; v <= end; v++) {
+            code[v] = c;
+        }
+    }
+    for (int32_t y = 0; y < H; y++) {
+        const uint8_t *row = wk->u.img + (size_t)y * (size_t)W;
+        uint32_t *dst = wk->u.planes + (size_t)y * 3u * (size_t)nw;
+        for (int32_t w = 0; w < nw; w++, dst += 3) {
+            uint32_t b0 = 0, b1 = 0, b2 = 0;
+            const int32_t xa = 32 * w, xb = xa + 32 < W ? xa + 32 : W;
+            for (int32_t x = xa; x < xb; x += 8) {
+                uint32_t acc = 0;
+                if (x + 8 <= xb) {
+                    const uint8_t *q = row + x;
+                    acc = code[q[0]] | code[q[1]] << 1 | code[q[2]] << 2 | code[q[3]] << 3 | code[q[4]] << 4
+                          | code[q[5]] << 5 | code[q[6]] << 6 | code[q[7]] << 7;
+                } else {
+                    for (int32_t b = 0; x + b < xb; b++) {
+                        acc |= code[row[x + b]] << b;
+                    }
+                }
+                const int32_t sh = x - xa;
+                b0 |= (acc & 0xffu) << sh;
+                b1 |= ((acc >> 8) & 0xffu) << sh;
+                b2 |= ((acc >> 16) & 0xffu) << sh;
+            }
+            dst[0] = b0; /* after the word's 32 pixels are read */
+            dst[1] = b1;
+            dst[2] = b2;
+        }
+    }
 }
 
 /* Blob geometry: x, y, w, h, area, doubled centres. */
@@ -426,7 +543,7 @@ static blob_t blob_of(const pfcw_charrow_work_t *wk, uint16_t l)
 /* Stable merge sort of labels by area, largest first (charrow: argsort(-area, kind="stable")). */
 static void sort_by_area(pfcw_charrow_work_t *wk, int32_t n)
 {
-    uint16_t *a = wk->blobs, *t = wk->tmp;
+    uint16_t *a = wk->v.sel.blobs, *t = wk->v.sel.tmp;
     for (int32_t width = 1; width < n; width *= 2) {
         for (int32_t lo = 0; lo < n; lo += 2 * width) {
             int32_t mid = lo + width < n ? lo + width : n, hi = lo + 2 * width < n ? lo + 2 * width : n;
@@ -472,7 +589,7 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
                  && b.cx2 >= 2 * x0 && b.cx2 <= 2 * x1
                  && sd * b.cy2 >= 2 * sd * y0 - 2 * sn * hb && sd * b.cy2 <= 2 * sd * y1 + 2 * sn * hb;
         if (ok) {
-            wk->blobs[nb++] = (uint16_t)l;
+            wk->v.sel.blobs[nb++] = (uint16_t)l;
         }
     }
     if (nb == 0) {
@@ -484,7 +601,7 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
     }
     blob_t bl[PFCW_RANK_MAX_BLOBS];
     for (int32_t i = 0; i < nb; i++) {
-        bl[i] = blob_of(wk, wk->blobs[i]);
+        bl[i] = blob_of(wk, wk->v.sel.blobs[i]);
     }
     for (int32_t i = 1; i < nb; i++) { /* stable insertion sort by centre x */
         blob_t v = bl[i];
@@ -597,27 +714,42 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
     }
     int32_t tr = transitions_of(&s, x0, y0, iw, ih, work);
     out->transitions = tr;
-    int32_t h3 = ih / 3 > 1 ? ih / 3 : 1;
-    int32_t tex = tr, t2 = transitions_of(&s, x0, y0, iw, h3, work), t3 = transitions_of(&s, x0, y1 + 1 - h3, iw, h3, work);
-    tex = t2 > tex ? t2 : tex;
-    tex = t3 > tex ? t3 : tex;
-    if (tex < I(PFCW_RANK_MIN_TRANSITIONS) << QC) {
-        return ST(OK);
+    int32_t tex = tr;
+    if (tex < I(PFCW_RANK_MIN_TRANSITIONS) << QC) { /* the texture is the thirds' maximum with tr, only compared
+                                                     * with the bar: the thirds matter only below it */
+        int32_t h3 = ih / 3 > 1 ? ih / 3 : 1;
+        int32_t t2 = transitions_of(&s, x0, y0, iw, h3, work), t3 = transitions_of(&s, x0, y1 + 1 - h3, iw, h3, work);
+        tex = t2 > tex ? t2 : tex;
+        tex = t3 > tex ? t3 : tex;
+        if (tex < I(PFCW_RANK_MIN_TRANSITIONS) << QC) {
+            return ST(OK);
+        }
     }
     /* the search image: the grey, or f x f block means rounded to nearest (cv2 INTER_AREA at an integer factor:
      * halves up for f = 2, to even otherwise; sums < 2^8 f^2) */
-    int32_t W = w / f, H = h / f, area = f * f;
-    for (int32_t y = 0; y < H; y++) {
-        for (int32_t x = 0; x < W; x++) {
-            int32_t sum = 0;
-            for (int32_t dy = 0; dy < f; dy++) {
-                for (int32_t dx = 0; dx < f; dx++) {
-                    sum += grey_at(&s, x * f + dx, y * f + dy);
-                }
+    const int32_t W = w / f, H = h / f, area = f * f;
+    uint8_t *img = work->u.img;
+    if (f == 1) {
+        for (int32_t y = 0; y < H; y++) {
+            const uint8_t *p = rgb + (size_t)y * (size_t)stride;
+            uint8_t *o = img + (size_t)y * (size_t)W;
+            for (int32_t x = 0; x < W; x++, p += 3) {
+                o[x] = (uint8_t)grey3(p);
             }
-            int32_t q = sum / area, r = sum % area;
-            q += (2 * r > area || (2 * r == area && (f == 2 || (q & 1)))) ? 1 : 0;
-            work->u.img[(size_t)y * (size_t)W + (size_t)x] = (uint8_t)q;
+        }
+    } else {
+        for (int32_t y = 0; y < H; y++) {
+            for (int32_t x = 0; x < W; x++) {
+                int32_t sum = 0;
+                for (int32_t dy = 0; dy < f; dy++) {
+                    for (int32_t dx = 0; dx < f; dx++) {
+                        sum += grey_at(&s, x * f + dx, y * f + dy);
+                    }
+                }
+                int32_t q = sum / area, r = sum % area;
+                q += (2 * r > area || (2 * r == area && (f == 2 || (q & 1)))) ? 1 : 0;
+                img[(size_t)y * (size_t)W + (size_t)x] = (uint8_t)q;
+            }
         }
     }
     out->factor = f;
@@ -625,29 +757,39 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
     if (sb[0] > sb[2] || sb[1] > sb[3]) { /* the box lies in the rows or columns the block means drop */
         return ST(OK);
     }
-    /* thresholds: floor(lo + (hi - lo) k / (N_LEVELS + 1)) of the search box's 2nd and 98th percentiles */
-    for (int32_t v = 0; v < 256; v++) {
-        work->hist[v] = 0;
-    }
+    /* thresholds: floor(lo + (hi - lo) k / (N_LEVELS + 1)) of the search box's 2nd and 98th percentiles (in
+     * hundredths, <= 25500: the numerator stays below 2^31); rising in k, so repeats are neighbours */
+    clear_hist(work->hist);
     for (int32_t y = sb[1]; y <= sb[3]; y++) {
+        const uint8_t *p = img + (size_t)y * (size_t)W;
         for (int32_t x = sb[0]; x <= sb[2]; x++) {
-            work->hist[work->u.img[(size_t)y * (size_t)W + (size_t)x]]++;
+            work->hist[p[x]]++;
         }
     }
-    int64_t n = I64(sb[2] - sb[0] + 1) * (sb[3] - sb[1] + 1);
-    int64_t lo = percentile100(work->hist, n, I(PFCW_RANK_LEVEL_LO_PCT));
-    int64_t hi = percentile100(work->hist, n, I(PFCW_RANK_LEVEL_HI_PCT));
-    const int64_t nl1 = I64(PFCW_RANK_N_LEVELS) + 1;
-    row_t best = {0, 0, 0, -1, -1, 0};
-    int32_t best_pol = 0, last = -1, labels = 0;
-    for (int64_t k = 1; k <= I64(PFCW_RANK_N_LEVELS); k++) {
-        int32_t t = (int32_t)((lo * nl1 + (hi - lo) * k) / (100 * nl1));
-        if (t == last) { /* rising in k: repeats are neighbours */
-            continue;
+    const uint32_t n = (uint32_t)(sb[2] - sb[0] + 1) * (uint32_t)(sb[3] - sb[1] + 1);
+    const int32_t lo = percentile100(work->hist, n, I(PFCW_RANK_LEVEL_LO_PCT));
+    const int32_t hi = percentile100(work->hist, n, I(PFCW_RANK_LEVEL_HI_PCT));
+    const int32_t nl1 = I(PFCW_RANK_N_LEVELS) + 1;
+    int32_t thr[PFCW_RANK_N_LEVELS], nt = 0;
+    for (int32_t k = 1; k <= I(PFCW_RANK_N_LEVELS); k++) {
+        const int32_t t = (lo * nl1 + (hi - lo) * k) / (100 * nl1);
+        if (nt == 0 || t != thr[nt - 1]) {
+            thr[nt++] = t;
         }
-        last = t;
+    }
+    mask_t mk = {W, H, (W + 31) / 32, 0, 0, 0, 0};
+    mk.planes = 12 * mk.nw <= W;
+    if (mk.planes) {
+        to_planes(work, W, H, mk.nw, thr, nt);
+    }
+    row_t best = {0, 0, 0, -1, -1, 0};
+    int32_t best_pol = 0, labels = 0;
+    for (int32_t k = 0; k < nt; k++) {
+        mk.k = k;
+        mk.t = thr[k];
         for (int pol = -1; pol <= 1; pol += 2) {
-            int32_t nlab = label(work, W, H, t, pol < 0);
+            mk.dark = pol < 0;
+            int32_t nlab = label(work, &mk);
             labels = nlab > labels ? nlab : labels;
             if (nlab > I(PFCW_RANK_MAX_LABELS)) {
                 out->status = ST(TOO_MANY_LABELS);
