@@ -58,54 +58,66 @@ static const int32_t CHAR_ORDER[5] = {PFCW_CLASSIFY_PIXEL_BLUE, PFCW_CLASSIFY_PI
 
 /* ---------------------------------------------------------------- integer helpers */
 
-/* (a + d i) / den rounded half to even (numpy's rint) for i = 0, 1, ...: the floor quotient and remainder carried
- * along, one division for the start and one for the step instead of one per point (exact; den > 0) */
+/* The grid's fractions in lowest common terms: every a (a0 + da i, and DU - a) is a multiple of GA, every b of
+ * GB, so a quad point's numerator and its denominator DU DV 2^16 share GA GB, a box point's GA (x) or GB (y):
+ * the reduced denominators are below 2^31 and a point's value is (reduced numerator) / (reduced denominator). */
+#define GA ((int64_t)100)
+#define GB ((int64_t)350)
+_Static_assert(((int64_t)PFCW_CLASSIFY_U_LO_PM * (GRID_U - 1)) % GA == 0 &&
+                   ((int64_t)PFCW_CLASSIFY_U_HI_PM - (int64_t)PFCW_CLASSIFY_U_LO_PM) % GA == 0 && DU % GA == 0,
+               "GA divides the u grid");
+_Static_assert(((int64_t)PFCW_CLASSIFY_V_LO_PM * (GRID_V - 1)) % GB == 0 &&
+                   ((int64_t)PFCW_CLASSIFY_V_HI_PM - (int64_t)PFCW_CLASSIFY_V_LO_PM) % GB == 0 && DV % GB == 0,
+               "GB divides the v grid");
+_Static_assert((DU / GA) * (DV / GB) < ((int64_t)1 << (31 - Q_POS)), "reduced quad denominator below 2^31");
+_Static_assert((DU / GA) % 2 == 0 && (DV / GB) % 2 == 0 && Q_POS > 0, "every reduced denominator is even");
+
+/* A rational's floor form: the value q den + r with 0 <= r < den, den = k 2^sh < 2^31. The grid numerators are
+ * linear in the column and the row index, so a row's points and the rows' starts are stepped by adding such
+ * pairs (carry from r into q): exact, and in 32 bits. q stays a pixel coordinate or a step of one (|q| < 2^15:
+ * the corners are within +-CORNERS_MAX_COORD Q16, the box within +-MAX_BOX_PX). */
 typedef struct {
-    int64_t q, r, dq, dr, den;
-} stepper_t;
+    int32_t q;
+    uint32_t r;
+} qr_t;
 
-static void step_init(stepper_t *s, int64_t a, int64_t d, int64_t den) {
-    s->den = den;
-    s->q = a / den;
-    s->r = a % den;
-    if (s->r < 0) {
-        s->q -= 1;
-        s->r += den;
-    }
-    s->dq = d / den;
-    s->dr = d % den;
-    if (s->dr < 0) {
-        s->dq -= 1;
-        s->dr += den;
-    }
+/* v = q k 2^sh + r: floor(v / (k 2^sh)) = floor(floor(v / 2^sh) / k), and |v / 2^sh| < 2^31 (callers' bounds) */
+static qr_t qr_of(int64_t v, int32_t k, int sh) {
+    const int32_t t = (int32_t)(v >> sh);
+    int32_t q = t / k;
+    if (q * k > t) q -= 1; /* C truncates: floor */
+    qr_t o = {q, (uint32_t)(v - (int64_t)q * ((int64_t)k << sh))};
+    return o;
 }
 
-static int64_t step_value(const stepper_t *s) {
-    return s->q + (2 * s->r > s->den || (2 * s->r == s->den && s->q % 2 != 0));
-}
-
-static void step_next(stepper_t *s) {
-    s->q += s->dq;
-    s->r += s->dr;
-    if (s->r >= s->den) {
-        s->r -= s->den;
-        s->q += 1;
+static void qr_add(qr_t *a, qr_t b, uint32_t den) {
+    a->q += b.q;
+    a->r += b.r; /* both below den < 2^31 */
+    if (a->r >= den) {
+        a->r -= den;
+        a->q += 1;
     }
 }
 
-static int bit_length(uint64_t v) {
-    int n = 0;
-    while (v != 0) {
-        n++;
-        v >>= 1;
-    }
-    return n;
-}
+/* bit length of v (0 for 0) */
+static int bit_length(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
 
 static int64_t abs64(int64_t v) { return v < 0 ? -v : v; } /* callers' values are far from INT64_MIN */
 
+/* pfcw_div_round(ONE_EXP, 2 k + 1): the odd series' coefficients 1 / (2k + 1) in Q30, rounded half up (= ties
+ * away from zero for these positive values: floor((2 n + d) / 2d)), as constants */
+#define LN_COEF(k) ((int32_t)((2 * ONE_EXP + (2 * (k) + 1)) / (2 * (2 * (k) + 1))))
+static const int32_t LN_COEFS[8] = {LN_COEF(0), LN_COEF(1), LN_COEF(2), LN_COEF(3),
+                                    LN_COEF(4), LN_COEF(5), LN_COEF(6), LN_COEF(7)};
+_Static_assert(PFCW_CLASSIFY_LN_TERMS <= 8, "one coefficient per term");
+
+/* pfcw_mul_q(a, b, 30) where the product's magnitude is below 2^61: rounded half up, never saturates */
+static int32_t mul30(int32_t a, int32_t b) { return (int32_t)(((int64_t)a * b + ((int64_t)1 << 29)) >> 30); }
+
 /* ln(x / 2^s) in classify_log (Q24), 0 < x < 2^62: mantissa m in [1, 2) Q30 (rounded, renormalised if it
- * rounds up to 2), 2 atanh(z) with z = (m - 1) / (m + 1) <= 1/3 by Horner in Q30, plus (p - s) ln 2. */
+ * rounds up to 2), 2 atanh(z) with z = (m - 1) / (m + 1) <= 1/3 by Horner in Q30, plus (p - s) ln 2. z in
+ * [0, 2^30 / 3], z^2 and the Horner sums below 1.13 2^30: every Q30 product is below 2^61, so the products are
+ * pfcw_mul_q's without its saturation (which cannot happen, no flag). */
 static int32_t ln_q(int64_t x, int s, pfcw_fx_flags_t *fl) {
     int p = bit_length((uint64_t)x) - 1;
     int64_t m = p >= 30 ? pfcw_rshift_round(x, p - 30) : x << (30 - p);
@@ -114,27 +126,37 @@ static int32_t ln_q(int64_t x, int s, pfcw_fx_flags_t *fl) {
         p += 1;
     }
     int32_t z = pfcw_div_q(m - ONE_EXP, m + ONE_EXP, Q_EXP, fl);
-    int32_t z2 = pfcw_mul_q(z, z, Q_EXP, fl);
-    int64_t acc = 0;
+    int32_t z2 = mul30(z, z);
+    int32_t acc = 0;
     for (int k = (int)PFCW_CLASSIFY_LN_TERMS - 1; k >= 0; k--) {
-        /* acc <= 1 + z^2 / (1 - z^2) < 1.13: inside int32 Q30 */
-        acc = pfcw_div_round(ONE_EXP, 2 * k + 1, fl) + pfcw_mul_q((int32_t)acc, z2, Q_EXP, fl);
+        acc = LN_COEFS[k] + mul30(acc, z2);
     }
-    int64_t lnm = 2 * (int64_t)pfcw_mul_q(z, (int32_t)acc, Q_EXP, fl);
+    int64_t lnm = 2 * (int64_t)mul30(z, acc);
     return pfcw_sat32(pfcw_rshift_round((int64_t)(p - s) * LN2_Q30 + lnm, Q_EXP - Q_LOG), fl);
 }
 
-/* exp(-x / 2^s) in classify_exp (Q30), x >= 0 below 2^40, s <= 30: x = k ln 2 + r (exact), exp(-r) by Horner
- * e = 1 - r e / n (r, e <= 2^30: products < 2^60), then 2^-k rounded (0 once k > 62). */
+/* exp(-x / 2^s) in classify_exp (Q30), x >= 0 below 2^40, s <= 30: x = k ln 2 + r (exact: k's 6 bits by shift
+ * and subtract, 0 once k > 62), exp(-r) by Horner e = 1 - r e / n (pfcw_div_round by n 2^30, ties away: with
+ * r e = A 2^30 + B, A = q n + a, that is q + (2 a + (B >= 2^29) >= n); A < 2^30, so one 32-bit division),
+ * then 2^-k rounded. */
 static int64_t exp_neg(int64_t x, int s) {
-    int64_t x30 = x << (Q_EXP - s);
-    int64_t k = x30 / LN2_Q30;
-    if (k > 62) return 0;
-    int64_t r = x30 - k * LN2_Q30;
+    int64_t r = x << (Q_EXP - s);
+    if (r >= 63 * LN2_Q30) return 0;
+    int k = 0;
+    for (int b = 5; b >= 0; b--) {
+        if (r >= (LN2_Q30 << b)) {
+            r -= LN2_Q30 << b;
+            k |= 1 << b;
+        }
+    }
     int64_t e = ONE_EXP;
-    pfcw_fx_flags_t fl = 0; /* no flag can rise: n > 0 and the quotient is below 2^30 */
-    for (int64_t n = (int64_t)PFCW_CLASSIFY_EXP_TERMS; n >= 1; n--) e = ONE_EXP - pfcw_div_round(r * e, n << Q_EXP, &fl);
-    return pfcw_rshift_round(e, (int)k);
+    for (uint32_t n = PFCW_CLASSIFY_EXP_TERMS; n >= 1; n--) {
+        const uint64_t re = (uint64_t)r * (uint64_t)e; /* < 2^60 */
+        const uint32_t a = (uint32_t)(re >> Q_EXP), b = (uint32_t)re & (((uint32_t)1 << Q_EXP) - 1u);
+        const uint32_t q = a / n, rem = a - q * n;
+        e = ONE_EXP - (int64_t)(q + (2u * rem + (b >= ((uint32_t)1 << (Q_EXP - 1))) >= n));
+    }
+    return pfcw_rshift_round(e, k);
 }
 
 /* the right shift that brings a magnitude below 2^30 */
@@ -165,29 +187,35 @@ static int32_t log_len(const int64_t v[3], int *zero, pfcw_fx_flags_t *fl) {
 /* ---------------------------------------------------------------- pixel classes */
 
 /* golden.plate.colour in integers: low chroma c < WHITE_CHROMA or WHITE_REL_INV c < max; hue bands as
- * lo c <= h c < hi c, h c = sector base c + 60 (difference), 360 c added below 0 (every value < 2^17). */
+ * lo c <= h c < hi c, h c = sector base c + 60 (difference), 360 c added below 0 (every value < 2^17). Each
+ * sector meets only the bands the asserts below leave it: the red one (h in [0, 60] or [300, 360)) yellow's
+ * upper part, the green one ([60, 180]) yellow's and green's, the blue one ([180, 300]) blue's; the bands are
+ * disjoint, so the first match of golden's order is the only one. */
+_Static_assert(PFCW_CLASSIFY_YELLOW_LO_DEG > 0 && PFCW_CLASSIFY_YELLOW_LO_DEG <= 60 &&
+                   PFCW_CLASSIFY_YELLOW_HI_DEG > 60 && PFCW_CLASSIFY_YELLOW_HI_DEG == PFCW_CLASSIFY_GREEN_LO_DEG &&
+                   PFCW_CLASSIFY_GREEN_HI_DEG <= 180 && PFCW_CLASSIFY_BLUE_LO_DEG > 180 &&
+                   PFCW_CLASSIFY_BLUE_HI_DEG <= 300,
+               "the hue bands lie in the sectors pixel_class tests them in");
 static int32_t pixel_class(int32_t r, int32_t g, int32_t b) {
-    int32_t mx = r > g ? (r > b ? r : b) : (g > b ? g : b);
-    int32_t mn = r < g ? (r < b ? r : b) : (g < b ? g : b);
-    int32_t c = mx - mn, hc;
+    int32_t mx = r > g ? r : g, mn = r < g ? r : g;
+    mx = b > mx ? b : mx;
+    mn = b < mn ? b : mn;
+    const int32_t c = mx - mn;
     if (mx < (int32_t)PFCW_CLASSIFY_DARK_MAX) return PFCW_CLASSIFY_PIXEL_DARK;
     if (c < (int32_t)PFCW_CLASSIFY_WHITE_CHROMA || c * (int32_t)PFCW_CLASSIFY_WHITE_REL_INV < mx)
         return mx >= (int32_t)PFCW_CLASSIFY_WHITE_MIN ? PFCW_CLASSIFY_PIXEL_WHITE : PFCW_CLASSIFY_PIXEL_OTHER;
-    if (mx == r) {
-        hc = 60 * (g - b);
-        if (hc < 0) hc += 360 * c;
-    } else if (mx == g) {
-        hc = 120 * c + 60 * (b - r);
-    } else {
-        hc = 240 * c + 60 * (r - g);
+    if (mx == r) /* h c = 60 (g - b), + 360 c below 0: yellow needs g > b */
+        return 60 * (g - b) >= (int32_t)PFCW_CLASSIFY_YELLOW_LO_DEG * c ? PFCW_CLASSIFY_PIXEL_YELLOW
+                                                                        : PFCW_CLASSIFY_PIXEL_OTHER;
+    if (mx == g) { /* h c >= 60 c >= yellow's lower bound */
+        const int32_t hc = 120 * c + 60 * (b - r);
+        if (hc < (int32_t)PFCW_CLASSIFY_YELLOW_HI_DEG * c) return PFCW_CLASSIFY_PIXEL_YELLOW;
+        return hc < (int32_t)PFCW_CLASSIFY_GREEN_HI_DEG * c ? PFCW_CLASSIFY_PIXEL_GREEN : PFCW_CLASSIFY_PIXEL_OTHER;
     }
-    if ((int32_t)PFCW_CLASSIFY_YELLOW_LO_DEG * c <= hc && hc < (int32_t)PFCW_CLASSIFY_YELLOW_HI_DEG * c)
-        return PFCW_CLASSIFY_PIXEL_YELLOW;
-    if ((int32_t)PFCW_CLASSIFY_GREEN_LO_DEG * c <= hc && hc < (int32_t)PFCW_CLASSIFY_GREEN_HI_DEG * c)
-        return PFCW_CLASSIFY_PIXEL_GREEN;
-    if ((int32_t)PFCW_CLASSIFY_BLUE_LO_DEG * c <= hc && hc < (int32_t)PFCW_CLASSIFY_BLUE_HI_DEG * c)
-        return PFCW_CLASSIFY_PIXEL_BLUE;
-    return PFCW_CLASSIFY_PIXEL_OTHER;
+    const int32_t hc = 240 * c + 60 * (r - g);
+    return (int32_t)PFCW_CLASSIFY_BLUE_LO_DEG * c <= hc && hc < (int32_t)PFCW_CLASSIFY_BLUE_HI_DEG * c
+               ? PFCW_CLASSIFY_PIXEL_BLUE
+               : PFCW_CLASSIFY_PIXEL_OTHER;
 }
 
 pfcw_classify_status_t pfcw_classify_pixels(uint32_t n, const uint8_t *rgb, uint8_t *classes) {
@@ -228,7 +256,8 @@ static int32_t rect_log_aspect(const int32_t *c, const pfcw_pose_camera_t *cam, 
     for (int i = 0; i < 4; i++) {
         /* (v - cy) fx < 2^30 2^30: int64; |u - cx| < 2^30 by the input limits */
         m[i][0] = (int64_t)c[2 * i] - cam->cx;
-        m[i][1] = pfcw_div_round(((int64_t)c[2 * i + 1] - cam->cy) * cam->fx, cam->fy, fl);
+        m[i][1] = cam->fx == cam->fy ? (int64_t)c[2 * i + 1] - cam->cy /* what the division gives, exactly */
+                                     : pfcw_div_round(((int64_t)c[2 * i + 1] - cam->cy) * cam->fx, cam->fy, fl);
         m[i][2] = cam->fx;
         if (abs64(m[i][1]) >= RAY_LIMIT) {
             *st = PFCW_CLASSIFY_STATUS_BAD_INPUT;
@@ -325,44 +354,95 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
     if (!inputs_ok(rgb, roi_x0, roi_y0, roi_w, roi_h, stride, corners, box, region, cam))
         return fail(out, PFCW_CLASSIFY_STATUS_BAD_INPUT, fl);
 
-    /* 1-2. the grid: u = a / DU, v = b / DV exactly; a quad point's numerator < 2^57, rounded half to even */
+    /* 1-2. the grid: u = a / DU, v = b / DV exactly; a point's numerator over den, rounded half to even:
+     * with h = den / 2 (den even), num + h = Q den + R gives Q, less one on an exact tie (R = 0) with Q odd.
+     * Along a row the numerator is S + i T, from row to row S and T step by dS, dT (all four linear in the grid
+     * indices: the bilinear weights (DU - aa)(DV - bb), aa (DV - bb), aa bb, (DU - aa) bb expanded), each held
+     * in floor form (qr_t). First the points' pixel offsets, then their classes, then (the character class known)
+     * its colour sums: three short loops. */
     int32_t counts[N_CLASSES] = {0};
-    int64_t sums[N_CLASSES][3] = {{0}};
     int32_t n = 0;
-    const int64_t a0 = (int64_t)PFCW_CLASSIFY_U_LO_PM * (GRID_U - 1);
-    const int64_t da = (int64_t)PFCW_CLASSIFY_U_HI_PM - (int64_t)PFCW_CLASSIFY_U_LO_PM; /* aa = a0 + da i */
-    for (int32_t j = 0; j < GRID_V; j++) {
-        int64_t bb = (int64_t)PFCW_CLASSIFY_V_LO_PM * (GRID_V - 1) +
-                     ((int64_t)PFCW_CLASSIFY_V_HI_PM - (int64_t)PFCW_CLASSIFY_V_LO_PM) * j;
-        /* x and y are linear in aa along a grid row: numerator(aa) = n0 + aa n1 */
-        stepper_t sx, sy;
+    /* the grid in lowest terms: aa / DU = (a0 + da i) / DU with a0, da, DU divided by GA, bb likewise by GB */
+    const int64_t a0 = (int64_t)PFCW_CLASSIFY_U_LO_PM * (GRID_U - 1) / GA, du = DU / GA;
+    const int64_t da = ((int64_t)PFCW_CLASSIFY_U_HI_PM - (int64_t)PFCW_CLASSIFY_U_LO_PM) / GA; /* aa = a0 + da i */
+    const int64_t b0 = (int64_t)PFCW_CLASSIFY_V_LO_PM * (GRID_V - 1) / GB, dv = DV / GB;
+    const int64_t db = ((int64_t)PFCW_CLASSIFY_V_HI_PM - (int64_t)PFCW_CLASSIFY_V_LO_PM) / GB; /* bb = b0 + db j */
+    int32_t kd[2]; /* per coordinate: the denominator kd 2^sh, S, dS, T, dT of row 0 */
+    int sh = 0;
+    int64_t sv[2][4];
+    for (int k = 0; k < 2; k++) {
         if (corners != NULL) {
-            /* weights (DU - aa)(DV - bb), aa (DV - bb), aa bb, (DU - aa) bb */
-            int64_t nx0 = 0, ny0 = 0, nx1 = 0, ny1 = 0;
-            const int64_t w0[4] = {DU * (DV - bb), 0, 0, DU * bb}, w1[4] = {-(DV - bb), DV - bb, bb, -bb};
-            for (int k = 0; k < 4; k++) {
-                nx0 += w0[k] * corners[2 * k];
-                ny0 += w0[k] * corners[2 * k + 1];
-                nx1 += w1[k] * corners[2 * k];
-                ny1 += w1[k] * corners[2 * k + 1];
-            }
-            const int64_t den = (DU * DV) << Q_POS;
-            step_init(&sx, nx0 + a0 * nx1, da * nx1, den);
-            step_init(&sy, ny0 + a0 * ny1, da * ny1, den);
-        } else {
-            step_init(&sx, (int64_t)box[0] * DU + a0 * ((int64_t)box[2] - box[0]), da * ((int64_t)box[2] - box[0]), DU);
-            step_init(&sy, (int64_t)box[1] * DV + bb * ((int64_t)box[3] - box[1]), 0, DV);
-        }
-        for (int32_t i = 0; i < GRID_U; i++, step_next(&sx), step_next(&sy)) {
-            const int64_t x = step_value(&sx), y = step_value(&sy);
-            if (x < roi_x0 || x >= (int64_t)roi_x0 + roi_w || y < roi_y0 || y >= (int64_t)roi_y0 + roi_h) continue;
-            const uint8_t *px = rgb + (size_t)(y - roi_y0) * (size_t)stride + 3 * (size_t)(x - roi_x0);
-            int32_t cls = pixel_class(px[0], px[1], px[2]);
-            counts[cls]++;
-            n++;
-            for (int k = 0; k < 3; k++) sums[cls][k] += px[k];
+            /* num = du dv c0 + bb du (c3 - c0) + aa (dv (c1 - c0) + bb e), e = (c2 - c3) - (c1 - c0): the corner
+             * differences below 2^31, the sum below 2^42 (S / 2^16 < 2^26) */
+            const int64_t c0 = corners[k], c1 = corners[2 + k], c2 = corners[4 + k], c3 = corners[6 + k];
+            const int64_t e = (c2 - c3) - (c1 - c0), u = dv * (c1 - c0) + b0 * e;
+            kd[k] = (int32_t)(du * dv);
+            sh = Q_POS;
+            sv[k][0] = du * dv * c0 + b0 * du * (c3 - c0) + a0 * u;
+            sv[k][1] = db * (du * (c3 - c0) + a0 * e);
+            sv[k][2] = da * u;
+            sv[k][3] = da * db * e;
+        } else if (k == 0) { /* x = (x0 du + aa (x1 - x0)) / du */
+            kd[0] = (int32_t)du;
+            sv[0][0] = (int64_t)box[0] * du + a0 * ((int64_t)box[2] - box[0]);
+            sv[0][1] = 0;
+            sv[0][2] = da * ((int64_t)box[2] - box[0]);
+            sv[0][3] = 0;
+        } else { /* y = (y0 dv + bb (y1 - y0)) / dv */
+            kd[1] = (int32_t)dv;
+            sv[1][0] = (int64_t)box[1] * dv + b0 * ((int64_t)box[3] - box[1]);
+            sv[1][1] = db * ((int64_t)box[3] - box[1]);
+            sv[1][2] = 0;
+            sv[1][3] = 0;
         }
     }
+    int32_t off[GRID_U * GRID_V]; /* a point's pixel offset in the ROI, -1 outside */
+    {
+        const uint32_t dx = (uint32_t)kd[0] << sh, dy = (uint32_t)kd[1] << sh; /* even: a tie is R = 0 */
+        qr_t sx = qr_of(sv[0][0] + dx / 2, kd[0], sh), dsx = qr_of(sv[0][1], kd[0], sh),
+             tx = qr_of(sv[0][2], kd[0], sh), dtx = qr_of(sv[0][3], kd[0], sh);
+        qr_t sy = qr_of(sv[1][0] + dy / 2, kd[1], sh), dsy = qr_of(sv[1][1], kd[1], sh),
+             ty = qr_of(sv[1][2], kd[1], sh), dty = qr_of(sv[1][3], kd[1], sh);
+        int32_t *o = off;
+        for (int32_t j = 0; j < GRID_V; j++) {
+            int32_t xs[GRID_U];
+            qr_t px = sx;
+            for (int32_t i = 0; i < GRID_U; i++) { /* x - roi_x0: |x| < 2^15, |roi_x0| < 2^13 */
+                xs[i] = px.q - (int32_t)(px.r == 0 && (px.q & 1)) - roi_x0;
+                px.q += tx.q; /* qr_add, written out: -Os would call it */
+                px.r += tx.r;
+                if (px.r >= dx) {
+                    px.r -= dx;
+                    px.q += 1;
+                }
+            }
+            qr_t py = sy;
+            for (int32_t i = 0; i < GRID_U; i++, o++) {
+                const int32_t y = py.q - (int32_t)(py.r == 0 && (py.q & 1)) - roi_y0;
+                py.q += ty.q;
+                py.r += ty.r;
+                if (py.r >= dy) {
+                    py.r -= dy;
+                    py.q += 1;
+                }
+                *o = (uint32_t)xs[i] < (uint32_t)roi_w && (uint32_t)y < (uint32_t)roi_h ? y * stride + 3 * xs[i] : -1;
+            }
+            qr_add(&sx, dsx, dx);
+            qr_add(&tx, dtx, dx);
+            qr_add(&sy, dsy, dy);
+            qr_add(&ty, dty, dy);
+        }
+    }
+    uint8_t cls_of[GRID_U * GRID_V];
+    for (int32_t i = 0; i < GRID_U * GRID_V; i++) {
+        if (off[i] >= 0) {
+            const uint8_t *p = rgb + off[i];
+            const int32_t cls = pixel_class(p[0], p[1], p[2]);
+            cls_of[i] = (uint8_t)cls;
+            counts[cls]++;
+        }
+    }
+    for (int32_t k = 0; k < N_CLASSES; k++) n += counts[k];
     if (n == 0) return fail(out, PFCW_CLASSIFY_STATUS_OUT_OF_IMAGE, fl);
     int32_t bg = VOTE_ORDER[0];
     for (int i = 1; i < 4; i++)
@@ -373,6 +453,15 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
         if (ch < 0 || counts[CHAR_ORDER[i]] > counts[ch]) ch = CHAR_ORDER[i];
     }
     int32_t nc = counts[ch];
+    int32_t sum[3] = {0, 0, 0}; /* the character class's R, G, B sums: below 192 x 255 */
+    for (int32_t i = 0; i < GRID_U * GRID_V; i++) {
+        if (off[i] >= 0 && cls_of[i] == ch) {
+            const uint8_t *p = rgb + off[i];
+            sum[0] += p[0];
+            sum[1] += p[1];
+            sum[2] += p[2];
+        }
+    }
 
     /* 3. ln aspect */
     pfcw_classify_status_t st = PFCW_CLASSIFY_STATUS_OK;
@@ -411,7 +500,7 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
         if (nc > 0) { /* D / (4 sigma_c^2 nc^2), D < 2^33 exact */
             int64_t dd = 0;
             for (int k = 0; k < 3; k++) {
-                int64_t dk = sums[ch][k] - (int64_t)nc * p->ch[k];
+                int64_t dk = sum[k] - (int64_t)nc * p->ch[k];
                 dd += dk * dk;
             }
             cc = pfcw_div_round(dd << Q_LOG,

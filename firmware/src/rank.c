@@ -101,45 +101,46 @@ int32_t pfcw_rank_aspect(int32_t pw, int32_t ph)
 }
 
 /* In the max channel's sector h = base + 60 num / c, so lo <= h < hi is (lo - base) c <= 60 num < (hi - base) c,
- * exact (the float reference's hue differs from it on no 8-bit colour). */
-static int in_band(int32_t base, int32_t num, int32_t c, uint32_t lo, uint32_t hi)
-{
-    return (I(lo) - base) * c <= 60 * num && 60 * num < (I(hi) - base) * c;
-}
-
-pfcw_rank_colour_class_t pfcw_rank_classify(int32_t r, int32_t g, int32_t b)
+ * exact (the float reference's hue differs from it on no 8-bit colour). Each sector meets only the bands the
+ * asserts below leave it: the red one (h in [0, 60] or [300, 360)) yellow's upper part, the green one
+ * ([60, 180]) yellow's and green's, the blue one ([180, 300]) blue's; the bands are disjoint, so the first match
+ * of golden's order (blue, yellow, green) is the only one. */
+_Static_assert(PFCW_RANK_YELLOW_LO_DEG > 0 && PFCW_RANK_YELLOW_LO_DEG <= 60 && PFCW_RANK_YELLOW_HI_DEG > 60
+                   && PFCW_RANK_YELLOW_HI_DEG == PFCW_RANK_GREEN_LO_DEG && PFCW_RANK_GREEN_HI_DEG <= 180
+                   && PFCW_RANK_BLUE_LO_DEG > 180 && PFCW_RANK_BLUE_HI_DEG <= 300,
+               "the hue bands lie in the sectors pfcw_rank_classify tests them in");
+static inline __attribute__((always_inline)) int32_t colour_class(int32_t r, int32_t g, int32_t b)
 {
     int32_t mx = r > g ? r : g, mn = r < g ? r : g;
     mx = b > mx ? b : mx;
     mn = b < mn ? b : mn;
-    int32_t c = mx - mn;
+    const int32_t c = mx - mn;
     if (mx < I(PFCW_RANK_DARK_MAX)) {
         return PFCW_RANK_COLOUR_CLASS_DARK;
     }
     if (c < I(PFCW_RANK_WHITE_CHROMA) || 1000 * c < I(PFCW_RANK_WHITE_REL_PM) * mx) {
         return mx >= I(PFCW_RANK_WHITE_MIN) ? PFCW_RANK_COLOUR_CLASS_WHITE : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
-    int32_t base, num;
-    if (mx == r) {
-        base = g >= b ? 0 : 360;
-        num = g - b;
-    } else if (mx == g) {
-        base = 120;
-        num = b - r;
-    } else {
-        base = 240;
-        num = r - g;
+    if (mx == r) { /* base 0 (g >= b) or 360: yellow needs g > b */
+        return 60 * (g - b) >= I(PFCW_RANK_YELLOW_LO_DEG) * c ? PFCW_RANK_COLOUR_CLASS_YELLOW
+                                                              : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
-    if (in_band(base, num, c, PFCW_RANK_BLUE_LO_DEG, PFCW_RANK_BLUE_HI_DEG)) {
-        return PFCW_RANK_COLOUR_CLASS_BLUE;
+    if (mx == g) { /* base 120: h >= 60 >= yellow's lower bound */
+        const int32_t h = 60 * (b - r);
+        if (h < (I(PFCW_RANK_YELLOW_HI_DEG) - 120) * c) {
+            return PFCW_RANK_COLOUR_CLASS_YELLOW;
+        }
+        return h < (I(PFCW_RANK_GREEN_HI_DEG) - 120) * c ? PFCW_RANK_COLOUR_CLASS_GREEN : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
-    if (in_band(base, num, c, PFCW_RANK_YELLOW_LO_DEG, PFCW_RANK_YELLOW_HI_DEG)) {
-        return PFCW_RANK_COLOUR_CLASS_YELLOW;
-    }
-    if (in_band(base, num, c, PFCW_RANK_GREEN_LO_DEG, PFCW_RANK_GREEN_HI_DEG)) {
-        return PFCW_RANK_COLOUR_CLASS_GREEN;
-    }
-    return PFCW_RANK_COLOUR_CLASS_OTHER;
+    const int32_t h = 60 * (r - g); /* base 240 */
+    return (I(PFCW_RANK_BLUE_LO_DEG) - 240) * c <= h && h < (I(PFCW_RANK_BLUE_HI_DEG) - 240) * c
+               ? PFCW_RANK_COLOUR_CLASS_BLUE
+               : PFCW_RANK_COLOUR_CLASS_OTHER;
+}
+
+pfcw_rank_colour_class_t pfcw_rank_classify(int32_t r, int32_t g, int32_t b)
+{
+    return (pfcw_rank_colour_class_t)colour_class(r, g, b);
 }
 
 void pfcw_rank_classify_pixels(const uint8_t *rgb, int32_t n, uint8_t *out)
@@ -160,13 +161,14 @@ int32_t pfcw_rank_colour_counts(const uint8_t *rgb, int32_t pw, int32_t ph, int3
     for (int k = 0; k < 7; k++) {
         counts[k] = 0;
     }
-    for (int32_t y = ph / 5; y < ph - ph / 5; y++) {
-        const uint8_t *row = rgb + (size_t)y * (size_t)stride;
-        for (int32_t x = pw / 10; x < pw - pw / 10; x++) {
-            counts[pfcw_rank_classify(row[3 * x], row[3 * x + 1], row[3 * x + 2])]++;
-            counts[6]++;
+    const int32_t x0 = pw / 10, nx = pw - 2 * x0, y0 = ph / 5, ny = ph - 2 * y0;
+    for (int32_t y = y0; y < y0 + ny; y++) {
+        const uint8_t *p = rgb + (size_t)y * (size_t)stride + 3 * (size_t)x0;
+        for (int32_t x = 0; x < nx; x++, p += 3) {
+            counts[colour_class(p[0], p[1], p[2])]++;
         }
     }
+    counts[6] = nx * ny; /* pixels counted (the loops' trip counts; nx, ny >= 1) */
     return 0;
 }
 
