@@ -99,6 +99,22 @@ static void qr_add(qr_t *a, qr_t b, uint32_t den) {
     }
 }
 
+/* GRID_U consecutive points of a grid row along one coordinate: rint((num + i T) / den) - base for i = 0 ..
+ * GRID_U - 1, from p = (num + den / 2) in floor form and the step T in floor form; den even, so an exact tie is
+ * a zero remainder, and half to even takes one off an odd quotient there. Its own function: its few values stay
+ * in registers. */
+__attribute__((noinline)) static void grid_line(qr_t p, qr_t t, uint32_t den, int32_t base, int32_t *out) {
+    for (int32_t i = 0; i < GRID_U; i++) {
+        out[i] = p.q - base - (int32_t)((uint32_t)p.q & (uint32_t)(p.r == 0));
+        p.q += t.q;
+        p.r += t.r;
+        if (p.r >= den) {
+            p.r -= den;
+            p.q += 1;
+        }
+    }
+}
+
 /* bit length of v (0 for 0) */
 static int bit_length(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
 
@@ -197,23 +213,30 @@ _Static_assert(PFCW_CLASSIFY_YELLOW_LO_DEG > 0 && PFCW_CLASSIFY_YELLOW_LO_DEG <=
                    PFCW_CLASSIFY_BLUE_HI_DEG <= 300,
                "the hue bands lie in the sectors pixel_class tests them in");
 static int32_t pixel_class(int32_t r, int32_t g, int32_t b) {
-    int32_t mx = r > g ? r : g, mn = r < g ? r : g;
-    mx = b > mx ? b : mx;
-    mn = b < mn ? b : mn;
+    /* the sector first (golden's order: r if it is the maximum, else g if it is, else b), then the minimum */
+    int32_t mx, mn, sector;
+    if (r >= g && r >= b) {
+        mx = r, mn = g < b ? g : b, sector = 0;
+    } else if (g >= b) {
+        mx = g, mn = r < b ? r : b, sector = 1;
+    } else {
+        mx = b, mn = r < g ? r : g, sector = 2;
+    }
     const int32_t c = mx - mn;
     if (mx < (int32_t)PFCW_CLASSIFY_DARK_MAX) return PFCW_CLASSIFY_PIXEL_DARK;
     if (c < (int32_t)PFCW_CLASSIFY_WHITE_CHROMA || c * (int32_t)PFCW_CLASSIFY_WHITE_REL_INV < mx)
         return mx >= (int32_t)PFCW_CLASSIFY_WHITE_MIN ? PFCW_CLASSIFY_PIXEL_WHITE : PFCW_CLASSIFY_PIXEL_OTHER;
-    if (mx == r) /* h c = 60 (g - b), + 360 c below 0: yellow needs g > b */
+    if (sector == 0) /* h c = 60 (g - b), + 360 c below 0: yellow needs g > b */
         return 60 * (g - b) >= (int32_t)PFCW_CLASSIFY_YELLOW_LO_DEG * c ? PFCW_CLASSIFY_PIXEL_YELLOW
                                                                         : PFCW_CLASSIFY_PIXEL_OTHER;
-    if (mx == g) { /* h c >= 60 c >= yellow's lower bound */
-        const int32_t hc = 120 * c + 60 * (b - r);
-        if (hc < (int32_t)PFCW_CLASSIFY_YELLOW_HI_DEG * c) return PFCW_CLASSIFY_PIXEL_YELLOW;
-        return hc < (int32_t)PFCW_CLASSIFY_GREEN_HI_DEG * c ? PFCW_CLASSIFY_PIXEL_GREEN : PFCW_CLASSIFY_PIXEL_OTHER;
+    if (sector == 1) { /* h c = 120 c + 60 (b - r) >= 60 c >= yellow's lower bound */
+        const int32_t d = 60 * (b - r);
+        if (d < ((int32_t)PFCW_CLASSIFY_YELLOW_HI_DEG - 120) * c) return PFCW_CLASSIFY_PIXEL_YELLOW;
+        return d < ((int32_t)PFCW_CLASSIFY_GREEN_HI_DEG - 120) * c ? PFCW_CLASSIFY_PIXEL_GREEN
+                                                                   : PFCW_CLASSIFY_PIXEL_OTHER;
     }
-    const int32_t hc = 240 * c + 60 * (r - g);
-    return (int32_t)PFCW_CLASSIFY_BLUE_LO_DEG * c <= hc && hc < (int32_t)PFCW_CLASSIFY_BLUE_HI_DEG * c
+    const int32_t d = 60 * (r - g); /* h c = 240 c + d */
+    return ((int32_t)PFCW_CLASSIFY_BLUE_LO_DEG - 240) * c <= d && d < ((int32_t)PFCW_CLASSIFY_BLUE_HI_DEG - 240) * c
                ? PFCW_CLASSIFY_PIXEL_BLUE
                : PFCW_CLASSIFY_PIXEL_OTHER;
 }
@@ -404,29 +427,13 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
         qr_t sy = qr_of(sv[1][0] + dy / 2, kd[1], sh), dsy = qr_of(sv[1][1], kd[1], sh),
              ty = qr_of(sv[1][2], kd[1], sh), dty = qr_of(sv[1][3], kd[1], sh);
         int32_t *o = off;
-        for (int32_t j = 0; j < GRID_V; j++) {
-            int32_t xs[GRID_U];
-            qr_t px = sx;
-            for (int32_t i = 0; i < GRID_U; i++) { /* x - roi_x0: |x| < 2^15, |roi_x0| < 2^13 */
-                xs[i] = px.q - (int32_t)(px.r == 0 && (px.q & 1)) - roi_x0;
-                px.q += tx.q; /* qr_add, written out: -Os would call it */
-                px.r += tx.r;
-                if (px.r >= dx) {
-                    px.r -= dx;
-                    px.q += 1;
-                }
-            }
-            qr_t py = sy;
-            for (int32_t i = 0; i < GRID_U; i++, o++) {
-                const int32_t y = py.q - (int32_t)(py.r == 0 && (py.q & 1)) - roi_y0;
-                py.q += ty.q;
-                py.r += ty.r;
-                if (py.r >= dy) {
-                    py.r -= dy;
-                    py.q += 1;
-                }
-                *o = (uint32_t)xs[i] < (uint32_t)roi_w && (uint32_t)y < (uint32_t)roi_h ? y * stride + 3 * xs[i] : -1;
-            }
+        for (int32_t j = 0; j < GRID_V; j++, o += GRID_U) {
+            int32_t xs[GRID_U], ys[GRID_U]; /* ROI coordinates: |x|, |y| < 2^15, |roi_x0|, |roi_y0| < 2^13 */
+            grid_line(sx, tx, dx, roi_x0, xs);
+            grid_line(sy, ty, dy, roi_y0, ys);
+            for (int32_t i = 0; i < GRID_U; i++)
+                o[i] = (uint32_t)xs[i] < (uint32_t)roi_w && (uint32_t)ys[i] < (uint32_t)roi_h ? ys[i] * stride + 3 * xs[i]
+                                                                                            : -1;
             qr_add(&sx, dsx, dx);
             qr_add(&tx, dtx, dx);
             qr_add(&sy, dsy, dy);

@@ -111,9 +111,15 @@ _Static_assert(PFCW_RANK_YELLOW_LO_DEG > 0 && PFCW_RANK_YELLOW_LO_DEG <= 60 && P
                "the hue bands lie in the sectors pfcw_rank_classify tests them in");
 static inline __attribute__((always_inline)) int32_t colour_class(int32_t r, int32_t g, int32_t b)
 {
-    int32_t mx = r > g ? r : g, mn = r < g ? r : g;
-    mx = b > mx ? b : mx;
-    mn = b < mn ? b : mn;
+    /* the sector first (golden's order: r if it is the maximum, else g if it is, else b), then the minimum */
+    int32_t mx, mn, sector;
+    if (r >= g && r >= b) {
+        mx = r, mn = g < b ? g : b, sector = 0;
+    } else if (g >= b) {
+        mx = g, mn = r < b ? r : b, sector = 1;
+    } else {
+        mx = b, mn = r < g ? r : g, sector = 2;
+    }
     const int32_t c = mx - mn;
     if (mx < I(PFCW_RANK_DARK_MAX)) {
         return PFCW_RANK_COLOUR_CLASS_DARK;
@@ -121,11 +127,11 @@ static inline __attribute__((always_inline)) int32_t colour_class(int32_t r, int
     if (c < I(PFCW_RANK_WHITE_CHROMA) || 1000 * c < I(PFCW_RANK_WHITE_REL_PM) * mx) {
         return mx >= I(PFCW_RANK_WHITE_MIN) ? PFCW_RANK_COLOUR_CLASS_WHITE : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
-    if (mx == r) { /* base 0 (g >= b) or 360: yellow needs g > b */
+    if (sector == 0) { /* base 0 (g >= b) or 360: yellow needs g > b */
         return 60 * (g - b) >= I(PFCW_RANK_YELLOW_LO_DEG) * c ? PFCW_RANK_COLOUR_CLASS_YELLOW
                                                               : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
-    if (mx == g) { /* base 120: h >= 60 >= yellow's lower bound */
+    if (sector == 1) { /* base 120: h >= 60 >= yellow's lower bound */
         const int32_t h = 60 * (b - r);
         if (h < (I(PFCW_RANK_YELLOW_HI_DEG) - 120) * c) {
             return PFCW_RANK_COLOUR_CLASS_YELLOW;
