@@ -27,10 +27,11 @@ typedef struct pfcw_charrow {
     int32_t labels;      /* most provisional labels any binary image needed */
 } pfcw_charrow_t;
 
-/* Per provisional label: bounding box and pixel count (kept on the root: merged when two labels join). */
+/* Per provisional label: bounding box (x1, y1: one past the last column and row) and pixel count (merged into
+ * the root at the end of a labelling); the search image's coordinates and areas fit 16 bits. */
 typedef struct pfcw_charrow_stat {
-    int16_t x0, y0, x1, y1;
-    int32_t area;
+    uint16_t x0, y0, x1, y1;
+    uint16_t area;
 } pfcw_charrow_stat_t;
 
 /* A run of one row of the search image: pixels x0 .. x1 - 1, its label. */

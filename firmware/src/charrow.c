@@ -17,7 +17,7 @@
 #define ST(s) PFCW_RANK_CHARROW_STATUS_##s
 #define QC I(PFCW_Q_RANK_COUNT_FRAC_BITS)
 
-_Static_assert(PFCW_RANK_N_LEVELS <= 7, "a level index (0 .. N_LEVELS) must fit the 3 bit planes");
+_Static_assert(PFCW_RANK_N_LEVELS <= 6, "a grey's threshold bits fit 4 apart in 24 bits (to_planes)");
 _Static_assert(PFCW_RANK_MAX_ROI_W <= 1024, "a search-image row is at most 32 mask words");
 _Static_assert(PFCW_RANK_MAX_SEARCH_PIXELS % 4 == 0, "the planes view of the search image");
 _Static_assert(PFCW_RANK_MAX_SEARCH_PIXELS < 65536, "a component's area and a coordinate fit 16 bits");
@@ -337,13 +337,13 @@ static int32_t strokes_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, in
 
 /* ---- labelling ---- */
 
-/* How the binary image of one threshold is formed: from the level planes (grey level index > k: brighter than
- * the k-th threshold t), or where they are not built from the grey (> t). */
+/* How the binary image of one threshold is formed: read from its mask plane (brighter than the threshold t), or
+ * where the planes are not built, from the grey (> t). */
 typedef struct {
-    int32_t W, H, nw; /* nw: 32-bit words a row */
-    int planes;
-    int32_t k, t;
-    int dark; /* foreground: grey <= t (else > t) */
+    int32_t W, H, nw;       /* nw: 32-bit words a row */
+    const uint32_t *plane;  /* the threshold's mask plane (nw words a row), or NULL */
+    int32_t t;
+    int dark;               /* foreground: grey <= t (else > t) */
 } mask_t;
 
 static uint16_t find(uint16_t *parent, uint16_t l)
@@ -375,37 +375,57 @@ static uint16_t find(uint16_t *parent, uint16_t l)
  * at the end. Not inlined: alone it keeps its loop state in registers. */
 __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const mask_t *mk)
 {
-    const int32_t nw = mk->nw, W = mk->W, H = mk->H, t = mk->t, planes = mk->planes;
+    const int32_t nw = mk->nw, W = mk->W, H = mk->H, t = mk->t;
     uint16_t *const parent = wk->parent;
     pfcw_charrow_stat_t *const stat = wk->stat;
     pfcw_charrow_run_t *prev = wk->v.run[0], *cur = wk->v.run[1], *pend = prev;
     const uint32_t inv = mk->dark ? ~0u : 0u, last = (W & 31) ? (1u << (W & 31)) - 1u : ~0u;
-    const uint32_t k0 = 0u - (uint32_t)(mk->k & 1), k1 = 0u - (uint32_t)((mk->k >> 1) & 1),
-                   k2 = 0u - (uint32_t)((mk->k >> 2) & 1);
-    const uint32_t *pw = wk->u.planes;
+    const uint32_t *pw = mk->plane;
     const uint8_t *row = wk->u.img;
+    uint32_t m[2][PFCW_RANK_MAX_ROI_W / 32];
+    const uint32_t *pm = m[1]; /* the upper row's mask words */
     int32_t n = 0;
     for (int32_t y = 0; y < H; y++) {
-        /* the row's runs */
+        /* the row's mask words: bit x % 32 of word x / 32 (before inversion), bits beyond W clear */
+        const uint32_t *mw = pw;
+        if (pw) {
+            pw += nw;
+        } else {
+            uint32_t *o = m[y & 1];
+            for (int32_t w = 0; w < nw; w++) {
+                uint32_t gt = 0;
+                for (int32_t b = 0; b < 32 && 32 * w + b < W; b++) {
+                    gt |= (uint32_t)(I(row[32 * w + b]) > t) << b;
+                }
+                o[w] = gt;
+            }
+            row += W;
+            mw = o;
+        }
+        if (y > 0) { /* a row the same as the one above: each run continues its twin alone (its neighbours are a
+                      * gap away), no label is made and none joined; the runs and their labels stay */
+            int32_t w = 0;
+            while (w < nw && mw[w] == pm[w]) {
+                w++;
+            }
+            if (w == nw) {
+                for (const pfcw_charrow_run_t *r = prev; r < pend; r++) {
+                    pfcw_charrow_stat_t *st = &stat[r->lab];
+                    st->y1 = (uint16_t)(y + 1);
+                    st->area = (uint16_t)(st->area + r->x1 - r->x0);
+                }
+                pm = mw;
+                continue;
+            }
+        }
+        pm = mw;
+        /* the row's runs: the set bits of m ^ (m << 1) are first pixels and the pixels after the last ones */
         pfcw_charrow_run_t *c = cur;
         uint32_t carry = 0, open = 0;
         for (int32_t w = 0; w < nw; w++) {
-            uint32_t mw;
-            if (planes) {
-                mw = (pw[2] & ~k2) | (~(pw[2] ^ k2) & ((pw[1] & ~k1) | (~(pw[1] ^ k1) & pw[0] & ~k0)));
-                pw += 3;
-            } else {
-                mw = 0;
-                for (int32_t b = 0; b < 32 && 32 * w + b < W; b++) {
-                    mw |= (uint32_t)(I(row[32 * w + b]) > t) << b;
-                }
-            }
-            mw ^= inv;
-            if (w == nw - 1) {
-                mw &= last;
-            }
-            uint32_t edges = mw ^ (mw << 1 | carry);
-            carry = mw >> 31;
+            const uint32_t mv = (mw[w] ^ inv) & (w == nw - 1 ? last : ~0u);
+            uint32_t edges = mv ^ (mv << 1 | carry);
+            carry = mv >> 31;
             while (edges) {
                 const uint16_t x = (uint16_t)((w << 5) + __builtin_ctz(edges));
                 if (open) {
@@ -418,7 +438,6 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
                 edges &= edges - 1u;
             }
         }
-        row += W;
         if (open) { /* the last run reaches the last pixel of a full last word */
             c->x1 = (uint16_t)W;
             c++;
@@ -437,7 +456,7 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
                 }
                 l = (uint16_t)++n;
                 parent[l] = l;
-                pfcw_charrow_stat_t z = {(int16_t)s, (int16_t)y, (int16_t)s, (int16_t)y, 0};
+                pfcw_charrow_stat_t z = {(uint16_t)s, (uint16_t)y, (uint16_t)e1, (uint16_t)(y + 1), 0};
                 stat[l] = z;
             }
             for (const pfcw_charrow_run_t *u = q; u < pend && I(u->x0) <= e1; u++) {
@@ -451,10 +470,14 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
                 }
             }
             pfcw_charrow_stat_t *st = &stat[l]; /* rows only grow */
-            st->x0 = (int16_t)(s < st->x0 ? s : st->x0);
-            st->x1 = (int16_t)(e1 - 1 > st->x1 ? e1 - 1 : st->x1);
-            st->y1 = (int16_t)y;
-            st->area += e1 - s;
+            if (s < st->x0) {
+                st->x0 = (uint16_t)s;
+            }
+            if (e1 > st->x1) {
+                st->x1 = (uint16_t)e1;
+            }
+            st->y1 = (uint16_t)(y + 1);
+            st->area = (uint16_t)(st->area + e1 - s);
             r->lab = l;
         }
         pfcw_charrow_run_t *const sw = prev;
@@ -471,52 +494,56 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
             a->y0 = b->y0 < a->y0 ? b->y0 : a->y0;
             a->x1 = b->x1 > a->x1 ? b->x1 : a->x1;
             a->y1 = b->y1 > a->y1 ? b->y1 : a->y1;
-            a->area += b->area;
+            a->area = (uint16_t)(a->area + b->area);
         }
     }
     return n;
 }
 
-/* The grey level index of every pixel of the search image (the number of thresholds below its grey, 0 .. nt) as
- * 3 bit planes, in place: row y's words (b0, b1, b2 of pixels 32 w .. 32 w + 31) at planes[3 (nw y + w)]. A
- * row's 12 nw bytes never reach pixels not yet read when 12 nw <= W. code[v]: the index's bits at 0, 8, 16, so 8
- * pixels gather into one word. */
-static void to_planes(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nw, const int32_t *thr, int32_t nt)
+/* The mask planes of the nt thresholds from the ROI's grey (search image at f = 1): plane k's row y is nw words at
+ * planes[(k H + y) nw], bit x % 32 of word x / 32 set where grey(x, y) > thr[k]. code[v] holds the nt bits of
+ * grey v 4 apart (bit 4 k: v > thr[k]), so 4 pixels gather into one word and each plane takes 4 bits from it. */
+static void to_planes(const src_t *s, pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nw, const int32_t *thr,
+                      int32_t nt)
 {
     uint32_t *code = wk->hist;
     int32_t v = 0;
-    for (int32_t l = 0; l <= nt; l++) {
+    uint32_t c = 0;
+    for (int32_t l = 0; l <= nt; l++, c = c << 4 | 1u) { /* greys thr[l - 1] + 1 .. thr[l]: above l thresholds */
         const int32_t end = l < nt ? thr[l] : 255;
-        const uint32_t c = (uint32_t)(l & 1) | (uint32_t)((l >> 1) & 1) << 8 | (uint32_t)((l >> 2) & 1) << 16;
         for (; v <= end; v++) {
             code[v] = c;
         }
     }
+    const size_t plane = (size_t)H * (size_t)nw;
     for (int32_t y = 0; y < H; y++) {
-        const uint8_t *row = wk->u.img + (size_t)y * (size_t)W;
-        uint32_t *dst = wk->u.planes + (size_t)y * 3u * (size_t)nw;
-        for (int32_t w = 0; w < nw; w++, dst += 3) {
-            uint32_t b0 = 0, b1 = 0, b2 = 0;
+        const uint8_t *p = px_at(s, 0, y);
+        uint32_t *dst = wk->u.planes + (size_t)y * (size_t)nw;
+        for (int32_t w = 0; w < nw; w++, dst++) {
+            uint32_t b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;
             const int32_t xa = 32 * w, xb = xa + 32 < W ? xa + 32 : W;
-            for (int32_t x = xa; x < xb; x += 8) {
-                uint32_t acc = 0;
-                if (x + 8 <= xb) {
-                    const uint8_t *q = row + x;
-                    acc = code[q[0]] | code[q[1]] << 1 | code[q[2]] << 2 | code[q[3]] << 3 | code[q[4]] << 4
-                          | code[q[5]] << 5 | code[q[6]] << 6 | code[q[7]] << 7;
+            for (int32_t x = xa; x < xb; x += 4, p += 12) {
+                uint32_t acc;
+                if (x + 4 <= xb) {
+                    acc = code[grey3(p)] | code[grey3(p + 3)] << 1 | code[grey3(p + 6)] << 2 | code[grey3(p + 9)] << 3;
                 } else {
-                    for (int32_t b = 0; x + b < xb; b++) {
-                        acc |= code[row[x + b]] << b;
+                    acc = code[grey3(p)];
+                    for (int32_t k = 1; x + k < xb; k++) {
+                        acc |= code[grey3(p + 3 * k)] << k;
                     }
                 }
                 const int32_t sh = x - xa;
-                b0 |= (acc & 0xffu) << sh;
-                b1 |= ((acc >> 8) & 0xffu) << sh;
-                b2 |= ((acc >> 16) & 0xffu) << sh;
+                b0 |= (acc & 0xfu) << sh;
+                b1 |= (acc >> 4 & 0xfu) << sh;
+                b2 |= (acc >> 8 & 0xfu) << sh;
+                b3 |= (acc >> 12 & 0xfu) << sh;
+                b4 |= (acc >> 16 & 0xfu) << sh;
+                b5 |= (acc >> 20 & 0xfu) << sh;
             }
-            dst[0] = b0; /* after the word's 32 pixels are read */
-            dst[1] = b1;
-            dst[2] = b2;
+            const uint32_t b[6] = {b0, b1, b2, b3, b4, b5};
+            for (int32_t k = 0; k < nt; k++) {
+                dst[(size_t)k * plane] = b[k];
+            }
         }
     }
 }
@@ -532,8 +559,8 @@ static blob_t blob_of(const pfcw_charrow_work_t *wk, uint16_t l)
     blob_t b;
     b.x = s->x0;
     b.y = s->y0;
-    b.w = s->x1 - s->x0 + 1;
-    b.h = s->y1 - s->y0 + 1;
+    b.w = s->x1 - s->x0;
+    b.h = s->y1 - s->y0;
     b.a = s->area;
     b.cx2 = 2 * b.x + b.w - 1;
     b.cy2 = 2 * b.y + b.h - 1;
@@ -725,19 +752,11 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
             return ST(OK);
         }
     }
-    /* the search image: the grey, or f x f block means rounded to nearest (cv2 INTER_AREA at an integer factor:
-     * halves up for f = 2, to even otherwise; sums < 2^8 f^2) */
-    const int32_t W = w / f, H = h / f, area = f * f;
+    /* the search image: the grey (read from the pixels where they are), or f x f block means rounded to nearest
+     * (cv2 INTER_AREA at an integer factor: halves up for f = 2, to even otherwise; sums < 2^8 f^2) in img */
+    const int32_t W = w / f, H = h / f, area = f * f, nw = (W + 31) / 32;
     uint8_t *img = work->u.img;
-    if (f == 1) {
-        for (int32_t y = 0; y < H; y++) {
-            const uint8_t *p = rgb + (size_t)y * (size_t)stride;
-            uint8_t *o = img + (size_t)y * (size_t)W;
-            for (int32_t x = 0; x < W; x++, p += 3) {
-                o[x] = (uint8_t)grey3(p);
-            }
-        }
-    } else {
+    if (f > 1) {
         for (int32_t y = 0; y < H; y++) {
             for (int32_t x = 0; x < W; x++) {
                 int32_t sum = 0;
@@ -761,9 +780,16 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
      * hundredths, <= 25500: the numerator stays below 2^31); rising in k, so repeats are neighbours */
     clear_hist(work->hist);
     for (int32_t y = sb[1]; y <= sb[3]; y++) {
-        const uint8_t *p = img + (size_t)y * (size_t)W;
-        for (int32_t x = sb[0]; x <= sb[2]; x++) {
-            work->hist[p[x]]++;
+        if (f == 1) {
+            const uint8_t *p = px_at(&s, sb[0], y);
+            for (int32_t x = sb[0]; x <= sb[2]; x++, p += 3) {
+                work->hist[grey3(p)]++;
+            }
+        } else {
+            const uint8_t *p = img + (size_t)y * (size_t)W;
+            for (int32_t x = sb[0]; x <= sb[2]; x++) {
+                work->hist[p[x]]++;
+            }
         }
     }
     const uint32_t n = (uint32_t)(sb[2] - sb[0] + 1) * (uint32_t)(sb[3] - sb[1] + 1);
@@ -777,15 +803,24 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
             thr[nt++] = t;
         }
     }
-    mask_t mk = {W, H, (W + 31) / 32, 0, 0, 0, 0};
-    mk.planes = 12 * mk.nw <= W;
-    if (mk.planes) {
-        to_planes(work, W, H, mk.nw, thr, nt);
+    /* the thresholds' mask planes where they fit (f = 1), else the grey in img, compared per labelling */
+    const int planes = f == 1 && I64(4) * nt * nw * H <= I64(sizeof work->u.img);
+    if (planes) {
+        to_planes(&s, work, W, H, nw, thr, nt);
+    } else if (f == 1) {
+        for (int32_t y = 0; y < H; y++) {
+            const uint8_t *p = px_at(&s, 0, y);
+            uint8_t *o = img + (size_t)y * (size_t)W;
+            for (int32_t x = 0; x < W; x++, p += 3) {
+                o[x] = (uint8_t)grey3(p);
+            }
+        }
     }
+    mask_t mk = {W, H, nw, NULL, 0, 0};
     row_t best = {0, 0, 0, -1, -1, 0};
     int32_t best_pol = 0, labels = 0;
     for (int32_t k = 0; k < nt; k++) {
-        mk.k = k;
+        mk.plane = planes ? work->u.planes + (size_t)k * (size_t)H * (size_t)nw : NULL;
         mk.t = thr[k];
         for (int pol = -1; pol <= 1; pol += 2) {
             mk.dark = pol < 0;

@@ -99,21 +99,34 @@ static void qr_add(qr_t *a, qr_t b, uint32_t den) {
     }
 }
 
-/* GRID_U consecutive points of a grid row along one coordinate: rint((num + i T) / den) - base for i = 0 ..
- * GRID_U - 1, from p = (num + den / 2) in floor form and the step T in floor form; den even, so an exact tie is
- * a zero remainder, and half to even takes one off an odd quotient there. Its own function: its few values stay
- * in registers. */
-__attribute__((noinline)) static void grid_line(qr_t p, qr_t t, uint32_t den, int32_t base, int32_t *out) {
+/* A grid row along one coordinate: p = (num + den / 2) of the row's first point and the step t in floor form,
+ * den, and the ROI origin. */
+typedef struct {
+    qr_t p, t;
+    uint32_t den;
+    int32_t base;
+} line_t;
+
+/* Its GRID_U points rint((num + i T) / den) - base: den is even, so an exact tie is a zero remainder, and half to
+ * even takes one off an odd quotient there. Its own function: its few values stay in registers. */
+__attribute__((noinline)) static void grid_line(const line_t *ln, int32_t *out) {
+    int32_t q = ln->p.q;
+    uint32_t r = ln->p.r;
+    const int32_t tq = ln->t.q, base = ln->base;
+    const uint32_t tr = ln->t.r, den = ln->den;
     for (int32_t i = 0; i < GRID_U; i++) {
-        out[i] = p.q - base - (int32_t)((uint32_t)p.q & (uint32_t)(p.r == 0));
-        p.q += t.q;
-        p.r += t.r;
-        if (p.r >= den) {
-            p.r -= den;
-            p.q += 1;
+        out[i] = q - base - (int32_t)((uint32_t)q & (uint32_t)(r == 0));
+        q += tq;
+        r += tr;
+        if (r >= den) {
+            r -= den;
+            q += 1;
         }
     }
 }
+
+/* The value of a point alone (p in floor form as above). */
+static int32_t grid_point(qr_t p, int32_t base) { return p.q - base - (int32_t)((uint32_t)p.q & (uint32_t)(p.r == 0)); }
 
 /* bit length of v (0 for 0) */
 static int bit_length(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
@@ -381,8 +394,7 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
      * with h = den / 2 (den even), num + h = Q den + R gives Q, less one on an exact tie (R = 0) with Q odd.
      * Along a row the numerator is S + i T, from row to row S and T step by dS, dT (all four linear in the grid
      * indices: the bilinear weights (DU - aa)(DV - bb), aa (DV - bb), aa bb, (DU - aa) bb expanded), each held
-     * in floor form (qr_t). First the points' pixel offsets, then their classes, then (the character class known)
-     * its colour sums: three short loops. */
+     * in floor form (qr_t); a grid row's x's and y's are stepped in grid_line. */
     int32_t counts[N_CLASSES] = {0};
     int32_t n = 0;
     /* the grid in lowest terms: aa / DU = (a0 + da i) / DU with a0, da, DU divided by GA, bb likewise by GB */
@@ -419,34 +431,61 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
             sv[1][3] = 0;
         }
     }
-    int32_t off[GRID_U * GRID_V]; /* a point's pixel offset in the ROI, -1 outside */
+    /* per class: the pixel count and the colour sums R + G 2^16 and B (each below 192 x 255 < 2^16); a row whose
+     * points are those of the row before (same pixels: its y constant and the same, the same x's) adds that row's
+     * tallies again, and a point on the pixel of the one before it adds that pixel's class and colour again */
+    uint32_t srg[N_CLASSES] = {0}, sbl[N_CLASSES] = {0};
     {
         const uint32_t dx = (uint32_t)kd[0] << sh, dy = (uint32_t)kd[1] << sh; /* even: a tie is R = 0 */
-        qr_t sx = qr_of(sv[0][0] + dx / 2, kd[0], sh), dsx = qr_of(sv[0][1], kd[0], sh),
-             tx = qr_of(sv[0][2], kd[0], sh), dtx = qr_of(sv[0][3], kd[0], sh);
-        qr_t sy = qr_of(sv[1][0] + dy / 2, kd[1], sh), dsy = qr_of(sv[1][1], kd[1], sh),
-             ty = qr_of(sv[1][2], kd[1], sh), dty = qr_of(sv[1][3], kd[1], sh);
-        int32_t *o = off;
-        for (int32_t j = 0; j < GRID_V; j++, o += GRID_U) {
-            int32_t xs[GRID_U], ys[GRID_U]; /* ROI coordinates: |x|, |y| < 2^15, |roi_x0|, |roi_y0| < 2^13 */
-            grid_line(sx, tx, dx, roi_x0, xs);
-            grid_line(sy, ty, dy, roi_y0, ys);
-            for (int32_t i = 0; i < GRID_U; i++)
-                o[i] = (uint32_t)xs[i] < (uint32_t)roi_w && (uint32_t)ys[i] < (uint32_t)roi_h ? ys[i] * stride + 3 * xs[i]
-                                                                                            : -1;
-            qr_add(&sx, dsx, dx);
-            qr_add(&tx, dtx, dx);
-            qr_add(&sy, dsy, dy);
-            qr_add(&ty, dty, dy);
-        }
-    }
-    uint8_t cls_of[GRID_U * GRID_V];
-    for (int32_t i = 0; i < GRID_U * GRID_V; i++) {
-        if (off[i] >= 0) {
-            const uint8_t *p = rgb + off[i];
-            const int32_t cls = pixel_class(p[0], p[1], p[2]);
-            cls_of[i] = (uint8_t)cls;
-            counts[cls]++;
+        /* the rows' first points and steps, and the last column's y (S + (GRID_U - 1) T, stepped by dS + (GRID_U - 1)
+         * dT: below 2^47, its /2^16 below 2^31) */
+        line_t lx = {qr_of(sv[0][0] + dx / 2, kd[0], sh), qr_of(sv[0][2], kd[0], sh), dx, roi_x0};
+        line_t ly = {qr_of(sv[1][0] + dy / 2, kd[1], sh), qr_of(sv[1][2], kd[1], sh), dy, roi_y0};
+        const qr_t dsx = qr_of(sv[0][1], kd[0], sh), dtx = qr_of(sv[0][3], kd[0], sh);
+        const qr_t dsy = qr_of(sv[1][1], kd[1], sh), dty = qr_of(sv[1][3], kd[1], sh);
+        qr_t ye = qr_of(sv[1][0] + dy / 2 + (GRID_U - 1) * sv[1][2], kd[1], sh);
+        const qr_t dye = qr_of(sv[1][1] + (GRID_U - 1) * sv[1][3], kd[1], sh);
+        int32_t xs[2][GRID_U], rc[N_CLASSES] = {0}, last_y = 0, have_last = 0;
+        uint32_t rrg[N_CLASSES] = {0}, rbl[N_CLASSES] = {0};
+        for (int32_t j = 0; j < GRID_V; j++) {
+            int32_t *x = xs[j & 1], ys[GRID_U]; /* ROI coordinates: |x|, |y| < 2^15, |roi_x0|, |roi_y0| < 2^13 */
+            grid_line(&lx, x);
+            /* rint of a linear function is monotone: equal ends, a constant y */
+            const int32_t y0 = grid_point(ly.p, roi_y0), flat = y0 == grid_point(ye, roi_y0);
+            if (flat) {
+                for (int32_t i = 0; i < GRID_U; i++) ys[i] = y0;
+            } else {
+                grid_line(&ly, ys);
+            }
+            int same = flat && have_last && ys[0] == last_y;
+            for (int32_t i = 0; same && i < GRID_U; i++) same = x[i] == xs[(j & 1) ^ 1][i];
+            if (!same) {
+                for (int k = 0; k < N_CLASSES; k++) rc[k] = 0, rrg[k] = 0, rbl[k] = 0;
+                int32_t last_off = -1, cls = 0;
+                uint32_t vrg = 0, vb = 0;
+                for (int32_t i = 0; i < GRID_U; i++) {
+                    if ((uint32_t)x[i] >= (uint32_t)roi_w || (uint32_t)ys[i] >= (uint32_t)roi_h) continue;
+                    const int32_t o = ys[i] * stride + 3 * x[i];
+                    if (o != last_off) {
+                        const uint8_t *p = rgb + o;
+                        cls = pixel_class(p[0], p[1], p[2]);
+                        vrg = (uint32_t)p[0] | (uint32_t)p[1] << 16;
+                        vb = p[2];
+                        last_off = o;
+                    }
+                    rc[cls]++;
+                    rrg[cls] += vrg;
+                    rbl[cls] += vb;
+                }
+                have_last = flat;
+                last_y = ys[0];
+            }
+            for (int k = 0; k < N_CLASSES; k++) counts[k] += rc[k], srg[k] += rrg[k], sbl[k] += rbl[k];
+            qr_add(&lx.p, dsx, dx);
+            qr_add(&lx.t, dtx, dx);
+            qr_add(&ly.p, dsy, dy);
+            qr_add(&ly.t, dty, dy);
+            qr_add(&ye, dye, dy);
         }
     }
     for (int32_t k = 0; k < N_CLASSES; k++) n += counts[k];
@@ -460,15 +499,7 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
         if (ch < 0 || counts[CHAR_ORDER[i]] > counts[ch]) ch = CHAR_ORDER[i];
     }
     int32_t nc = counts[ch];
-    int32_t sum[3] = {0, 0, 0}; /* the character class's R, G, B sums: below 192 x 255 */
-    for (int32_t i = 0; i < GRID_U * GRID_V; i++) {
-        if (off[i] >= 0 && cls_of[i] == ch) {
-            const uint8_t *p = rgb + off[i];
-            sum[0] += p[0];
-            sum[1] += p[1];
-            sum[2] += p[2];
-        }
-    }
+    const int32_t sum[3] = {(int32_t)(srg[ch] & 0xffffu), (int32_t)(srg[ch] >> 16), (int32_t)sbl[ch]};
 
     /* 3. ln aspect */
     pfcw_classify_status_t st = PFCW_CLASSIFY_STATUS_OK;
