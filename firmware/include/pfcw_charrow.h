@@ -28,32 +28,29 @@ typedef struct pfcw_charrow {
 } pfcw_charrow_t;
 
 /* Per provisional label: bounding box (x1, y1: one past the last column and row) and pixel count (merged into
- * the root at the end of a labelling); the search image's coordinates and areas fit 16 bits. */
+ * the root at the end of a labelling; the search image's coordinates and areas fit 16 bits), and its union-find
+ * parent (towards the component's earliest label). */
 typedef struct pfcw_charrow_stat {
     uint16_t x0, y0, x1, y1;
-    uint16_t area;
+    uint16_t area, parent;
 } pfcw_charrow_stat_t;
 
-/* A run of one row of the search image: pixels x0 .. x1 - 1, its label. */
-typedef struct pfcw_charrow_run {
-    uint16_t x0, x1, lab;
-} pfcw_charrow_run_t;
+/* Segments one row of the search image can hold: it is cut into runs of alternating polarity. */
+#define PFCW_CHARROW_MAX_SEGS (PFCW_RANK_MAX_ROI_W + 1)
 
-/* Runs one row of the search image can hold (every other pixel). */
-#define PFCW_CHARROW_MAX_RUNS (PFCW_RANK_MAX_ROI_W / 2 + 1)
-
-/* The work area (22.5 KB with the table's sizes, 8 KB of it the search image). Give it static storage. */
+/* The work area (23 KB with the table's sizes, 8 KB of it the search image). Give it static storage. */
 typedef struct pfcw_charrow_work {
     union {                                            /* never at the same time: */
         uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];      /* the search image, */
         uint32_t planes[PFCW_RANK_MAX_SEARCH_PIXELS / 4]; /* or its grey levels as 3 bit planes */
         uint16_t counts[PFCW_MAX_HEIGHT];              /* per-row counts of a band, for the median (before it) */
     } u;
-    uint16_t parent[PFCW_RANK_MAX_LABELS + 1];         /* union-find, parent[l] <= l */
     pfcw_charrow_stat_t stat[PFCW_RANK_MAX_LABELS + 1];
     union {
-        pfcw_charrow_run_t run[2][PFCW_CHARROW_MAX_RUNS]; /* while labelling: the runs of the upper and the
-                                                          * current row */
+        uint16_t run[2][2 * PFCW_CHARROW_MAX_SEGS + 1]; /* while labelling, for the upper and the current row:
+                                                         * run i is pixels [i] .. [i + 1] - 1, its label at
+                                                         * [i + PFCW_CHARROW_MAX_SEGS + 1] (dark, bright
+                                                         * alternate) */
         struct {                                       /* then: character-like components, the kept ones */
             uint16_t blobs[PFCW_RANK_MAX_LABELS];
             uint16_t tmp[PFCW_RANK_MAX_LABELS];        /* merge-sort buffer */

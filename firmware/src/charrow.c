@@ -184,39 +184,40 @@ typedef struct {
     uint32_t w0, m0;
 } otsu_t;
 
-static int otsu(const uint32_t *hist, uint32_t n, uint32_t mt, otsu_t *o)
+static int otsu(uint32_t *hist, const uint32_t *occ, uint32_t n, uint32_t mt, otsu_t *o)
 {
     const int small = n < 512u;
     uint32_t w0 = 0, m0 = 0;
     int have = 0;
     uint64_t best_d = 0, best_b = 1;
-    for (int32_t t = 0; t < 255; t++) {
-        const uint32_t c = hist[t];
-        if (c == 0) {
-            continue;
-        }
-        w0 += c;
-        if (w0 == n) {
-            break;
-        }
-        m0 += (uint32_t)t * c;
-        const uint64_t d = (uint64_t)mt * w0 - (uint64_t)n * m0, b = (uint64_t)w0 * (n - w0);
-        int better = !have;
-        if (have && (small || (2 * bits(d) + bits(best_b) <= 64 && 2 * bits(best_d) + bits(b) <= 64))) {
-            better = d * d * best_b > best_d * best_d * b; /* both products exact in 64 bits */
-        } else if (have) {
-            uint32_t lhs[6], rhs[6];
-            sq_times(d, best_b, lhs);
-            sq_times(best_d, b, rhs);
-            better = cmp_limbs(lhs, rhs, 6) > 0;
-        }
-        if (better) {
-            have = 1;
-            o->t = t;
-            o->w0 = w0;
-            o->m0 = m0;
-            best_d = d;
-            best_b = b;
+    for (int32_t wd = 0; wd < 8; wd++) {
+        for (uint32_t set = occ[wd]; set; set &= set - 1u) { /* the non-empty bins, rising; each left 0 */
+            const int32_t t = 32 * wd + __builtin_ctz(set);
+            const uint32_t c = hist[t];
+            hist[t] = 0;
+            w0 += c;
+            if (w0 == n) { /* the highest level: no bin above it is set */
+                return have;
+            }
+            m0 += (uint32_t)t * c;
+            const uint64_t d = (uint64_t)mt * w0 - (uint64_t)n * m0, b = (uint64_t)w0 * (n - w0);
+            int better = !have;
+            if (have && (small || (2 * bits(d) + bits(best_b) <= 64 && 2 * bits(best_d) + bits(b) <= 64))) {
+                better = d * d * best_b > best_d * best_d * b; /* both products exact in 64 bits */
+            } else if (have) {
+                uint32_t lhs[6], rhs[6];
+                sq_times(d, best_b, lhs);
+                sq_times(best_d, b, rhs);
+                better = cmp_limbs(lhs, rhs, 6) > 0;
+            }
+            if (better) {
+                have = 1;
+                o->t = t;
+                o->w0 = w0;
+                o->m0 = m0;
+                best_d = d;
+                best_b = b;
+            }
         }
     }
     return have;
@@ -235,17 +236,25 @@ static band_t band_of(int32_t bx, int32_t by, int32_t bw, int32_t bh)
     return b;
 }
 
-/* The grey histogram of a band (cleared first); returns the level sum (< 255 2^24). */
-static uint32_t band_hist(const src_t *s, band_t b, uint32_t *hist)
+/* The grey histogram of a band into hist (all 0 before) and, unless NULL, its non-empty bins as 256 bits in occ;
+ * returns the level sum (< 255 2^24). */
+static uint32_t band_hist(const src_t *s, band_t b, uint32_t *hist, uint32_t *occ)
 {
-    clear_hist(hist);
     uint32_t sum = 0;
+    if (occ) {
+        for (int32_t k = 0; k < 8; k++) {
+            occ[k] = 0;
+        }
+    }
     for (int32_t y = b.y0; y < b.y0 + b.h; y++) {
         const uint8_t *p = px_at(s, b.x0, y);
         for (int32_t x = 0; x < b.w; x++, p += 3) {
             const int32_t v = grey3(p);
             hist[v]++;
             sum += (uint32_t)v;
+            if (occ) {
+                occ[v >> 5] |= 1u << (v & 31);
+            }
         }
     }
     return sum;
@@ -258,9 +267,10 @@ static int32_t transitions_of(const src_t *s, int32_t bx, int32_t by, int32_t bw
         return 0;
     }
     band_t b = band_of(bx, by, bw, bh);
-    const uint32_t mt = band_hist(s, b, wk->hist), n = (uint32_t)b.w * (uint32_t)b.h;
+    uint32_t occ[8];
+    const uint32_t mt = band_hist(s, b, wk->hist, occ), n = (uint32_t)b.w * (uint32_t)b.h;
     otsu_t o;
-    if (!otsu(wk->hist, n, mt, &o)) { /* one grey level: a class is empty at every threshold */
+    if (!otsu(wk->hist, occ, n, mt, &o)) { /* one grey level: a class is empty at every threshold */
         return 0;
     }
     /* mean_up - mean_lo < MIN_CONTRAST; sums < 2^32, counts < 2^24: products < 2^56 */
@@ -322,10 +332,11 @@ static int32_t strokes_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, in
         return 0;
     }
     band_t b = band_of(bx, by, bw, bh);
-    (void)band_hist(s, b, wk->hist);
+    (void)band_hist(s, b, wk->hist, NULL); /* (stroke_extrema's own call: the histogram may stay dirty) */
     const uint32_t n = (uint32_t)b.w * (uint32_t)b.h;
     const int32_t lo = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_LO_PCT));
     const int32_t hi = percentile100(wk->hist, n, I(PFCW_RANK_STROKE_HI_PCT));
+
     const int32_t den = 100 * I(PFCW_RANK_STROKE_REL_DEN), floor_num = I(PFCW_RANK_STROKE_MIN_LEVELS) * den;
     int32_t num = I(PFCW_RANK_STROKE_REL_NUM) * (hi - lo);
     num = num > floor_num ? num : floor_num;
@@ -337,56 +348,113 @@ static int32_t strokes_of(const src_t *s, int32_t bx, int32_t by, int32_t bw, in
 
 /* ---- labelling ---- */
 
-/* How the binary image of one threshold is formed: read from its mask plane (brighter than the threshold t), or
- * where the planes are not built, from the grey (> t). */
+/* How the binary images of one threshold are formed: read from its mask plane (brighter than the threshold t),
+ * or where the planes are not built, from the grey (> t). */
 typedef struct {
     int32_t W, H, nw;       /* nw: 32-bit words a row */
     const uint32_t *plane;  /* the threshold's mask plane (nw words a row), or NULL */
     int32_t t;
-    int dark;               /* foreground: grey <= t (else > t) */
 } mask_t;
 
-static uint16_t find(uint16_t *parent, uint16_t l)
+static uint16_t find(pfcw_charrow_stat_t *st, uint16_t l)
 {
     uint16_t r = l;
-    while (parent[r] != r) {
-        r = parent[r];
+    while (st[r].parent != r) {
+        r = st[r].parent;
     }
-    while (parent[l] != r) { /* compression keeps parent[l] <= l */
-        uint16_t next = parent[l];
-        parent[l] = r;
+    while (st[l].parent != r) { /* compression keeps each parent on the root's side of its label */
+        uint16_t next = st[l].parent;
+        st[l].parent = r;
         l = next;
     }
     return r;
 }
 
-/* One-pass 8-connected labelling of the threshold's binary image (W x H) in runs; roots are the smallest label of
- * their component, so the roots in increasing order are the components in raster order of their first pixel.
- * Returns the provisional label count (or PFCW_RANK_MAX_LABELS + 1 when exceeded); the stats end up on the roots.
- * A row's foreground is formed as nw mask words (pixel x at bit x % 32 of word x / 32, bits beyond W clear; from
- * the planes: level L = (b2 b1 b0) > k bit-sliced, k's bits as all-0 / all-1 masks), its runs read off as the set
- * bits of m ^ (m << 1): a run's first pixel and the pixel after its last (W when the run ends a full last word).
- * A run's pixels are one component, so the run is joined with every upper-row run from one column before it to
- * one after it. A label is made where the pixel-by-pixel scan makes one: at the run's first pixel when its upper
- * left, upper and upper right are background (no upper run reaches [x0 - 1, x0 + 1]; the upper runs are sorted
- * and apart, so the first one not ending before x0 - 1 decides). A component's first run makes the smallest of
- * its labels, so the roots (and their order) and the label count are the pixel scan's. A run takes the label of
- * the run it continues (no root search unless two labels meet), and each label's stats are merged into its root
- * at the end. Not inlined: alone it keeps its loop state in registers. */
-__attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const mask_t *mk)
+#define LAB_OFF (PFCW_CHARROW_MAX_SEGS + 1) /* a run's label, after its row's edges */
+
+/* A row's runs of one polarity joined with those of the row above (see label): the runs cp[0], cp[2], .. before
+ * cend (pixels cp[0] .. cp[1] - 1, label written to cp[LAB_OFF]), the upper runs up[0], up[2], .. before upend;
+ * y1 = the row + 1. *next: the polarity's next label, step +1 (dark: 1, 2, ..) or -1 (bright: MAX_LABELS, ..),
+ * left: labels still free. Returns the labels made, or -1 when one more was needed than were left. Its own
+ * function: its loop state fits the registers. */
+__attribute__((noinline)) static int32_t join_runs(pfcw_charrow_stat_t *stat, uint16_t *cp, const uint16_t *cend,
+                                                   const uint16_t *up, const uint16_t *upend, int32_t y1,
+                                                   int32_t *next, int32_t step, int32_t left)
 {
-    const int32_t nw = mk->nw, W = mk->W, H = mk->H, t = mk->t;
-    uint16_t *const parent = wk->parent;
+    int32_t made = 0;
+    for (; cp < cend; cp += 2) {
+        const int32_t s = cp[0], e1 = cp[1]; /* pixels s .. e1 - 1 */
+        while (up < upend && I(up[1]) < s) { /* upper runs ending before s - 1 touch no later run */
+            up += 2;
+        }
+        uint32_t l = 0;
+        if (up >= upend || I(up[0]) > s + 1) {
+            if (made >= left) {
+                return -1;
+            }
+            made++;
+            l = (uint32_t)*next;
+            *next += step;
+            pfcw_charrow_stat_t st0 = {(uint16_t)s, (uint16_t)(y1 - 1), (uint16_t)e1, (uint16_t)y1, 0, (uint16_t)l};
+            stat[l] = st0;
+        }
+        for (const uint16_t *u = up; u < upend && I(u[0]) <= e1; u += 2) {
+            const uint32_t v = u[LAB_OFF];
+            if (l == 0) {
+                l = v;
+            } else if (v != l) { /* two labels meet: the later root goes under the earlier */
+                const uint16_t a = find(stat, (uint16_t)l), b = find(stat, (uint16_t)v);
+                if (a != b) {
+                    const int a_first = step > 0 ? a < b : a > b;
+                    stat[a_first ? b : a].parent = a_first ? a : b;
+                }
+            }
+        }
+        pfcw_charrow_stat_t *st = &stat[l]; /* rows only grow */
+        if (s < st->x0) {
+            st->x0 = (uint16_t)s;
+        }
+        if (e1 > st->x1) {
+            st->x1 = (uint16_t)e1;
+        }
+        st->y1 = (uint16_t)y1;
+        st->area = (uint16_t)(st->area + e1 - s);
+        cp[LAB_OFF] = (uint16_t)l;
+    }
+    return made;
+}
+
+/* One-pass 8-connected labelling of the threshold's two binary images (dark: grey <= t, bright: > t), both in one
+ * pass over the mask rows, in runs; `which` (bit 0 dark, bit 1 bright) says which are labelled. Dark labels are
+ * numbered up from 1, bright ones down from MAX_LABELS, in order of creation; a component's root is its earliest
+ * label (flip: 0 for dark, 0x3ff for bright turns "earlier" into "smaller"), so the roots in order of creation are
+ * the components in raster order of their first pixel. n[0], n[1]: the provisional label counts. Returns 0, or
+ * -1 when the labels of both no longer fit (the caller labels them one at a time), or 1 when one image alone needs
+ * more than MAX_LABELS (n[] then holds MAX_LABELS + 1 for it). The stats end up on the roots.
+ * A row's mask is nw words (pixel x at bit x % 32 of word x / 32, bits beyond W clear); the set bits of
+ * m ^ (m << 1) cut it into runs of alternating polarity. A row equal to the one above continues each run alone
+ * (its neighbours are a gap away): no label is made and none joined, the upper runs stay. Else each run is joined
+ * with every upper-row run of its polarity from one column before it to one after it; a label is made where the
+ * pixel-by-pixel scan makes one: at the run's first pixel when its upper left, upper and upper right are not of
+ * its polarity (no upper run of it reaches [x0 - 1, x0 + 1]: they are sorted and apart, so the first one not
+ * ending before x0 - 1 decides). A component's first run makes the earliest of its labels, so the roots (and their
+ * order) and the label counts are the pixel scan's. A run takes the label of the run it continues (no root search
+ * unless two labels meet); each label's stats are merged into its root at the end. Not inlined: alone it keeps
+ * its loop state in registers. */
+__attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const mask_t *mk, int which, int32_t *n)
+{
+    const int32_t nw = mk->nw, W = mk->W, H = mk->H, t = mk->t, cap = I(PFCW_RANK_MAX_LABELS);
     pfcw_charrow_stat_t *const stat = wk->stat;
-    pfcw_charrow_run_t *prev = wk->v.run[0], *cur = wk->v.run[1], *pend = prev;
-    const uint32_t inv = mk->dark ? ~0u : 0u, last = (W & 31) ? (1u << (W & 31)) - 1u : ~0u;
+    const uint32_t last = (W & 31) ? (1u << (W & 31)) - 1u : ~0u;
     const uint32_t *pw = mk->plane;
     const uint8_t *row = wk->u.img;
     uint32_t m[2][PFCW_RANK_MAX_ROI_W / 32];
     const uint32_t *pm = m[1]; /* the upper row's mask words */
-    int32_t n = 0;
+    uint16_t *pe = wk->v.run[0], *ce = wk->v.run[1];
+    int32_t pn = 0, pz = 0; /* the upper row's runs and its first run's polarity */
+    int32_t next[2] = {1, cap};
+    n[0] = n[1] = 0;
     for (int32_t y = 0; y < H; y++) {
-        /* the row's mask words: bit x % 32 of word x / 32 (before inversion), bits beyond W clear */
         const uint32_t *mw = pw;
         if (pw) {
             pw += nw;
@@ -402,102 +470,78 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
             row += W;
             mw = o;
         }
-        if (y > 0) { /* a row the same as the one above: each run continues its twin alone (its neighbours are a
-                      * gap away), no label is made and none joined; the runs and their labels stay */
+        if (y > 0) {
             int32_t w = 0;
             while (w < nw && mw[w] == pm[w]) {
                 w++;
             }
             if (w == nw) {
-                for (const pfcw_charrow_run_t *r = prev; r < pend; r++) {
-                    pfcw_charrow_stat_t *st = &stat[r->lab];
-                    st->y1 = (uint16_t)(y + 1);
-                    st->area = (uint16_t)(st->area + r->x1 - r->x0);
+                for (int32_t i = 0; i < pn; i++) {
+                    if (which >> ((pz ^ i) & 1) & 1) {
+                        pfcw_charrow_stat_t *st = &stat[pe[i + LAB_OFF]];
+                        st->y1 = (uint16_t)(y + 1);
+                        st->area = (uint16_t)(st->area + pe[i + 1] - pe[i]);
+                    }
                 }
                 pm = mw;
                 continue;
             }
         }
         pm = mw;
-        /* the row's runs: the set bits of m ^ (m << 1) are first pixels and the pixels after the last ones */
-        pfcw_charrow_run_t *c = cur;
-        uint32_t carry = 0, open = 0;
+        /* the row's run boundaries: 0, the set bits of m ^ (m << 1) past 0, and W */
+        uint16_t *ep = ce + 1;
+        ce[0] = 0;
+        uint32_t carry = 0;
         for (int32_t w = 0; w < nw; w++) {
-            const uint32_t mv = (mw[w] ^ inv) & (w == nw - 1 ? last : ~0u);
-            uint32_t edges = mv ^ (mv << 1 | carry);
+            const uint32_t mv = mw[w] & (w == nw - 1 ? last : ~0u);
+            uint32_t edges = (mv ^ (mv << 1 | carry)) & (w == 0 ? ~1u : ~0u);
             carry = mv >> 31;
             while (edges) {
-                const uint16_t x = (uint16_t)((w << 5) + __builtin_ctz(edges));
-                if (open) {
-                    c->x1 = x;
-                    c++;
-                } else {
-                    c->x0 = x;
-                }
-                open ^= 1u;
+                *ep++ = (uint16_t)((w << 5) + __builtin_ctz(edges));
                 edges &= edges - 1u;
             }
         }
-        if (open) { /* the last run reaches the last pixel of a full last word */
-            c->x1 = (uint16_t)W;
-            c++;
+        if (ep[-1] != W) { /* (a bright run ending at W - 1 has set the bit after it, W, unless W fills the words) */
+            *ep++ = (uint16_t)W;
         }
-        /* joined with the upper runs */
-        const pfcw_charrow_run_t *q = prev;
-        for (pfcw_charrow_run_t *r = cur; r < c; r++) {
-            const int32_t s = r->x0, e1 = r->x1; /* pixels s .. e1 - 1 */
-            while (q < pend && I(q->x1) < s) { /* upper runs ending before s - 1 touch no later run */
-                q++;
-            }
-            uint16_t l = 0;
-            if (q == pend || I(q->x0) > s + 1) {
-                if (n >= I(PFCW_RANK_MAX_LABELS)) {
-                    return n + 1;
-                }
-                l = (uint16_t)++n;
-                parent[l] = l;
-                pfcw_charrow_stat_t z = {(uint16_t)s, (uint16_t)y, (uint16_t)e1, (uint16_t)(y + 1), 0};
-                stat[l] = z;
-            }
-            for (const pfcw_charrow_run_t *u = q; u < pend && I(u->x0) <= e1; u++) {
-                if (l == 0) {
-                    l = u->lab;
-                } else if (u->lab != l) { /* two labels meet: the larger root goes under the smaller */
-                    const uint16_t a = find(parent, l), b = find(parent, u->lab);
-                    if (a != b) {
-                        parent[a > b ? a : b] = a > b ? b : a;
+        const int32_t cn = (int32_t)(ep - ce) - 1, cz = (int32_t)(mw[0] & 1u);
+        /* each polarity's runs joined with its upper runs (none above the top row) */
+        for (int32_t z = 0; z < 2; z++) {
+            if (which >> z & 1) {
+                const int32_t made = join_runs(stat, ce + (cz ^ z), ce + cn, pe + (pz ^ z), y > 0 ? pe + pn : pe,
+                                               y + 1, &next[z], z ? -1 : 1, cap - n[0] - n[1]);
+                if (made < 0) {
+                    if (which != 3) {
+                        n[z] = cap + 1;
+                        return 1;
                     }
+                    return -1;
                 }
+                n[z] += made;
             }
-            pfcw_charrow_stat_t *st = &stat[l]; /* rows only grow */
-            if (s < st->x0) {
-                st->x0 = (uint16_t)s;
-            }
-            if (e1 > st->x1) {
-                st->x1 = (uint16_t)e1;
-            }
-            st->y1 = (uint16_t)(y + 1);
-            st->area = (uint16_t)(st->area + e1 - s);
-            r->lab = l;
         }
-        pfcw_charrow_run_t *const sw = prev;
-        prev = cur;
-        cur = sw;
-        pend = c;
+        uint16_t *sw = pe;
+        pe = ce;
+        ce = sw;
+        pn = cn;
+        pz = cz;
     }
-    for (int32_t l = 2; l <= n; l++) { /* ascending: a root (smaller) is never merged away */
-        const uint16_t r = find(parent, (uint16_t)l);
-        if (r != l) {
-            pfcw_charrow_stat_t *a = &stat[r];
-            const pfcw_charrow_stat_t *b = &stat[l];
-            a->x0 = b->x0 < a->x0 ? b->x0 : a->x0;
-            a->y0 = b->y0 < a->y0 ? b->y0 : a->y0;
-            a->x1 = b->x1 > a->x1 ? b->x1 : a->x1;
-            a->y1 = b->y1 > a->y1 ? b->y1 : a->y1;
-            a->area = (uint16_t)(a->area + b->area);
+    /* each label's stats onto its root (a root is never merged away) */
+    for (int32_t z = 0; z < 2; z++) {
+        for (int32_t k = 2; k <= n[z]; k++) {
+            const uint16_t l = (uint16_t)(z ? cap + 1 - k : k), r = find(stat, l);
+            if (r != l) {
+                pfcw_charrow_stat_t *a = &stat[r];
+                const pfcw_charrow_stat_t *b = &stat[l];
+                a->x0 = b->x0 < a->x0 ? b->x0 : a->x0;
+                a->y0 = b->y0 < a->y0 ? b->y0 : a->y0;
+                a->x1 = b->x1 > a->x1 ? b->x1 : a->x1;
+                a->y1 = b->y1 > a->y1 ? b->y1 : a->y1;
+                a->area = (uint16_t)(a->area + b->area);
+            }
         }
     }
-    return n;
+    return 0;
 }
 
 /* The mask planes of the nt thresholds from the ROI's grey (search image at f = 1): plane k's row y is nw words at
@@ -596,13 +640,15 @@ typedef struct {
 } row_t;
 
 /* charrow._row_in_mask plus the MIN_MEDIAN_WIDTH test: the longest chain; fills *best if it beats best->n. */
-static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nl, const int32_t *sb, row_t *best)
+static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nl, int bright, const int32_t *sb,
+                           row_t *best)
 {
     const int32_t x0 = sb[0], y0 = sb[1], x1 = sb[2], y1 = sb[3], hb = y1 - y0 + 1;
     const int64_t sn = PFCW_RANK_CENTRE_SLACK_NUM, sd = PFCW_RANK_CENTRE_SLACK_DEN;
     int32_t nb = 0;
-    for (int32_t l = 1; l <= nl; l++) {
-        if (wk->parent[l] != l) {
+    for (int32_t k = 1; k <= nl; k++) { /* the labels in order of creation */
+        const int32_t l = bright ? I(PFCW_RANK_MAX_LABELS) + 1 - k : k;
+        if (wk->stat[l].parent != l) {
             continue;
         }
         blob_t b = blob_of(wk, (uint16_t)l);
@@ -735,6 +781,7 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
     }
     out->status = ST(OK);
     src_t s = {rgb, stride};
+    clear_hist(work->hist); /* histograms are left 0 by their users (band_hist, otsu, strokes_of) */
     int32_t iw = x1 - x0 + 1, ih = y1 - y0 + 1;
     if (ih < 2 || iw < 4) {
         return ST(OK);
@@ -778,8 +825,7 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
     }
     /* thresholds: floor(lo + (hi - lo) k / (N_LEVELS + 1)) of the search box's 2nd and 98th percentiles (in
      * hundredths, <= 25500: the numerator stays below 2^31); rising in k, so repeats are neighbours */
-    clear_hist(work->hist);
-    for (int32_t y = sb[1]; y <= sb[3]; y++) {
+    for (int32_t y = sb[1]; y <= sb[3]; y++) { /* the histogram is 0 here (see transitions_of) */
         if (f == 1) {
             const uint8_t *p = px_at(&s, sb[0], y);
             for (int32_t x = sb[0]; x <= sb[2]; x++, p += 3) {
@@ -816,23 +862,29 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
             }
         }
     }
-    mask_t mk = {W, H, nw, NULL, 0, 0};
+    mask_t mk = {W, H, nw, NULL, 0};
     row_t best = {0, 0, 0, -1, -1, 0};
     int32_t best_pol = 0, labels = 0;
     for (int32_t k = 0; k < nt; k++) {
         mk.plane = planes ? work->u.planes + (size_t)k * (size_t)H * (size_t)nw : NULL;
         mk.t = thr[k];
+        /* dark then bright, as char_row: both labelled in one pass where their labels fit together */
+        int32_t nl[2];
+        int32_t st = label(work, &mk, 3, nl);
         for (int pol = -1; pol <= 1; pol += 2) {
-            mk.dark = pol < 0;
-            int32_t nlab = label(work, &mk);
-            labels = nlab > labels ? nlab : labels;
-            if (nlab > I(PFCW_RANK_MAX_LABELS)) {
-                out->status = ST(TOO_MANY_LABELS);
-                out->labels = labels;
-                return ST(TOO_MANY_LABELS);
+            const int z = pol > 0;
+            if (st < 0) { /* one at a time */
+                int32_t n1[2];
+                if (label(work, &mk, 1 << z, n1) > 0) {
+                    out->status = ST(TOO_MANY_LABELS);
+                    out->labels = I(PFCW_RANK_MAX_LABELS) + 1;
+                    return ST(TOO_MANY_LABELS);
+                }
+                nl[z] = n1[z];
             }
+            labels = nl[z] > labels ? nl[z] : labels;
             int32_t before = best.n;
-            row_in_mask(work, W, H, nlab, sb, &best);
+            row_in_mask(work, W, H, nl[z], z, sb, &best);
             if (best.n > before) {
                 best_pol = pol;
             }
@@ -865,6 +917,7 @@ pfcw_rank_charrow_status_t pfcw_charrow_band_transitions(const uint8_t *rgb, int
         return ST(BAD_INPUT);
     }
     src_t s = {rgb, stride};
+    clear_hist(work->hist);
     *value = transitions_of(&s, 0, 0, w, h, work);
     return ST(OK);
 }
@@ -876,6 +929,7 @@ pfcw_rank_charrow_status_t pfcw_charrow_stroke_extrema(const uint8_t *rgb, int32
         return ST(BAD_INPUT);
     }
     src_t s = {rgb, stride};
+    clear_hist(work->hist);
     *value = strokes_of(&s, 0, 0, w, h, work);
     return ST(OK);
 }
