@@ -31,9 +31,9 @@ typedef struct {
 } src_t;
 
 /* (R + 2G + B) >> 2: golden.plate.rank._grey; the sum is below 2^10, so no rounding question. */
-static inline int32_t grey3(const uint8_t *p) { return (I(p[0]) + 2 * I(p[1]) + I(p[2])) >> 2; }
+static inline __attribute__((always_inline)) int32_t grey3(const uint8_t *p) { return (I(p[0]) + 2 * I(p[1]) + I(p[2])) >> 2; }
 
-static inline const uint8_t *px_at(const src_t *s, int32_t x, int32_t y)
+static inline __attribute__((always_inline)) const uint8_t *px_at(const src_t *s, int32_t x, int32_t y)
 {
     return s->rgb + (size_t)y * (size_t)s->stride + 3u * (size_t)x;
 }
@@ -134,7 +134,7 @@ static void middle_rows(int32_t h, int32_t *r0, int32_t *r1)
 /* ---- unsigned multi-limb products for the exact Otsu comparison (d^2 w0' w1' up to 2^152) ---- */
 
 /* out[0 .. na + nb) = a x b, little-endian 32-bit limbs. */
-static void mul_limbs(const uint32_t *a, int na, const uint32_t *b, int nb, uint32_t *out)
+__attribute__((noinline, cold)) static void mul_limbs(const uint32_t *a, int na, const uint32_t *b, int nb, uint32_t *out)
 {
     for (int i = 0; i < na + nb; i++) {
         out[i] = 0;
@@ -151,14 +151,14 @@ static void mul_limbs(const uint32_t *a, int na, const uint32_t *b, int nb, uint
 }
 
 /* d^2 x b in 6 limbs (d < 2^63, b < 2^64). */
-static void sq_times(uint64_t d, uint64_t b, uint32_t *out)
+__attribute__((noinline, cold)) static void sq_times(uint64_t d, uint64_t b, uint32_t *out)
 {
     uint32_t dl[2] = {(uint32_t)d, (uint32_t)(d >> 32)}, bl[2] = {(uint32_t)b, (uint32_t)(b >> 32)}, d2[4];
     mul_limbs(dl, 2, dl, 2, d2);
     mul_limbs(d2, 4, bl, 2, out);
 }
 
-static int cmp_limbs(const uint32_t *a, const uint32_t *b, int n)
+__attribute__((noinline, cold)) static int cmp_limbs(const uint32_t *a, const uint32_t *b, int n)
 {
     for (int i = n - 1; i >= 0; i--) {
         if (a[i] != b[i]) {
@@ -169,7 +169,7 @@ static int cmp_limbs(const uint32_t *a, const uint32_t *b, int n)
 }
 
 /* bit length of v (0 for 0) */
-static int bits(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
+__attribute__((noinline, cold)) static int bits(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
 
 /* The Otsu threshold of a histogram of n values (level sum mt): the first t maximising (mt w0 - n m0)^2 / (w0 w1)
  * over thresholds with both classes non-empty, compared as d1^2 b2 > d2^2 b1 exactly (the float reference's
@@ -238,7 +238,7 @@ static band_t band_of(int32_t bx, int32_t by, int32_t bw, int32_t bh)
 
 /* The grey histogram of a band into hist (all 0 before) and, unless NULL, its non-empty bins as 256 bits in occ;
  * returns the level sum (< 255 2^24). */
-static uint32_t band_hist(const src_t *s, band_t b, uint32_t *hist, uint32_t *occ)
+__attribute__((noinline)) static uint32_t band_hist(const src_t *s, band_t b, uint32_t *hist, uint32_t *occ)
 {
     uint32_t sum = 0;
     if (occ) {
@@ -356,7 +356,7 @@ typedef struct {
     int32_t t;
 } mask_t;
 
-static uint16_t find(pfcw_charrow_stat_t *st, uint16_t l)
+__attribute__((noinline)) static uint16_t find(pfcw_charrow_stat_t *st, uint16_t l)
 {
     uint16_t r = l;
     while (st[r].parent != r) {
@@ -371,6 +371,19 @@ static uint16_t find(pfcw_charrow_stat_t *st, uint16_t l)
 }
 
 #define LAB_OFF (PFCW_CHARROW_MAX_SEGS + 1) /* a run's label, after its row's edges */
+
+/* A row's mask words (grey > t) from the search image, where the planes are not built. */
+__attribute__((noinline, cold)) static const uint32_t *grey_mask(const uint8_t *row, int32_t W, int32_t t, uint32_t *m)
+{
+    for (int32_t x = 0; x < W; x += 32) {
+        uint32_t gt = 0;
+        for (int32_t b = 0; b < 32 && x + b < W; b++) {
+            gt |= (uint32_t)(I(row[x + b]) > t) << b;
+        }
+        m[x >> 5] = gt;
+    }
+    return m;
+}
 
 /* A row's runs of one polarity joined with those of the row above (see label): the runs cp[0], cp[2], .. before
  * cend (pixels cp[0] .. cp[1] - 1, label written to cp[LAB_OFF]), the upper runs up[0], up[2], .. before upend;
@@ -459,16 +472,8 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
         if (pw) {
             pw += nw;
         } else {
-            uint32_t *o = m[y & 1];
-            for (int32_t w = 0; w < nw; w++) {
-                uint32_t gt = 0;
-                for (int32_t b = 0; b < 32 && 32 * w + b < W; b++) {
-                    gt |= (uint32_t)(I(row[32 * w + b]) > t) << b;
-                }
-                o[w] = gt;
-            }
+            mw = grey_mask(row, W, t, m[y & 1]);
             row += W;
-            mw = o;
         }
         if (y > 0) {
             int32_t w = 0;
@@ -547,7 +552,7 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
 /* The mask planes of the nt thresholds from the ROI's grey (search image at f = 1): plane k's row y is nw words at
  * planes[(k H + y) nw], bit x % 32 of word x / 32 set where grey(x, y) > thr[k]. code[v] holds the nt bits of
  * grey v 4 apart (bit 4 k: v > thr[k]), so 4 pixels gather into one word and each plane takes 4 bits from it. */
-static void to_planes(const src_t *s, pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nw, const int32_t *thr,
+__attribute__((noinline)) static void to_planes(const src_t *s, pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nw, const int32_t *thr,
                       int32_t nt)
 {
     uint32_t *code = wk->hist;
@@ -597,7 +602,7 @@ typedef struct {
     int32_t x, y, w, h, a, cx2, cy2;
 } blob_t;
 
-static blob_t blob_of(const pfcw_charrow_work_t *wk, uint16_t l)
+__attribute__((noinline)) static blob_t blob_of(const pfcw_charrow_work_t *wk, uint16_t l)
 {
     const pfcw_charrow_stat_t *s = &wk->stat[l];
     blob_t b;
@@ -611,27 +616,30 @@ static blob_t blob_of(const pfcw_charrow_work_t *wk, uint16_t l)
     return b;
 }
 
-/* Stable merge sort of labels by area, largest first (charrow: argsort(-area, kind="stable")). */
-static void sort_by_area(pfcw_charrow_work_t *wk, int32_t n)
+/* The MAX_BLOBS largest of the n character-like labels (blobs[]), in order of area, largest first, equal areas
+ * in label order (charrow: argsort(-area, kind="stable")[:MAX_BLOBS]): each inserted after the ones at least as
+ * large, into a list of at most MAX_BLOBS. Only for rows of more than MAX_BLOBS blobs. */
+__attribute__((noinline, cold)) static void largest_blobs(pfcw_charrow_work_t *wk, int32_t n)
 {
     uint16_t *a = wk->v.sel.blobs, *t = wk->v.sel.tmp;
-    for (int32_t width = 1; width < n; width *= 2) {
-        for (int32_t lo = 0; lo < n; lo += 2 * width) {
-            int32_t mid = lo + width < n ? lo + width : n, hi = lo + 2 * width < n ? lo + 2 * width : n;
-            int32_t i = lo, j = mid, k = lo;
-            while (i < mid && j < hi) {
-                t[k++] = wk->stat[a[j]].area > wk->stat[a[i]].area ? a[j++] : a[i++];
-            }
-            while (i < mid) {
-                t[k++] = a[i++];
-            }
-            while (j < hi) {
-                t[k++] = a[j++];
-            }
+    int32_t m = 0;
+    for (int32_t i = 0; i < n; i++) {
+        const uint16_t l = a[i];
+        int32_t k = m;
+        while (k > 0 && wk->stat[t[k - 1]].area < wk->stat[l].area) {
+            k--;
         }
-        for (int32_t k = 0; k < n; k++) {
-            a[k] = t[k];
+        if (k >= I(PFCW_RANK_MAX_BLOBS)) {
+            continue;
         }
+        m = m < I(PFCW_RANK_MAX_BLOBS) ? m + 1 : m;
+        for (int32_t q = m - 1; q > k; q--) {
+            t[q] = t[q - 1];
+        }
+        t[k] = l;
+    }
+    for (int32_t k = 0; k < m; k++) {
+        a[k] = t[k];
     }
 }
 
@@ -639,12 +647,28 @@ typedef struct {
     int32_t n, x0, y0, x1, y1, height;
 } row_t;
 
+/* Every ratio below is cross-multiplied in int32: a blob's w and h (and any member's w times another's h) are
+ * within the search image, W H <= RANK_MAX_SEARCH_PIXELS, H <= that too; the table's numerators and
+ * denominators are small. */
+#define SP ((int64_t)PFCW_RANK_MAX_SEARCH_PIXELS)
+_Static_assert(SP * (PFCW_RANK_MIN_HEIGHT_DEN + PFCW_RANK_MAX_HEIGHT_DEN + PFCW_RANK_MAX_HEIGHT_NUM
+                     + PFCW_RANK_MIN_WIDTH_DEN + PFCW_RANK_MIN_WIDTH_NUM + PFCW_RANK_MAX_WIDTH_DEN
+                     + PFCW_RANK_MAX_WIDTH_NUM + PFCW_RANK_MIN_FILL_DEN + PFCW_RANK_MIN_FILL_NUM
+                     + 4 * PFCW_RANK_CENTRE_SLACK_DEN + 2 * PFCW_RANK_CENTRE_SLACK_NUM + PFCW_RANK_HEIGHT_RATIO_DEN
+                     + PFCW_RANK_HEIGHT_RATIO_NUM + 2 * (PFCW_RANK_PITCH_MIN_DEN + PFCW_RANK_PITCH_MAX_DEN
+                                                        + PFCW_RANK_STEP_DY_DEN)
+                     + 2 * (PFCW_RANK_PITCH_MIN_NUM + PFCW_RANK_PITCH_MAX_NUM + PFCW_RANK_STEP_DY_NUM))
+                      < INT32_MAX
+                  && SP * SP * (2 * PFCW_RANK_MIN_MEDIAN_WIDTH_NUM) < INT32_MAX
+                  && SP * 2 * PFCW_RANK_MIN_MEDIAN_WIDTH_DEN < INT32_MAX,
+              "row_in_mask's products fit int32");
+
 /* charrow._row_in_mask plus the MIN_MEDIAN_WIDTH test: the longest chain; fills *best if it beats best->n. */
 static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nl, int bright, const int32_t *sb,
                            row_t *best)
 {
     const int32_t x0 = sb[0], y0 = sb[1], x1 = sb[2], y1 = sb[3], hb = y1 - y0 + 1;
-    const int64_t sn = PFCW_RANK_CENTRE_SLACK_NUM, sd = PFCW_RANK_CENTRE_SLACK_DEN;
+    const int32_t sn = I(PFCW_RANK_CENTRE_SLACK_NUM), sd = I(PFCW_RANK_CENTRE_SLACK_DEN);
     int32_t nb = 0;
     for (int32_t k = 1; k <= nl; k++) { /* the labels in order of creation */
         const int32_t l = bright ? I(PFCW_RANK_MAX_LABELS) + 1 - k : k;
@@ -652,13 +676,12 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
             continue;
         }
         blob_t b = blob_of(wk, (uint16_t)l);
-        /* every ratio cross-multiplied: ints below 2^31 x 2^7, so int64 holds them */
         int ok = b.x > 0 && b.y > 0 && b.x + b.w < W && b.y + b.h < H && b.h >= I(PFCW_RANK_MIN_HEIGHT_PX)
-                 && I64(b.h) * PFCW_RANK_MIN_HEIGHT_DEN >= I64(PFCW_RANK_MIN_HEIGHT_NUM) * hb
-                 && I64(b.h) * PFCW_RANK_MAX_HEIGHT_DEN <= I64(PFCW_RANK_MAX_HEIGHT_NUM) * hb
-                 && I64(b.w) * PFCW_RANK_MIN_WIDTH_DEN >= I64(PFCW_RANK_MIN_WIDTH_NUM) * b.h
-                 && I64(b.w) * PFCW_RANK_MAX_WIDTH_DEN <= I64(PFCW_RANK_MAX_WIDTH_NUM) * b.h
-                 && I64(b.a) * PFCW_RANK_MIN_FILL_DEN >= I64(PFCW_RANK_MIN_FILL_NUM) * b.w * b.h
+                 && b.h * I(PFCW_RANK_MIN_HEIGHT_DEN) >= I(PFCW_RANK_MIN_HEIGHT_NUM) * hb
+                 && b.h * I(PFCW_RANK_MAX_HEIGHT_DEN) <= I(PFCW_RANK_MAX_HEIGHT_NUM) * hb
+                 && b.w * I(PFCW_RANK_MIN_WIDTH_DEN) >= I(PFCW_RANK_MIN_WIDTH_NUM) * b.h
+                 && b.w * I(PFCW_RANK_MAX_WIDTH_DEN) <= I(PFCW_RANK_MAX_WIDTH_NUM) * b.h
+                 && b.a * I(PFCW_RANK_MIN_FILL_DEN) >= I(PFCW_RANK_MIN_FILL_NUM) * b.w * b.h
                  && b.cx2 >= 2 * x0 && b.cx2 <= 2 * x1
                  && sd * b.cy2 >= 2 * sd * y0 - 2 * sn * hb && sd * b.cy2 <= 2 * sd * y1 + 2 * sn * hb;
         if (ok) {
@@ -669,7 +692,7 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
         return 0;
     }
     if (nb > I(PFCW_RANK_MAX_BLOBS)) {
-        sort_by_area(wk, nb);
+        largest_blobs(wk, nb);
         nb = I(PFCW_RANK_MAX_BLOBS);
     }
     blob_t bl[PFCW_RANK_MAX_BLOBS];
@@ -691,14 +714,13 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
         prev[j] = -1;
         int32_t bi = -1;
         for (int32_t i = 0; i < j; i++) {
-            int64_t lo = bl[i].h < bl[j].h ? bl[i].h : bl[j].h, hi = bl[i].h < bl[j].h ? bl[j].h : bl[i].h;
-            int64_t dx2 = bl[j].cx2 - bl[i].cx2, dy2 = bl[j].cy2 - bl[i].cy2;
-            dy2 = dy2 < 0 ? -dy2 : dy2;
+            const int32_t lo = bl[i].h < bl[j].h ? bl[i].h : bl[j].h, hi = bl[i].h < bl[j].h ? bl[j].h : bl[i].h;
+            const int32_t dx2 = bl[j].cx2 - bl[i].cx2, dy = bl[j].cy2 - bl[i].cy2, dy2 = dy < 0 ? -dy : dy;
             /* doubled centre offsets against doubled fractions of the heights */
-            if (hi * PFCW_RANK_HEIGHT_RATIO_DEN <= I64(PFCW_RANK_HEIGHT_RATIO_NUM) * lo
-                && dx2 * PFCW_RANK_PITCH_MIN_DEN >= 2 * I64(PFCW_RANK_PITCH_MIN_NUM) * lo
-                && dx2 * PFCW_RANK_PITCH_MAX_DEN <= 2 * I64(PFCW_RANK_PITCH_MAX_NUM) * hi
-                && dy2 * PFCW_RANK_STEP_DY_DEN <= 2 * I64(PFCW_RANK_STEP_DY_NUM) * hi
+            if (hi * I(PFCW_RANK_HEIGHT_RATIO_DEN) <= I(PFCW_RANK_HEIGHT_RATIO_NUM) * lo
+                && dx2 * I(PFCW_RANK_PITCH_MIN_DEN) >= 2 * I(PFCW_RANK_PITCH_MIN_NUM) * lo
+                && dx2 * I(PFCW_RANK_PITCH_MAX_DEN) <= 2 * I(PFCW_RANK_PITCH_MAX_NUM) * hi
+                && dy2 * I(PFCW_RANK_STEP_DY_DEN) <= 2 * I(PFCW_RANK_STEP_DY_NUM) * hi
                 && (bi < 0 || length[i] > length[bi])) {
                 bi = i;
             }
@@ -735,7 +757,7 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
     /* median of w / h >= MIN_MEDIAN_WIDTH: ratios sorted by cross-multiplication (insertion, stable) */
     for (int32_t i = 1; i < m; i++) {
         int32_t vw = mw[i], vh = mh[i], k = i;
-        while (k > 0 && I64(vw) * mh[k - 1] < I64(mw[k - 1]) * vh) {
+        while (k > 0 && vw * mh[k - 1] < mw[k - 1] * vh) {
             mw[k] = mw[k - 1];
             mh[k] = mh[k - 1];
             k--;
@@ -744,13 +766,34 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
         mh[k] = vh;
     }
     int32_t a = (m - 1) / 2, b = m / 2;
-    if (I64(PFCW_RANK_MIN_MEDIAN_WIDTH_DEN) * (I64(mw[a]) * mh[b] + I64(mw[b]) * mh[a])
-        < 2 * I64(PFCW_RANK_MIN_MEDIAN_WIDTH_NUM) * mh[a] * mh[b]) {
+    if (I(PFCW_RANK_MIN_MEDIAN_WIDTH_DEN) * (mw[a] * mh[b] + mw[b] * mh[a])
+        < 2 * I(PFCW_RANK_MIN_MEDIAN_WIDTH_NUM) * mh[a] * mh[b]) {
         return n;
     }
     r.height = median_q(hs, m);
     *best = r;
     return n;
+}
+
+/* The search image when the mask planes are not built: the grey, or f x f block means rounded to nearest (cv2
+ * INTER_AREA at an integer factor: halves up for f = 2, to even otherwise; sums < 2^8 f^2). Not the bench's case:
+ * kept small. */
+__attribute__((noinline, cold)) static void search_image(const src_t *s, int32_t f, int32_t W, int32_t H, uint8_t *img)
+{
+    const int32_t area = f * f;
+    for (int32_t y = 0; y < H; y++) {
+        for (int32_t x = 0; x < W; x++) {
+            int32_t sum = 0;
+            for (int32_t dy = 0; dy < f; dy++) {
+                for (int32_t dx = 0; dx < f; dx++) {
+                    sum += grey_at(s, x * f + dx, y * f + dy);
+                }
+            }
+            int32_t q = sum / area, r = sum % area;
+            q += (2 * r > area || (2 * r == area && (f == 2 || (q & 1)))) ? 1 : 0;
+            img[(size_t)y * (size_t)W + (size_t)x] = (uint8_t)q;
+        }
+    }
 }
 
 static void clear(pfcw_charrow_t *out, int32_t status)
@@ -801,22 +844,13 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
     }
     /* the search image: the grey (read from the pixels where they are), or f x f block means rounded to nearest
      * (cv2 INTER_AREA at an integer factor: halves up for f = 2, to even otherwise; sums < 2^8 f^2) in img */
-    const int32_t W = w / f, H = h / f, area = f * f, nw = (W + 31) / 32;
+    const int32_t W = w / f, H = h / f, nw = (W + 31) / 32;
     uint8_t *img = work->u.img;
-    if (f > 1) {
-        for (int32_t y = 0; y < H; y++) {
-            for (int32_t x = 0; x < W; x++) {
-                int32_t sum = 0;
-                for (int32_t dy = 0; dy < f; dy++) {
-                    for (int32_t dx = 0; dx < f; dx++) {
-                        sum += grey_at(&s, x * f + dx, y * f + dy);
-                    }
-                }
-                int32_t q = sum / area, r = sum % area;
-                q += (2 * r > area || (2 * r == area && (f == 2 || (q & 1)))) ? 1 : 0;
-                img[(size_t)y * (size_t)W + (size_t)x] = (uint8_t)q;
-            }
-        }
+    /* the thresholds' mask planes are built from the pixels where they fit (f = 1; nt <= N_LEVELS), else the
+     * search image is kept in img and compared per labelling */
+    const int planes = f == 1 && I64(4) * I(PFCW_RANK_N_LEVELS) * nw * H <= I64(sizeof work->u.img);
+    if (!planes) {
+        search_image(&s, f, W, H, img);
     }
     out->factor = f;
     int32_t sb[4] = {x0 / f, y0 / f, x1 / f < W - 1 ? x1 / f : W - 1, y1 / f < H - 1 ? y1 / f : H - 1};
@@ -826,16 +860,8 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
     /* thresholds: floor(lo + (hi - lo) k / (N_LEVELS + 1)) of the search box's 2nd and 98th percentiles (in
      * hundredths, <= 25500: the numerator stays below 2^31); rising in k, so repeats are neighbours */
     for (int32_t y = sb[1]; y <= sb[3]; y++) { /* the histogram is 0 here (see transitions_of) */
-        if (f == 1) {
-            const uint8_t *p = px_at(&s, sb[0], y);
-            for (int32_t x = sb[0]; x <= sb[2]; x++, p += 3) {
-                work->hist[grey3(p)]++;
-            }
-        } else {
-            const uint8_t *p = img + (size_t)y * (size_t)W;
-            for (int32_t x = sb[0]; x <= sb[2]; x++) {
-                work->hist[p[x]]++;
-            }
+        for (int32_t x = sb[0]; x <= sb[2]; x++) {
+            work->hist[planes ? grey_at(&s, x, y) : I(img[(size_t)y * (size_t)W + (size_t)x])]++;
         }
     }
     const uint32_t n = (uint32_t)(sb[2] - sb[0] + 1) * (uint32_t)(sb[3] - sb[1] + 1);
@@ -849,18 +875,8 @@ pfcw_rank_charrow_status_t pfcw_charrow_row(const uint8_t *rgb, int32_t w, int32
             thr[nt++] = t;
         }
     }
-    /* the thresholds' mask planes where they fit (f = 1), else the grey in img, compared per labelling */
-    const int planes = f == 1 && I64(4) * nt * nw * H <= I64(sizeof work->u.img);
     if (planes) {
         to_planes(&s, work, W, H, nw, thr, nt);
-    } else if (f == 1) {
-        for (int32_t y = 0; y < H; y++) {
-            const uint8_t *p = px_at(&s, 0, y);
-            uint8_t *o = img + (size_t)y * (size_t)W;
-            for (int32_t x = 0; x < W; x++, p += 3) {
-                o[x] = (uint8_t)grey3(p);
-            }
-        }
     }
     mask_t mk = {W, H, nw, NULL, 0};
     row_t best = {0, 0, 0, -1, -1, 0};
