@@ -70,7 +70,7 @@ _Static_assert(((int64_t)PFCW_CLASSIFY_V_LO_PM * (GRID_V - 1)) % GB == 0 &&
                    ((int64_t)PFCW_CLASSIFY_V_HI_PM - (int64_t)PFCW_CLASSIFY_V_LO_PM) % GB == 0 && DV % GB == 0,
                "GB divides the v grid");
 _Static_assert((DU / GA) * (DV / GB) < ((int64_t)1 << (31 - Q_POS)), "reduced quad denominator below 2^31");
-_Static_assert((DU / GA) % 2 == 0 && (DV / GB) % 2 == 0 && Q_POS > 0, "every reduced denominator is even");
+_Static_assert(Q_POS > 0 && MAX_BOX_PX << Q_POS <= MAX_COORD, "the reduced denominator is even; a box's corners in Q16");
 
 /* A rational's floor form: the value q den + r with 0 <= r < den, den = k 2^sh < 2^31. The grid numerators are
  * linear in the column and the row index, so a row's points and the rows' starts are stepped by adding such
@@ -99,21 +99,15 @@ static void qr_add(qr_t *a, qr_t b, uint32_t den) {
     }
 }
 
-/* A grid row along one coordinate: p = (num + den / 2) of the row's first point and the step t in floor form,
- * den, and the ROI origin. */
-typedef struct {
-    qr_t p, t;
-    uint32_t den;
-    int32_t base;
-} line_t;
-
-/* Its GRID_U points rint((num + i T) / den) - base: den is even, so an exact tie is a zero remainder, and half to
- * even takes one off an odd quotient there. Its own function: its few values stay in registers. */
-__attribute__((noinline)) static void grid_line(const line_t *ln, int32_t *out) {
-    int32_t q = ln->p.q;
-    uint32_t r = ln->p.r;
-    const int32_t tq = ln->t.q, base = ln->base;
-    const uint32_t tr = ln->t.r, den = ln->den;
+/* A grid row along one coordinate: its GRID_U points rint((num + i T) / den) - base for i = 0 .. GRID_U - 1, from
+ * pt[0] = (num + den / 2) of the first point and pt[1] = the step T in floor form; den is even, so an exact tie
+ * is a zero remainder, and half to even takes one off an odd quotient there. Its own function: its few values
+ * stay in registers. */
+__attribute__((noinline)) static void grid_line(const qr_t *pt, uint32_t den, int32_t base, int32_t *out) {
+    int32_t q = pt[0].q;
+    uint32_t r = pt[0].r;
+    const int32_t tq = pt[1].q;
+    const uint32_t tr = pt[1].r;
     for (int32_t i = 0; i < GRID_U; i++) {
         out[i] = q - base - (int32_t)((uint32_t)q & (uint32_t)(r == 0));
         q += tq;
@@ -133,12 +127,9 @@ static int bit_length(uint64_t v) { return v ? 64 - __builtin_clzll(v) : 0; }
 
 static int64_t abs64(int64_t v) { return v < 0 ? -v : v; } /* callers' values are far from INT64_MIN */
 
-/* pfcw_div_round(ONE_EXP, 2 k + 1): the odd series' coefficients 1 / (2k + 1) in Q30, rounded half up (= ties
- * away from zero for these positive values: floor((2 n + d) / 2d)), as constants */
-#define LN_COEF(k) ((int32_t)((2 * ONE_EXP + (2 * (k) + 1)) / (2 * (2 * (k) + 1))))
-static const int32_t LN_COEFS[8] = {LN_COEF(0), LN_COEF(1), LN_COEF(2), LN_COEF(3),
-                                    LN_COEF(4), LN_COEF(5), LN_COEF(6), LN_COEF(7)};
-_Static_assert(PFCW_CLASSIFY_LN_TERMS <= 8, "one coefficient per term");
+/* pfcw_div_round(ONE_EXP, d) for odd d = 2 k + 1 > 0: ties away from zero = half up for these positive values,
+ * floor((2 ONE_EXP + d) / 2 d), whose numerator is below 2^32: one 32-bit division */
+static int32_t ln_coef(uint32_t d) { return (int32_t)((((uint32_t)ONE_EXP << 1) + d) / (2u * d)); }
 
 /* pfcw_mul_q(a, b, 30) where the product's magnitude is below 2^61: rounded half up, never saturates */
 static int32_t mul30(int32_t a, int32_t b) { return (int32_t)(((int64_t)a * b + ((int64_t)1 << 29)) >> 30); }
@@ -158,7 +149,7 @@ static int32_t ln_q(int64_t x, int s, pfcw_fx_flags_t *fl) {
     int32_t z2 = mul30(z, z);
     int32_t acc = 0;
     for (int k = (int)PFCW_CLASSIFY_LN_TERMS - 1; k >= 0; k--) {
-        acc = LN_COEFS[k] + mul30(acc, z2);
+        acc = ln_coef(2u * (uint32_t)k + 1u) + mul30(acc, z2);
     }
     int64_t lnm = 2 * (int64_t)mul30(z, acc);
     return pfcw_sat32(pfcw_rshift_round((int64_t)(p - s) * LN2_Q30 + lnm, Q_EXP - Q_LOG), fl);
@@ -248,8 +239,9 @@ static int32_t pixel_class(int32_t r, int32_t g, int32_t b) {
         return d < ((int32_t)PFCW_CLASSIFY_GREEN_HI_DEG - 120) * c ? PFCW_CLASSIFY_PIXEL_GREEN
                                                                    : PFCW_CLASSIFY_PIXEL_OTHER;
     }
-    const int32_t d = 60 * (r - g); /* h c = 240 c + d */
-    return ((int32_t)PFCW_CLASSIFY_BLUE_LO_DEG - 240) * c <= d && d < ((int32_t)PFCW_CLASSIFY_BLUE_HI_DEG - 240) * c
+    const int32_t d = 60 * (r - g); /* h c = 240 c + d: (lo - 240) c <= d < (hi - 240) c as one unsigned test */
+    return (uint32_t)(d - ((int32_t)PFCW_CLASSIFY_BLUE_LO_DEG - 240) * c)
+                   < (uint32_t)(((int32_t)PFCW_CLASSIFY_BLUE_HI_DEG - (int32_t)PFCW_CLASSIFY_BLUE_LO_DEG) * c)
                ? PFCW_CLASSIFY_PIXEL_BLUE
                : PFCW_CLASSIFY_PIXEL_OTHER;
 }
@@ -402,60 +394,54 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
     const int64_t da = ((int64_t)PFCW_CLASSIFY_U_HI_PM - (int64_t)PFCW_CLASSIFY_U_LO_PM) / GA; /* aa = a0 + da i */
     const int64_t b0 = (int64_t)PFCW_CLASSIFY_V_LO_PM * (GRID_V - 1) / GB, dv = DV / GB;
     const int64_t db = ((int64_t)PFCW_CLASSIFY_V_HI_PM - (int64_t)PFCW_CLASSIFY_V_LO_PM) / GB; /* bb = b0 + db j */
-    int32_t kd[2]; /* per coordinate: the denominator kd 2^sh, S, dS, T, dT of row 0 */
-    int sh = 0;
+    /* a box is the quad of its corners (x0, y0), (x1, y0), (x1, y1), (x0, y1) in Q16: the same rationals (the quad's
+     * weights sum the box's (x0 DU + aa (x1 - x0)) / DU times DV 2^16 over DU DV 2^16), within +-MAX_COORD */
+    int32_t bq[8];
+    const int32_t *q = corners;
+    if (q == NULL) {
+        for (int k = 0; k < 4; k++) {
+            bq[2 * k] = box[k == 1 || k == 2 ? 2 : 0] * (1 << Q_POS);
+            bq[2 * k + 1] = box[k >= 2 ? 3 : 1] * (1 << Q_POS);
+        }
+        q = bq;
+    }
+    /* per coordinate, the denominator kd 2^16 and S, dS, T, dT of row 0: num = du dv c0 + bb du (c3 - c0) + aa
+     * (dv (c1 - c0) + bb e), e = (c2 - c3) - (c1 - c0); the corner differences below 2^31, the sum below 2^42
+     * (S / 2^16 < 2^26) */
+    const int32_t kd = (int32_t)(du * dv), sh = Q_POS;
     int64_t sv[2][4];
     for (int k = 0; k < 2; k++) {
-        if (corners != NULL) {
-            /* num = du dv c0 + bb du (c3 - c0) + aa (dv (c1 - c0) + bb e), e = (c2 - c3) - (c1 - c0): the corner
-             * differences below 2^31, the sum below 2^42 (S / 2^16 < 2^26) */
-            const int64_t c0 = corners[k], c1 = corners[2 + k], c2 = corners[4 + k], c3 = corners[6 + k];
-            const int64_t e = (c2 - c3) - (c1 - c0), u = dv * (c1 - c0) + b0 * e;
-            kd[k] = (int32_t)(du * dv);
-            sh = Q_POS;
-            sv[k][0] = du * dv * c0 + b0 * du * (c3 - c0) + a0 * u;
-            sv[k][1] = db * (du * (c3 - c0) + a0 * e);
-            sv[k][2] = da * u;
-            sv[k][3] = da * db * e;
-        } else if (k == 0) { /* x = (x0 du + aa (x1 - x0)) / du */
-            kd[0] = (int32_t)du;
-            sv[0][0] = (int64_t)box[0] * du + a0 * ((int64_t)box[2] - box[0]);
-            sv[0][1] = 0;
-            sv[0][2] = da * ((int64_t)box[2] - box[0]);
-            sv[0][3] = 0;
-        } else { /* y = (y0 dv + bb (y1 - y0)) / dv */
-            kd[1] = (int32_t)dv;
-            sv[1][0] = (int64_t)box[1] * dv + b0 * ((int64_t)box[3] - box[1]);
-            sv[1][1] = db * ((int64_t)box[3] - box[1]);
-            sv[1][2] = 0;
-            sv[1][3] = 0;
-        }
+        const int64_t c0 = q[k], c1 = q[2 + k], c2 = q[4 + k], c3 = q[6 + k];
+        const int64_t e = (c2 - c3) - (c1 - c0), u = dv * (c1 - c0) + b0 * e;
+        sv[k][0] = du * dv * c0 + b0 * du * (c3 - c0) + a0 * u;
+        sv[k][1] = db * (du * (c3 - c0) + a0 * e);
+        sv[k][2] = da * u;
+        sv[k][3] = da * db * e;
     }
     /* per class: the pixel count and the colour sums R + G 2^16 and B (each below 192 x 255 < 2^16); a row whose
      * points are those of the row before (same pixels: its y constant and the same, the same x's) adds that row's
      * tallies again, and a point on the pixel of the one before it adds that pixel's class and colour again */
     uint32_t srg[N_CLASSES] = {0}, sbl[N_CLASSES] = {0};
     {
-        const uint32_t dx = (uint32_t)kd[0] << sh, dy = (uint32_t)kd[1] << sh; /* even: a tie is R = 0 */
-        /* the rows' first points and steps, and the last column's y (S + (GRID_U - 1) T, stepped by dS + (GRID_U - 1)
-         * dT: below 2^47, its /2^16 below 2^31) */
-        line_t lx = {qr_of(sv[0][0] + dx / 2, kd[0], sh), qr_of(sv[0][2], kd[0], sh), dx, roi_x0};
-        line_t ly = {qr_of(sv[1][0] + dy / 2, kd[1], sh), qr_of(sv[1][2], kd[1], sh), dy, roi_y0};
-        const qr_t dsx = qr_of(sv[0][1], kd[0], sh), dtx = qr_of(sv[0][3], kd[0], sh);
-        const qr_t dsy = qr_of(sv[1][1], kd[1], sh), dty = qr_of(sv[1][3], kd[1], sh);
-        qr_t ye = qr_of(sv[1][0] + dy / 2 + (GRID_U - 1) * sv[1][2], kd[1], sh);
-        const qr_t dye = qr_of(sv[1][1] + (GRID_U - 1) * sv[1][3], kd[1], sh);
+        const uint32_t dx = (uint32_t)kd << sh, dy = dx; /* even: a tie is R = 0 */
+        /* in floor form: the rows' first x, x step, first y, y step and last y (S + (GRID_U - 1) T; below 2^47, its
+         * / 2^16 below 2^31), then what each steps by from row to row */
+        const int64_t h = dx / 2, v[10] = {sv[0][0] + h, sv[0][2], sv[1][0] + h, sv[1][2],
+                                           sv[1][0] + h + (GRID_U - 1) * sv[1][2], sv[0][1], sv[0][3], sv[1][1],
+                                           sv[1][3], sv[1][1] + (GRID_U - 1) * sv[1][3]};
+        qr_t st[10];
+        for (int k = 0; k < 10; k++) st[k] = qr_of(v[k], kd, sh);
         int32_t xs[2][GRID_U], rc[N_CLASSES] = {0}, last_y = 0, have_last = 0;
         uint32_t rrg[N_CLASSES] = {0}, rbl[N_CLASSES] = {0};
         for (int32_t j = 0; j < GRID_V; j++) {
             int32_t *x = xs[j & 1], ys[GRID_U]; /* ROI coordinates: |x|, |y| < 2^15, |roi_x0|, |roi_y0| < 2^13 */
-            grid_line(&lx, x);
+            grid_line(&st[0], dx, roi_x0, x);
             /* rint of a linear function is monotone: equal ends, a constant y */
-            const int32_t y0 = grid_point(ly.p, roi_y0), flat = y0 == grid_point(ye, roi_y0);
+            const int32_t y0 = grid_point(st[2], roi_y0), flat = y0 == grid_point(st[4], roi_y0);
             if (flat) {
                 for (int32_t i = 0; i < GRID_U; i++) ys[i] = y0;
             } else {
-                grid_line(&ly, ys);
+                grid_line(&st[2], dy, roi_y0, ys);
             }
             int same = flat && have_last && ys[0] == last_y;
             for (int32_t i = 0; same && i < GRID_U; i++) same = x[i] == xs[(j & 1) ^ 1][i];
@@ -481,11 +467,7 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
                 last_y = ys[0];
             }
             for (int k = 0; k < N_CLASSES; k++) counts[k] += rc[k], srg[k] += rrg[k], sbl[k] += rbl[k];
-            qr_add(&lx.p, dsx, dx);
-            qr_add(&lx.t, dtx, dx);
-            qr_add(&ly.p, dsy, dy);
-            qr_add(&ly.t, dty, dy);
-            qr_add(&ye, dye, dy);
+            for (int k = 0; k < 5; k++) qr_add(&st[k], st[5 + k], dx);
         }
     }
     for (int32_t k = 0; k < N_CLASSES; k++) n += counts[k];

@@ -109,44 +109,40 @@ _Static_assert(PFCW_RANK_YELLOW_LO_DEG > 0 && PFCW_RANK_YELLOW_LO_DEG <= 60 && P
                    && PFCW_RANK_YELLOW_HI_DEG == PFCW_RANK_GREEN_LO_DEG && PFCW_RANK_GREEN_HI_DEG <= 180
                    && PFCW_RANK_BLUE_LO_DEG > 180 && PFCW_RANK_BLUE_HI_DEG <= 300,
                "the hue bands lie in the sectors pfcw_rank_classify tests them in");
-static inline __attribute__((always_inline)) int32_t colour_class(int32_t r, int32_t g, int32_t b)
+_Static_assert(1000 % PFCW_RANK_WHITE_REL_PM == 0, "the low-chroma share is 1 / an integer");
+pfcw_rank_colour_class_t pfcw_rank_classify(int32_t r, int32_t g, int32_t b)
 {
-    /* the sector first (golden's order: r if it is the maximum, else g if it is, else b), then the minimum */
-    int32_t mx, mn, sector;
+    /* the sector first (golden's order: r if it is the maximum, else g if it is, else b), then the minimum and
+     * num (h = base + 60 num / c) */
+    int32_t mx, mn, num, sector;
     if (r >= g && r >= b) {
-        mx = r, mn = g < b ? g : b, sector = 0;
+        mx = r, mn = g < b ? g : b, num = g - b, sector = 0;
     } else if (g >= b) {
-        mx = g, mn = r < b ? r : b, sector = 1;
+        mx = g, mn = r < b ? r : b, num = b - r, sector = 1;
     } else {
-        mx = b, mn = r < g ? r : g, sector = 2;
+        mx = b, mn = r < g ? r : g, num = r - g, sector = 2;
     }
-    const int32_t c = mx - mn;
+    const int32_t c = mx - mn, h = 60 * num;
     if (mx < I(PFCW_RANK_DARK_MAX)) {
         return PFCW_RANK_COLOUR_CLASS_DARK;
     }
-    if (c < I(PFCW_RANK_WHITE_CHROMA) || 1000 * c < I(PFCW_RANK_WHITE_REL_PM) * mx) {
+    if (c < I(PFCW_RANK_WHITE_CHROMA) || (1000 / I(PFCW_RANK_WHITE_REL_PM)) * c < mx) { /* 1000 c < REL mx */
         return mx >= I(PFCW_RANK_WHITE_MIN) ? PFCW_RANK_COLOUR_CLASS_WHITE : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
     if (sector == 0) { /* base 0 (g >= b) or 360: yellow needs g > b */
-        return 60 * (g - b) >= I(PFCW_RANK_YELLOW_LO_DEG) * c ? PFCW_RANK_COLOUR_CLASS_YELLOW
-                                                              : PFCW_RANK_COLOUR_CLASS_OTHER;
+        return h >= I(PFCW_RANK_YELLOW_LO_DEG) * c ? PFCW_RANK_COLOUR_CLASS_YELLOW : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
     if (sector == 1) { /* base 120: h >= 60 >= yellow's lower bound */
-        const int32_t h = 60 * (b - r);
         if (h < (I(PFCW_RANK_YELLOW_HI_DEG) - 120) * c) {
             return PFCW_RANK_COLOUR_CLASS_YELLOW;
         }
         return h < (I(PFCW_RANK_GREEN_HI_DEG) - 120) * c ? PFCW_RANK_COLOUR_CLASS_GREEN : PFCW_RANK_COLOUR_CLASS_OTHER;
     }
-    const int32_t h = 60 * (r - g); /* base 240 */
-    return (I(PFCW_RANK_BLUE_LO_DEG) - 240) * c <= h && h < (I(PFCW_RANK_BLUE_HI_DEG) - 240) * c
+    /* base 240: (lo - 240) c <= h < (hi - 240) c as one unsigned range test (|values| < 2^17) */
+    return (uint32_t)(h - (I(PFCW_RANK_BLUE_LO_DEG) - 240) * c)
+                   < (uint32_t)((I(PFCW_RANK_BLUE_HI_DEG) - I(PFCW_RANK_BLUE_LO_DEG)) * c)
                ? PFCW_RANK_COLOUR_CLASS_BLUE
                : PFCW_RANK_COLOUR_CLASS_OTHER;
-}
-
-pfcw_rank_colour_class_t pfcw_rank_classify(int32_t r, int32_t g, int32_t b)
-{
-    return (pfcw_rank_colour_class_t)colour_class(r, g, b);
 }
 
 void pfcw_rank_classify_pixels(const uint8_t *rgb, int32_t n, uint8_t *out)
@@ -154,8 +150,8 @@ void pfcw_rank_classify_pixels(const uint8_t *rgb, int32_t n, uint8_t *out)
     if (rgb == NULL || out == NULL) {
         return;
     }
-    for (int32_t i = 0; i < n; i++) {
-        out[i] = (uint8_t)pfcw_rank_classify(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
+    for (int32_t i = 0; i < n; i++, rgb += 3) {
+        out[i] = (uint8_t)pfcw_rank_classify(rgb[0], rgb[1], rgb[2]);
     }
 }
 
@@ -171,7 +167,7 @@ int32_t pfcw_rank_colour_counts(const uint8_t *rgb, int32_t pw, int32_t ph, int3
     for (int32_t y = y0; y < y0 + ny; y++) {
         const uint8_t *p = rgb + (size_t)y * (size_t)stride + 3 * (size_t)x0;
         for (int32_t x = 0; x < nx; x++, p += 3) {
-            counts[colour_class(p[0], p[1], p[2])]++;
+            counts[pfcw_rank_classify(p[0], p[1], p[2])]++;
         }
     }
     counts[6] = nx * ny; /* pixels counted (the loops' trip counts; nx, ny >= 1) */
