@@ -27,24 +27,36 @@ typedef struct pfcw_charrow {
     int32_t labels;      /* most provisional labels any binary image needed */
 } pfcw_charrow_t;
 
-/* Per provisional label: bounding box and pixel count (merged into the root after the pass). */
+/* Per provisional label: bounding box (x1, y1: one past the last column and row) and pixel count (merged into
+ * the root at the end of a labelling; the search image's coordinates and areas fit 16 bits), and its union-find
+ * parent (towards the component's earliest label). */
 typedef struct pfcw_charrow_stat {
-    int16_t x0, y0, x1, y1;
-    int32_t area;
+    uint16_t x0, y0, x1, y1;
+    uint16_t area, parent;
 } pfcw_charrow_stat_t;
 
-/* The work area (81 KB with the table's sizes, 48 KB of it the search image). Give it static storage. */
+/* Segments one row of the search image can hold: it is cut into runs of alternating polarity. */
+#define PFCW_CHARROW_MAX_SEGS (PFCW_RANK_MAX_ROI_W + 1)
+
+/* The work area (23 KB with the table's sizes, 8 KB of it the search image). Give it static storage. */
 typedef struct pfcw_charrow_work {
     union {                                            /* never at the same time: */
-        uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];      /* the search image */
+        uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];      /* the search image, */
+        uint32_t planes[PFCW_RANK_MAX_SEARCH_PIXELS / 4]; /* or its grey levels as 3 bit planes */
         uint16_t counts[PFCW_MAX_HEIGHT];              /* per-row counts of a band, for the median (before it) */
     } u;
-    uint16_t lab[2][PFCW_RANK_MAX_ROI_W];              /* labels of the previous and the current row */
-    uint16_t parent[PFCW_RANK_MAX_LABELS + 1];         /* union-find, parent[l] <= l */
     pfcw_charrow_stat_t stat[PFCW_RANK_MAX_LABELS + 1];
-    uint16_t blobs[PFCW_RANK_MAX_LABELS];              /* character-like components, then the kept ones */
-    uint16_t tmp[PFCW_RANK_MAX_LABELS];                /* merge-sort buffer */
-    uint32_t hist[256];
+    union {
+        uint16_t run[2][2 * PFCW_CHARROW_MAX_SEGS + 1]; /* while labelling, for the upper and the current row:
+                                                         * run i is pixels [i] .. [i + 1] - 1, its label at
+                                                         * [i + PFCW_CHARROW_MAX_SEGS + 1] (dark, bright
+                                                         * alternate) */
+        struct {                                       /* then: character-like components, the kept ones */
+            uint16_t blobs[PFCW_RANK_MAX_LABELS];
+            uint16_t tmp[PFCW_RANK_MAX_LABELS];        /* merge-sort buffer */
+        } sel;
+    } v;
+    uint32_t hist[256];                                /* a grey histogram, or the grey -> level code table */
 } pfcw_charrow_work_t;
 
 /* char_row of the ROI's grey around the box (x0, y0, x1, y1: ROI pixels, inclusive). rgb: the ROI's top-left
