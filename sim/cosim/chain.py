@@ -27,7 +27,9 @@ sim/cosim/report.py writes the report.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
 import queue
 import shutil
 import tempfile
@@ -44,11 +46,31 @@ from numpy.typing import NDArray
 
 from golden.locate.pipeline import LocatorState
 from sim.cosim import dsp as D
-from sim.cosim.latency import TICKS_PER_INSN, fpga_clock, frame_row
+from sim.cosim.latency import FW_MHZ, TICKS_PER_INSN, HmiClassifier, fpga_clock, frame_row
 from sim.cosim.serial_link import SerialRelay
 from sim.fw import pipeline as P
 
 FPGA_KINDS = ("rtl", "hls", "golden")
+
+# Set by a parallel runner (platefcw/cmd_cosim.py runs one scenario per process) in each worker process:
+# RTL_SLOTS, a semaphore shared by every scenario's harness jobs (so N scenarios do not start N x rtl_workers
+# harness processes on a 2-core host); PROGRESS_SINK(scenario, stage, frames_done) in place of the tqdm bars.
+RTL_SLOTS: Any = None
+PROGRESS_SINK: Callable[[str, str, int], None] | None = None
+
+
+class _SinkBar:
+    """A tqdm stand-in that reports a stage's frame count to PROGRESS_SINK."""
+
+    def __init__(self, sink: Callable[[str, str, int], None], name: str, stage: str) -> None:
+        self.sink, self.name, self.stage, self.n = sink, name, stage, 0
+
+    def update(self, k: int = 1) -> None:
+        self.n += k
+        self.sink(self.name, self.stage, self.n)
+
+    def close(self) -> None:
+        pass
 DSP_KINDS = ("qemu", "host", "twin")
 REPO = Path(__file__).resolve().parents[2]
 
@@ -65,6 +87,7 @@ class ChainOptions:
     rtl_batch: int = 6  # frames per harness process
     rtl_workers: int = 2  # harness processes at a time
     max_ahead: int = 36  # frames rendered ahead of the DSP (bounds the frames held in memory)
+    rtl_nice: int = 0  # nice value of the harness processes (a parallel run lowers them below QEMU)
 
     def check(self) -> None:
         if self.fpga not in FPGA_KINDS:
@@ -271,10 +294,11 @@ class RtlSide:
     state before the frame; the RTL's state after it (stats.txt) is checked against golden's, which makes
     the batch equivalent to carrying the RTL's own state frame to frame."""
 
-    def __init__(self, work: Path, batch: int, workers: int, waves: Path | None) -> None:
+    def __init__(self, work: Path, batch: int, workers: int, waves: Path | None, nice: int = 0) -> None:
         from sim.rtl.engine import build_harness
 
         self.work = work
+        self.nice = nice
         self.batch = max(1, batch)
         self.pool = ThreadPoolExecutor(max(1, workers), thread_name_prefix="rtl")
         self.pending: list[FrameJob] = []
@@ -330,7 +354,9 @@ class RtlSide:
                 rj.append(Job(p, d / f"o{j.f.number:05d}", w, h, words, j.state_in, line_lengths=lines))
             real = [x for x in rj if x is not None]
             if real:
-                run_jobs(real, waves=None if waves is None else str(waves))
+                with RTL_SLOTS if RTL_SLOTS is not None else contextlib.nullcontext():
+                    _nice_thread(self.nice)  # the harness process inherits this thread's nice value
+                    run_jobs(real, waves=None if waves is None else str(waves))
             outs = []
             wall = (time.perf_counter() - t0) / max(1, len(real))
             for j, x in zip(jobs, rj, strict=True):
@@ -351,6 +377,16 @@ class RtlSide:
 
     def close(self) -> None:
         self.pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _nice_thread(nice: int) -> None:
+    """This thread's nice value (Linux: per thread, and a child process started from it inherits it). The
+    harness is throughput work; QEMU's USART hand-offs are latency-bound, so under contention the harness
+    should be the one that waits."""
+    if nice <= 0:
+        return
+    with contextlib.suppress(OSError, AttributeError):
+        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), nice)
 
 
 def check_records(golden: bytes | None, fpga: bytes | None) -> tuple[bool | None, str | None]:
@@ -408,15 +444,20 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
     if isinstance(dsp, D.DspQemu):
         dsp.elf = opts.elf if opts.elf is not None else D.build_target(cfg)
     timing["dsp_build_s"] = time.perf_counter() - t0
-    fpga: RtlSide | HlsSide | GoldenSide = RtlSide(work, opts.rtl_batch, opts.rtl_workers, opts.waves) \
+    fpga: RtlSide | HlsSide | GoldenSide = RtlSide(work, opts.rtl_batch, opts.rtl_workers, opts.waves, opts.rtl_nice) \
         if opts.fpga == "rtl" else HlsSide() if opts.fpga == "hls" else GoldenSide()
     timing["fpga_build_s"] = time.perf_counter() - t0 - timing["dsp_build_s"]
 
     n_frames = spec.frames
-    bar_r = tqdm(total=n_frames, desc=f"{spec.name} render+golden", unit="frame", disable=not opts.progress,
-                 leave=False, position=0)
-    bar_d = tqdm(total=n_frames, desc=f"{spec.name} {opts.fpga}->{opts.dsp}->hmi", unit="frame",
-                 disable=not opts.progress, leave=False, position=1)
+    bar_r: Any
+    bar_d: Any
+    if PROGRESS_SINK is not None:  # a parallel run: the parent process shows one bar per scenario
+        bar_r, bar_d = _SinkBar(PROGRESS_SINK, spec.name, "render"), _SinkBar(PROGRESS_SINK, spec.name, "dsp")
+    else:
+        bar_r = tqdm(total=n_frames, desc=f"{spec.name} render+golden", unit="frame", disable=not opts.progress,
+                     leave=False, position=0)
+        bar_d = tqdm(total=n_frames, desc=f"{spec.name} {opts.fpga}->{opts.dsp}->hmi", unit="frame",
+                     disable=not opts.progress, leave=False, position=1)
     q: queue.Queue[tuple[FrameJob, Future[FpgaOut]] | None] = queue.Queue()
     ahead = threading.Semaphore(opts.max_ahead)
     finalized = threading.Condition()
@@ -424,10 +465,14 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
     traces: list[FrameTrace] = []
     errors: list[BaseException] = []
     relay = SerialRelay(spec.hmi_profile, injector)
-    state = {"seq": 0, "hmi_len": 0, "t_prev": -math.inf, "dsp_s": 0.0, "relay_s": 0.0, "fpga_wait_s": 0.0}
+    state = {"seq": 0, "hmi_len": 0, "t_prev": -math.inf, "dsp_s": 0.0, "relay_s": 0.0, "fpga_wait_s": 0.0,
+             "dsp_free_s": -math.inf}
+    hmi_kind = HmiClassifier()  # what each frame's HMI bytes are: an alarm-state change, a repeat, start-up...
 
     def wait_final(k: int) -> None:
         with finalized:
+            if n_final[0] <= k and not errors:
+                dsp.pause()
             while n_final[0] <= k and not errors:
                 finalized.wait(0.5)
 
@@ -435,11 +480,15 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
         try:
             dsp.start()
             while True:
+                if q.empty():  # the renderer is behind: QEMU need not spin meanwhile
+                    dsp.pause()
                 item = q.get()
                 if item is None:
                     return
                 job, fut = item
                 tw = time.perf_counter()
+                if not fut.done():  # waiting for the RTL: give it QEMU's core
+                    dsp.pause()
                 out = fut.result()
                 state["fpga_wait_s"] += time.perf_counter() - tw
                 wait_final(job.f.number)
@@ -465,16 +514,18 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
         for u in [job.f.time_ms, *tick_times(job.f.time_ms, t_next)]:
             c, state["seq"] = P.pack_tick(u, state["seq"])
             dsp.send(injector.link(u / 1000.0, c), u, ack="none")
-            emit(u / 1000.0, u / 1000.0)
+            new, _ = emit(u / 1000.0, u / 1000.0)
+            hmi_kind.feed(new)
 
-    def emit(t_s: float, t_emit: float) -> bytes:
+    def emit(t_s: float, t_emit: float) -> tuple[bytes, float]:
+        """The DSP's HMI bytes since the last emit onto the line at t_emit; (bytes, when the line started them)."""
         all_hmi = dsp.hmi_bytes_so_far()
         new, state["hmi_len"] = all_hmi[state["hmi_len"]:], len(all_hmi)
         tr = time.perf_counter()
         relay.advance(t_s)
-        relay.deliver(t_emit, new)
+        start, _ = relay.deliver(t_emit, new)
         state["relay_s"] += time.perf_counter() - tr
-        return new
+        return new, start
 
     def dsp_frame(job: FrameJob, out: FpgaOut) -> FrameTrace:
         from golden.locate import frame_monitor as FM
@@ -500,12 +551,18 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
         state["dsp_s"] += dt_dsp
         rtl_cycles = out.stats["latency"] if out.stats else None
         fw_ticks = int(ack["cycles"]) if ack is not None and isinstance(dsp, D.DspQemu) and opts.icount else None
-        n_new = len(dsp.hmi_bytes_so_far()) - state["hmi_len"]
-        lat = frame_row(f.number, job.t_s, rtl_cycles, fw_ticks, n_new, mhz)
-        t_emit = job.t_s + (0.0 if rtl_cycles is None else rtl_cycles / (mhz * 1e6)) + \
-            (0.0 if fw_ticks is None else fw_ticks / TICKS_PER_INSN / 168e6)
+        # the time model (docs/cosim.md): the records are out rtl_cycles after the last pixel; the firmware is one
+        # core, so it starts on them once it has finished the frames before (a firmware slower than the frame
+        # period queues frames), and its HMI bytes go out its instruction count later
+        t_records = job.t_s + (0.0 if rtl_cycles is None else rtl_cycles / (mhz * 1e6))
+        t_start = t_records if fw_ticks is None else max(t_records, state["dsp_free_s"])
+        t_emit = t_start + (0.0 if fw_ticks is None else fw_ticks / TICKS_PER_INSN / (FW_MHZ * 1e6))
+        if fw_ticks is not None:
+            state["dsp_free_s"] = t_emit
         tr = time.perf_counter()
-        new = emit(job.t_s, t_emit)
+        new, line_start = emit(job.t_s, t_emit)
+        lat = frame_row(f.number, job.t_s, rtl_cycles, fw_ticks, len(new), mhz, content=hmi_kind.feed(new),
+                        dsp_wait_s=t_start - t_records, line_wait_s=max(0.0, line_start - t_emit) if new else 0.0)
         return FrameTrace(f.number, job.t_s, f.time_ms, job.rgb is not None, job.aborted, eq, diff, out.state_diff,
                           len(chunk), chunk == golden_chunk, len(out.rois), ack, new, t_emit if new else None, lat,
                           reset, {"render_s": job.rendered_s, "fpga_s": out.wall_s, "dsp_s": dt_dsp,
@@ -565,7 +622,8 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
         relay.close()
         shutil.rmtree(work, ignore_errors=True)
     timing["chain_s"] = time.perf_counter() - t_start
-    timing.update({k: v for k, v in state.items() if k.endswith("_s")})
+    timing.update({k: v for k, v in state.items() if k.endswith("_s") and k != "dsp_free_s"})
+    timing["dsp_paused_s"] = getattr(dsp, "paused_s", 0.0)
 
     t0 = time.perf_counter()
     _, twin = golden_only_run(rec, cfg, tick)

@@ -6,6 +6,9 @@ with the scenario's preset) or the host build (libpfcw through ctypes), behind o
                                      FRAME_ACK fields, or None when the chunk held no FRAME_END
     dsp.hmi_bytes_so_far()           everything the firmware has sent on its HMI UART
     dsp.reset()                      a cold start (the fault dsp_reset): a fresh QEMU or a fresh app state
+    dsp.pause()                      nothing to send for a while (waiting for the FPGA stage): QEMU is stopped
+                                     (SIGSTOP) so its busy-polling vCPU gives the core to the RTL; the next
+                                     send/stop/reset resumes it (host: nothing to do)
     dsp.stop()                       STOP; returns the exit code (host: 0)
 
 t_ms is the frame's scenario time: the host build takes it as its local clock; the target keeps its own
@@ -20,6 +23,8 @@ and the relay can send them at that frame's time.
 from __future__ import annotations
 
 import fcntl
+import os
+import signal
 import struct
 import termios
 import time
@@ -46,6 +51,7 @@ class Dsp(Protocol):
     def send(self, chunk: bytes, t_ms: int, *, ack: str = "required") -> dict[str, int] | None: ...
     def hmi_bytes_so_far(self) -> bytes: ...
     def reset(self) -> None: ...
+    def pause(self) -> None: ...
     def stop(self) -> int: ...
     def close(self) -> None: ...
 
@@ -98,6 +104,9 @@ class _InProcessDsp:
 
     def reset(self) -> None:
         self.start()
+
+    def pause(self) -> None:
+        pass
 
     def stop(self) -> int:
         return 0
@@ -188,6 +197,9 @@ class DspQemu:
         self.seq = 0  # link seq for STOP
         self.hmi_prefix = b""  # HMI bytes of QEMU instances before the last reset
         self.acks_seen = 0
+        self.paused = False
+        self.paused_s = 0.0  # wall time QEMU spent stopped
+        self._paused_at = 0.0
 
     def start(self) -> dict[str, int]:
         from sim.fw.qemu import QemuError, QemuFirmware
@@ -201,7 +213,28 @@ class DspQemu:
             raise DspError(str(e)) from None
         boost_io_thread(self.q.proc.pid)
         self.acks_seen = 0
+        self.paused = False
         return ready
+
+    def pause(self) -> None:
+        """Stop QEMU (SIGSTOP) while the chain has nothing for it. The firmware polls its USART, so an idle QEMU
+        keeps its vCPU thread busy (and its I/O thread waking): most of a core, taken from the RTL harness the
+        DSP stage is waiting for. Only between frames, when every byte sent was taken and answered (send()
+        returns after the FRAME_ACK and the frame's HMI bytes), so nothing is in flight. The guest cannot tell:
+        with -icount its clock is its instruction count, and the app's clock is the link's TICK time."""
+        if self.q is None or self.paused or self.q.proc.poll() is not None:
+            return
+        os.kill(self.q.proc.pid, signal.SIGSTOP)
+        self.paused = True
+        self._paused_at = time.monotonic()
+
+    def _resume(self) -> None:
+        if not self.paused:
+            return
+        self.paused = False
+        self.paused_s += time.monotonic() - self._paused_at
+        if self.q is not None and self.q.proc.poll() is None:
+            os.kill(self.q.proc.pid, signal.SIGCONT)
 
     def _acks(self) -> list[dict[str, int]]:
         return _frame_acks(self.q.replies())
@@ -234,6 +267,7 @@ class DspQemu:
         injector changed: its FRAME_END may be gone) or "none" (TICKs only)."""
         if not chunk:
             return None
+        self._resume()
         z0 = self.q.hmi_bytes().count(0)
         self.q.send(chunk)
         want = self.acks_seen + 1
@@ -259,6 +293,7 @@ class DspQemu:
         return self.hmi_prefix + self.q.hmi_bytes()
 
     def reset(self) -> None:
+        self._resume()
         self.hmi_prefix = self.hmi_bytes_so_far()
         self.q.close()
         self.start()
@@ -266,6 +301,7 @@ class DspQemu:
     def stop(self) -> int:
         from sim.fw.qemu import QemuError
 
+        self._resume()
         try:
             return int(self.q.stop(self.seq))
         except QemuError as e:
@@ -273,6 +309,7 @@ class DspQemu:
 
     def close(self) -> None:
         if self.q is not None:
+            self._resume()  # SIGKILL ends a stopped process too; SIGCONT first so no stopped QEMU is ever left
             self.q.close()
 
 

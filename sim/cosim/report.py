@@ -152,10 +152,17 @@ def build_summary(results: list[ChainResult]) -> dict[str, Any]:
                        None if codes[0] is None else float(max(c or 0 for c in codes)),
                        all(c == 0 for c in codes), "exit code"))
     lat = [t["latency"] for t in trials]
-    worst = max((x["worst_frame"]["total_ms"] for x in lat if x["worst_frame"]), default=None)
-    crit.append(_check("latency_budget_ms", f"worst frame <= {lat[0]['budget_ms']} ms (last pixel -> HMI)",
-                       worst, worst is not None and worst <= lat[0]["budget_ms"], "ms",
-                       enforced=all(x["complete"] for x in lat)))
+    n_alarm = sum(len(x["alarm_frames"]) for x in lat)
+    worst_alarm = max((x["worst_alarm_frame"]["alarm_ms"] for x in lat if x["worst_alarm_frame"]), default=None)
+    worst_any = max((x["worst_frame"] for x in lat if x["worst_frame"]), key=lambda r: r["total_ms"], default=None)
+    crit.append(_check("latency_budget_ms", f"every alarm-state change: last pixel -> first ALERT_STATE copy at "
+                       f"the HMI <= {lat[0]['budget_ms']} ms ({n_alarm} alarm-change frame(s); other frames "
+                       "informational)", worst_alarm, all(x["within"] is not False for x in lat), "ms",
+                       enforced=all(x["complete"] for x in lat), alarm_frames=n_alarm,
+                       over_budget_alarm_frames=[a["frame"] for x in lat for a in x["alarm_frames"] if not a["within"]],
+                       worst_frame_overall=None if worst_any is None else
+                       {k: worst_any[k] for k in ("frame", "t_s", "total_ms", "what")},
+                       frames_over_budget=sum(x["frames_over_budget"] for x in lat)))
     onsets = [o for t in trials for o in t["onsets"]]
     return {
         "scenario": s.name, "passed": all_passed(crit), "criteria": [c.to_json() for c in crit],
@@ -313,6 +320,57 @@ def _onset_text(ons: list[dict[str, Any]]) -> str:
     return ", ".join(f"{o['level'].lower()} t={o['time_s']} s TTC {o['ttc_true_s']} s" for o in ons) or "no warning"
 
 
+def _ms(v: float | None, nd: int = 2) -> str:
+    return "-" if v is None else f"{v:.{nd}f}"
+
+
+def latency_markdown(lat: dict[str, Any], max_alarm_rows: int = 12) -> list[str]:
+    """The latency table: every alarm-change frame (the requirement) and the worst frame overall (shown, not
+    judged), each with its parts and what its HMI bytes are."""
+    b = lat["budget_ms"]
+    out = [f"latency budget: {lat['requirement']}.", "",
+           f"Parts: FPGA {lat['fpga_clock_mhz']} MHz ({lat['fpga_clock_source']}); firmware {lat['fw_clock']}; "
+           f"serial {lat['serial']}. DSP wait: the frame waits for the firmware to finish the frames before it "
+           "(one core); line wait: the serial line still busy.", "",
+           "| row | frame | t (s) | FPGA ms (cycles) | DSP wait ms | firmware ms (instructions) | line wait ms | "
+           "serial ms (bytes) | last pixel -> ms | verdict | HMI bytes are |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def row(name: str, r: dict[str, Any], alarm: bool) -> str:
+        if alarm:
+            ser = f"{_ms(r['alarm_serial_ms'])} to the 1st copy ({_ms(r['serial_ms'])} all {r['hmi_bytes']} bytes)"
+            tot, verdict = r["alarm_ms"], "within" if r["alarm_ms"] <= b else "**OVER** (fails)"
+        else:
+            ser = f"{_ms(r['serial_ms'])} ({r['hmi_bytes']})"
+            tot = r["total_ms"]
+            verdict = ("alarm change: judged above" if r.get("alarm_change") else
+                       "within" if tot <= b else "over, not an alarm change: not judged")
+        fw = "-" if r["fw_ms"] is None else f"{_ms(r['fw_ms'])} ({r['fw_instructions']})"
+        fp = "-" if r["fpga_ms"] is None else f"{_ms(r['fpga_ms'], 3)} ({r['rtl_cycles']})"
+        return (f"| {name} | {r['frame']} | {r['t_s']} | {fp} | {_ms(r['dsp_wait_ms'])} | {fw} | "
+                f"{_ms(r['line_wait_ms'])} | {ser} | **{_ms(tot)}** | {verdict} | {r['what']} |")
+
+    alarms = lat["alarm_frames"]
+    worst_alarm = (lat["worst_alarm_frame"] or {}).get("frame")
+    shown = alarms if len(alarms) <= max_alarm_rows else \
+        sorted(sorted(alarms, key=lambda r: -r["alarm_ms"])[:max_alarm_rows], key=lambda r: r["frame"])
+    for r in shown:
+        out.append(row("alarm onset (worst)" if r["frame"] == worst_alarm else "alarm onset", r, True))
+    if not alarms:
+        out.append("| alarm onset | - | - | - | - | - | - | - | - | no alarm-state change in the run: nothing "
+                   "to judge | - |")
+    if len(alarms) > len(shown):
+        out.append(f"| ({len(alarms) - len(shown)} more alarm changes, all shorter: latency.csv) | | | | | | | | | | |")
+    if lat["worst_frame"]:
+        out.append(row("worst frame overall", lat["worst_frame"], False))
+    out += ["", f"Frames over {b} ms (whole burst): {lat['frames_over_budget']} of {lat['frames']}"
+            + (f" (frames {', '.join(map(str, lat['frames_over_budget_list'][:20]))}"
+               f"{', ...' if lat['frames_over_budget'] > 20 else ''})" if lat["frames_over_budget"] else "")
+            + f"; max over frames: FPGA {_ms(lat['max_fpga_ms'], 3)} ms, DSP wait {_ms(lat['max_dsp_wait_ms'])} ms, "
+              f"firmware {_ms(lat['max_fw_ms'])} ms, serial {_ms(lat['max_serial_ms'])} ms. Per frame: latency.csv."]
+    return out
+
+
 def summary_markdown(s: dict[str, Any]) -> str:
     lines = [f"# co-simulation {s['scenario']}: {'PASSED' if s['passed'] else 'FAILED'}", "", s.get("description", ""),
              "", f"FPGA {s['fpga']}, DSP {s['dsp']}, camera {s['camera']} {s['image_size']}, {s['fps']} frames/s, "
@@ -352,16 +410,6 @@ def summary_markdown(s: dict[str, Any]) -> str:
                      f"first difference at byte {d['offset']} (frame {d['frame']}): chain {d['chain']}, "
                      f"golden {d['golden']}"),
                   f"- DSP {t['dsp']['kind']}: exit code {t['dsp']['exit_code']}, {t['dsp']['frame_acks']} FRAME_ACKs",
-                  "", "latency budget (per frame: last pixel -> last record, firmware, serial):", "",
-                  "| part | worst frame | max over frames |", "|---|---|---|"]
-        w = lat["worst_frame"] or {}
-        lines += [f"| FPGA ({lat['fpga_clock_mhz']} MHz: {lat['fpga_clock_source']}) | {w.get('fpga_ms')} ms "
-                  f"({w.get('rtl_cycles')} cycles) | {lat['max_fpga_ms']} ms |",
-                  f"| firmware ({lat['fw_clock']}) | {w.get('fw_ms')} ms ({w.get('fw_instructions')} instructions) | "
-                  f"{lat['max_fw_ms']} ms |",
-                  f"| serial ({lat['serial']}) | {w.get('serial_ms')} ms ({w.get('hmi_bytes')} bytes) | "
-                  f"{lat['max_serial_ms']} ms |",
-                  f"| **total** (frame {w.get('frame')}) | **{w.get('total_ms')} ms** | budget {lat['budget_ms']} ms: "
-                  f"{'within' if lat['within'] else 'OVER'} |",
+                  "", *latency_markdown(lat),
                   "", "wall time (s): " + ", ".join(f"{k} {v}" for k, v in t["timing"].items())]
     return "\n".join(lines) + "\n"
