@@ -70,6 +70,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="scenarios at a time, one process each (default: min(3, scenarios))")
     p.add_argument("--rtl-slots", type=positive_int, default=None,
                    help="harness processes at a time over all scenarios of a parallel run (default: the cores)")
+    p.add_argument("--dsp-slots", type=positive_int, default=None,
+                   help="QEMUs running at a time in a parallel run, each pinned to a core of its own, the others "
+                        "paused (default: half the cores, at least 1)")
     p.add_argument("--rtl-workers", type=positive_int, default=None,
                    help="harness processes at a time per scenario (default: 2 with --dsp qemu, which is paused "
                         "while it waits for them; a parallel run: --rtl-slots)")
@@ -168,7 +171,7 @@ def run(args: argparse.Namespace) -> int:
                             rtl_nice=RTL_NICE if jobs > 1 else 0, elf=elfs.get(spec.name))
         items.append((spec, replace(opts), out))
     summaries = run_scenarios(items, (digest, built if args.dsp == "qemu" else digest), jobs=jobs, rtl_slots=slots,
-                              progress=not args.quiet)
+                              dsp_slots=args.dsp_slots or max(1, (os.cpu_count() or 2) // 2), progress=not args.quiet)
     root.mkdir(parents=True, exist_ok=True)
     # scenarios of earlier commands into the same DIR stay in the index and the combined summary
     old = json.loads((root / "index.json").read_text()) if (root / "index.json").is_file() else []
@@ -189,7 +192,7 @@ def run(args: argparse.Namespace) -> int:
 
 # ------------------------------------------------------------------------------------- several at a time
 
-RTL_NICE = 10  # a parallel run starts the harness processes at this nice value: QEMU's hand-offs come first
+RTL_NICE = 5  # a parallel run starts the harness processes at this nice value: QEMU's hand-offs come first
 
 
 def _header(spec: Any, opts: Any) -> str:
@@ -198,7 +201,8 @@ def _header(spec: Any, opts: Any) -> str:
 
 
 def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], *, jobs: int = 1,
-                  rtl_slots: int = 2, progress: bool = True, out: TextIO | None = None) -> list[dict[str, Any]]:
+                  rtl_slots: int = 2, dsp_slots: int = 1, progress: bool = True,
+                  out: TextIO | None = None) -> list[dict[str, Any]]:
     """Each (spec, ChainOptions, report folder) through cosim_scenario; the summaries in the order given.
     jobs > 1: that many scenarios at a time, each in its own process (spawned: its own QEMU, harness jobs, pty
     and HMI device), their harness processes sharing rtl_slots; every scenario's chain is the same as alone,
@@ -220,13 +224,17 @@ def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], 
     ctx = mp.get_context("spawn")  # no fork of a process with threads (the pty, tqdm's monitor)
     events = ctx.Queue()
     slots = ctx.BoundedSemaphore(rtl_slots)
+    cores = ctx.Queue()  # the cores a QEMU may run on, one QEMU each: the last cores first
+    n_cpu = os.cpu_count() or 1
+    for k in range(min(dsp_slots, n_cpu)):
+        cores.put(n_cpu - 1 - k)
     view = _Progress([(spec.name, spec.frames * spec.trials) for spec, _, _ in items], progress, stream)
     for spec, opts, _ in items:
         view.say(spec.name, _header(spec, opts))
     results: list[dict[str, Any] | None] = [None] * len(items)
     errors: list[tuple[str, BaseException]] = []
     with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, initializer=_worker_init,
-                             initargs=(events, slots)) as ex:
+                             initargs=(events, slots, cores)) as ex:
         futs = {ex.submit(_worker, spec, opts, folder, digests): i for i, (spec, opts, folder) in enumerate(items)}
         pending = set(futs)
         try:
@@ -250,10 +258,11 @@ def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], 
     return [r for r in results if r is not None]
 
 
-def _worker_init(events: Any, slots: Any) -> None:
+def _worker_init(events: Any, slots: Any, cores: Any) -> None:
     from sim.cosim import chain
 
     chain.RTL_SLOTS = slots
+    chain.DSP_CORES = cores
     chain.PROGRESS_SINK = lambda name, stage, n: events.put((name, stage, n, time.monotonic()))
 
 

@@ -130,3 +130,120 @@ def test_cli_unknown_scenario_and_malformed_spec_give_clear_errors(tmp_path: Pat
         main(["cosim", "lvs", "--fpga", "gpu"])
     assert e.value.code == 2
     assert not list(tmp_path.glob("*/summary.json"))  # nothing ran
+
+
+# ------------------------------------------------------------------------------ the latency requirement
+
+
+def _hmi(*msgs: tuple[object, int]) -> bytes:
+    from golden.hmi.protocol import encode
+
+    return b"".join(encode(m, seq) for m, seq in msgs)  # type: ignore[arg-type]
+
+
+def test_latency_budget_judges_alarm_changes_only() -> None:
+    """An alarm-state change over the budget fails the requirement; a frame without one (the start-up CONFIG
+    burst, a repeat) over the budget is reported, with what it is, but does not fail it."""
+    from golden.hmi.alarms import Profile, WarningLevel
+    from golden.hmi.protocol import AlertState, Config, Heartbeat
+    from sim.cosim.latency import BUDGET_S, TICKS_PER_INSN, HmiClassifier, budget, frame_row
+    from sim.cosim.report import latency_criterion, latency_markdown
+
+    none, coll = AlertState(WarningLevel.NONE), AlertState(WarningLevel.COLLISION, ttc_ms=2000)
+    hb = _hmi((Heartbeat(100, 1), 5))
+    bursts = [_hmi(*[(Config(Profile.PAPER), 0)] * 4, (Heartbeat(0, 1), 1), *[(none, 2)] * 4),  # start-up
+              hb,  # a heartbeat
+              hb + _hmi(*[(coll, 6)] * 4),  # NONE -> COLLISION, in 4 copies
+              _hmi((coll, 7))]  # its repeat: no change
+    cls = HmiClassifier()
+    kinds = [cls.feed(b) for b in bursts]
+    assert [k.alarm_change for k in kinds] == ["", "", "NONE->COLLISION", ""]
+    assert kinds[0].what.startswith("start-up") and "CONFIG x4" in kinds[0].what
+    assert kinds[2].onset_bytes == len(hb) + len(_hmi((coll, 6)))  # the end of the first copy
+    assert kinds[3].what.startswith("alert repeat")
+
+    def rows(fw_ms: list[float]) -> list[dict]:
+        return [frame_row(i, i / 30, 15000, round(ms * 168e3 * TICKS_PER_INSN), len(b), 80.0, content=k)
+                for i, (ms, b, k) in enumerate(zip(fw_ms, bursts, kinds, strict=True))]
+
+    limit = BUDGET_S * 1e3
+    # the start-up frame far over the budget, the alarm change within: passes, the worst frame is still shown
+    ok = budget(rows([60.0, 5.0, 30.0, 50.0]), 80.0, "test")
+    assert ok["within"] and ok["worst_frame"]["frame"] == 0 and ok["worst_frame"]["total_ms"] > limit
+    assert ok["frames_over_budget"] == 2 and ok["frames_over_budget_list"] == [0, 3]
+    assert [a["frame"] for a in ok["alarm_frames"]] == [2] and ok["worst_alarm_frame"]["frame"] == 2
+    a = ok["worst_alarm_frame"]
+    assert a["alarm_ms"] < a["total_ms"] < limit  # onset at the first copy, before the burst ends
+    c = latency_criterion([ok])
+    assert c.passed and c.measured == a["alarm_ms"] and c.detail["worst_frame_overall"]["frame"] == 0
+    assert "1 frame(s) whose HMI output changes the alarm state" in ok["requirement"]
+    md = "\n".join(latency_markdown(ok))
+    assert "worst frame overall" in md and "start-up" in md and "not judged" in md and "alarm onset (worst)" in md
+    # the alarm change itself over the budget: fails
+    bad = budget(rows([5.0, 5.0, 42.0, 5.0]), 80.0, "test")
+    assert bad["within"] is False and bad["worst_alarm_frame"]["alarm_ms"] > limit
+    c = latency_criterion([bad])
+    assert not c.passed and c.detail["over_budget_alarm_frames"] == [2]
+    assert "**OVER** (fails)" in "\n".join(latency_markdown(bad))
+    # no alarm change at all: nothing to judge, nothing fails
+    quiet = budget(rows([60.0, 5.0, 30.0, 50.0])[:2], 80.0, "test")
+    assert quiet["within"] and quiet["worst_alarm_frame"] is None and latency_criterion([quiet]).passed
+
+
+def test_latency_row_dsp_queue_and_line_wait_add_up() -> None:
+    from sim.cosim.latency import HmiContent, frame_row
+
+    r = frame_row(3, 0.1, 8000, None, 25, 80.0, content=HmiContent("x", "NONE->PRELIMINARY", 25),
+                  dsp_wait_s=0.004, line_wait_s=0.001)
+    assert r["fpga_ms"] == 0.1 and r["dsp_wait_ms"] == 4.0 and r["line_wait_ms"] == 1.0
+    assert abs(r["alarm_ms"] - (0.1 + 4.0 + 1.0 + 25 * 10 / 115.2)) < 1e-3 and r["alarm_ms"] == r["total_ms"]
+
+
+# ------------------------------------------------------------------------------ several scenarios at a time
+
+_TIMING_KEYS = {"timing", "elapsed_s", "pty", "files", "stage_s"}
+
+
+def _stable(x: object) -> object:
+    """A summary without its wall times, pty name and file paths."""
+    if isinstance(x, dict):
+        return {k: _stable(v) for k, v in x.items() if k not in _TIMING_KEYS}
+    if isinstance(x, list):
+        return [_stable(v) for v in x]
+    return x
+
+
+def test_parallel_run_equals_serial_run(tmp_path: Path) -> None:
+    """Two short scenarios through platefcw cosim's runner, one after the other and side by side (one process
+    each, HLS model + host build: cheap): the same summaries, HMI bytes, latency rows and device logs."""
+    import csv
+    import io
+
+    from platefcw.cmd_cosim import run_scenarios
+
+    far = pipeline.short_spec(duration_s=0.6, gap_m=60.0, speed_mps=5.0)  # no warning due
+    specs = [replace(short(), name="pair-lead"),
+             replace(far, name="pair-far", criteria=replace(far.criteria, collision_warning_by_ttc_s=None,
+                                                            no_collision_warning=True))]
+    opts = ChainOptions(fpga="hls", dsp="host", progress=False)
+
+    def items(root: Path) -> list:
+        return [(s, opts, root / s.name) for s in specs]
+
+    serial = run_scenarios(items(tmp_path / "serial"), ("d", "d"), jobs=1, out=io.StringIO())
+    text = io.StringIO()
+    parallel = run_scenarios(items(tmp_path / "parallel"), ("d", "d"), jobs=2, progress=True, out=text)
+    assert [s["scenario"] for s in parallel] == ["pair-lead", "pair-far"]  # the order given, not of completion
+    assert _stable(parallel) == _stable(serial)
+    for s in specs:
+        a, b = tmp_path / "serial" / s.name, tmp_path / "parallel" / s.name
+        for name in ("hmi_chain.bin", "hmi_golden.bin", "latency.csv", "device_log.jsonl"):
+            assert (a / name).read_bytes() == (b / name).read_bytes(), f"{s.name}/{name}"
+        wall = {"render_s", "fpga_s", "dsp_s", "relay_s"}
+        fa, fb = (list(csv.DictReader(open(d / "frames.csv"))) for d in (a, b))
+        assert [{k: v for k, v in r.items() if k not in wall} for r in fa] == \
+               [{k: v for k, v in r.items() if k not in wall} for r in fb]
+    log = text.getvalue()  # not a terminal: prefixed lines per scenario, then each one's result line
+    for s in specs:
+        assert f"[{s.name}] started" in log and f"[{s.name}] passed" in log
+    assert serial[0]["passed"] and serial[1]["passed"]

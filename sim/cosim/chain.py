@@ -57,6 +57,11 @@ FPGA_KINDS = ("rtl", "hls", "golden")
 # harness processes on a 2-core host); PROGRESS_SINK(scenario, stage, frames_done) in place of the tqdm bars.
 RTL_SLOTS: Any = None
 PROGRESS_SINK: Callable[[str, str, int], None] | None = None
+# DSP_CORES: a queue of core numbers shared by the scenarios of a parallel run: a QEMU runs a frame only while it
+# holds one (pinned to it) and is paused otherwise, so at most that many QEMUs spin at a time, each on its own core
+# (a QEMU whose vCPU shares a core with another spinning vCPU waits a time slice for every byte). None: this
+# run's QEMU alone, pinned to the last core.
+DSP_CORES: Any = None
 
 
 class _SinkBar:
@@ -466,7 +471,7 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
     errors: list[BaseException] = []
     relay = SerialRelay(spec.hmi_profile, injector)
     state = {"seq": 0, "hmi_len": 0, "t_prev": -math.inf, "dsp_s": 0.0, "relay_s": 0.0, "fpga_wait_s": 0.0,
-             "dsp_free_s": -math.inf}
+             "core_wait_s": 0.0, "dsp_free_s": -math.inf}
     hmi_kind = HmiClassifier()  # what each frame's HMI bytes are: an alarm-state change, a repeat, start-up...
 
     def wait_final(k: int) -> None:
@@ -476,9 +481,13 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
             while n_final[0] <= k and not errors:
                 finalized.wait(0.5)
 
+    cores = DSP_CORES if isinstance(dsp, D.DspQemu) else None
+
     def consume() -> None:
         try:
             dsp.start()
+            if isinstance(dsp, D.DspQemu) and cores is None:
+                dsp.pin((os.cpu_count() or 1) - 1)
             while True:
                 if q.empty():  # the renderer is behind: QEMU need not spin meanwhile
                     dsp.pause()
@@ -492,7 +501,19 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
                 out = fut.result()
                 state["fpga_wait_s"] += time.perf_counter() - tw
                 wait_final(job.f.number)
-                traces.append(dsp_frame(job, out))
+                if cores is None:
+                    traces.append(dsp_frame(job, out))
+                else:
+                    tc = time.perf_counter()
+                    dsp.pause()
+                    core = cores.get()
+                    state["core_wait_s"] += time.perf_counter() - tc
+                    try:
+                        dsp.pin(core)
+                        traces.append(dsp_frame(job, out))
+                        dsp.pause()
+                    finally:
+                        cores.put(core)
                 ahead.release()
                 bar_d.update(1)
         except BaseException as e:  # noqa: BLE001 -- re-raised in the main thread

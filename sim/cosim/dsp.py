@@ -6,6 +6,7 @@ with the scenario's preset) or the host build (libpfcw through ctypes), behind o
                                      FRAME_ACK fields, or None when the chunk held no FRAME_END
     dsp.hmi_bytes_so_far()           everything the firmware has sent on its HMI UART
     dsp.reset()                      a cold start (the fault dsp_reset): a fresh QEMU or a fresh app state
+    dsp.pin(core)                    QEMU's threads on one core (QEMU only; a parallel run hands cores out)
     dsp.pause()                      nothing to send for a while (waiting for the FPGA stage): QEMU is stopped
                                      (SIGSTOP) so its busy-polling vCPU gives the core to the RTL; the next
                                      send/stop/reset resumes it (host: nothing to do)
@@ -200,6 +201,7 @@ class DspQemu:
         self.paused = False
         self.paused_s = 0.0  # wall time QEMU spent stopped
         self._paused_at = 0.0
+        self.core: int | None = None  # the core QEMU's threads are pinned to (pin())
 
     def start(self) -> dict[str, int]:
         from sim.fw.qemu import QemuError, QemuFirmware
@@ -214,7 +216,27 @@ class DspQemu:
         boost_io_thread(self.q.proc.pid)
         self.acks_seen = 0
         self.paused = False
+        if self.core is not None:
+            self.pin(self.core)
         return ready
+
+    def pin(self, core: int) -> bool:
+        """Both of QEMU's threads (the I/O loop and the vCPU) on one core. Every link byte is a hand-off
+        between them (the I/O thread puts it in the USART's one-byte register, the polling vCPU takes it): on one
+        core a hand-off is a local wake-up (the I/O thread, sleeping between bytes and at a higher priority,
+        preempts the vCPU at once) instead of a cross-core one, and QEMU takes at most that core. Measured here
+        at a load of 5 (12 frames, 257 kB, 3 runs each): 12-17 kB/s and 48 us of QEMU CPU a byte against
+        10-13 kB/s and 55-66 us unpinned. False when not permitted."""
+        self.core = core
+        if self.q is None or self.q.proc.poll() is not None:
+            return False
+        pid = self.q.proc.pid
+        try:
+            for t in os.listdir(f"/proc/{pid}/task"):
+                os.sched_setaffinity(int(t), {core})
+        except (OSError, AttributeError, ValueError):
+            return False
+        return True
 
     def pause(self) -> None:
         """Stop QEMU (SIGSTOP) while the chain has nothing for it. The firmware polls its USART, so an idle QEMU

@@ -129,6 +129,23 @@ def trial_summary(r: ChainResult) -> dict[str, Any]:
     }
 
 
+def latency_criterion(lat: list[dict[str, Any]]) -> CriterionResult:
+    """The latency requirement over the trials' latency.budget() summaries: judged on the alarm-change frames
+    only (measured: the worst alarm onset); the worst frame overall and the count of frames over the budget ride
+    along in the detail, not judged. Enforced when every part has a count (RTL + QEMU)."""
+    n_alarm = sum(len(x["alarm_frames"]) for x in lat)
+    worst_alarm = max((x["worst_alarm_frame"]["alarm_ms"] for x in lat if x["worst_alarm_frame"]), default=None)
+    worst_any = max((x["worst_frame"] for x in lat if x["worst_frame"]), key=lambda r: r["total_ms"], default=None)
+    return _check("latency_budget_ms", f"every alarm-state change: last pixel -> first ALERT_STATE copy at the HMI "
+                  f"<= {lat[0]['budget_ms']} ms ({n_alarm} alarm-change frame(s); other frames informational)",
+                  worst_alarm, all(x["within"] is not False for x in lat), "ms",
+                  enforced=all(x["complete"] for x in lat), alarm_frames=n_alarm,
+                  over_budget_alarm_frames=[a["frame"] for x in lat for a in x["alarm_frames"] if not a["within"]],
+                  worst_frame_overall=None if worst_any is None else
+                  {k: worst_any[k] for k in ("frame", "t_s", "total_ms", "what")},
+                  frames_over_budget=sum(x["frames_over_budget"] for x in lat))
+
+
 def build_summary(results: list[ChainResult]) -> dict[str, Any]:
     r0 = results[0]
     s = r0.spec
@@ -152,17 +169,7 @@ def build_summary(results: list[ChainResult]) -> dict[str, Any]:
                        None if codes[0] is None else float(max(c or 0 for c in codes)),
                        all(c == 0 for c in codes), "exit code"))
     lat = [t["latency"] for t in trials]
-    n_alarm = sum(len(x["alarm_frames"]) for x in lat)
-    worst_alarm = max((x["worst_alarm_frame"]["alarm_ms"] for x in lat if x["worst_alarm_frame"]), default=None)
-    worst_any = max((x["worst_frame"] for x in lat if x["worst_frame"]), key=lambda r: r["total_ms"], default=None)
-    crit.append(_check("latency_budget_ms", f"every alarm-state change: last pixel -> first ALERT_STATE copy at "
-                       f"the HMI <= {lat[0]['budget_ms']} ms ({n_alarm} alarm-change frame(s); other frames "
-                       "informational)", worst_alarm, all(x["within"] is not False for x in lat), "ms",
-                       enforced=all(x["complete"] for x in lat), alarm_frames=n_alarm,
-                       over_budget_alarm_frames=[a["frame"] for x in lat for a in x["alarm_frames"] if not a["within"]],
-                       worst_frame_overall=None if worst_any is None else
-                       {k: worst_any[k] for k in ("frame", "t_s", "total_ms", "what")},
-                       frames_over_budget=sum(x["frames_over_budget"] for x in lat)))
+    crit.append(latency_criterion(lat))
     onsets = [o for t in trials for o in t["onsets"]]
     return {
         "scenario": s.name, "passed": all_passed(crit), "criteria": [c.to_json() for c in crit],
