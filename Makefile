@@ -37,8 +37,8 @@ demo: setup  ## the main job: LVS scenario end to end (render, locate, pose, tra
 	$(PLATEFCW) demo --out $(BUILD)/demo
 
 .PHONY: cosim
-cosim: setup  ## LVS, LVM, LVD through RTL + firmware in QEMU + pty + HMI device, 1 trial each: build/cosim/summary.md
-	$(PLATEFCW) cosim lvs lvm lvd --fpga rtl --dsp qemu --trials 1 --report $(BUILD)/cosim
+cosim: setup  ## LVS, LVM, LVD through RTL + firmware in QEMU + pty + HMI device, 1 trial each, 3 at a time: build/cosim/summary.md
+	$(PLATEFCW) cosim lvs lvm lvd --fpga rtl --dsp qemu --trials 1 --jobs 3 --report $(BUILD)/cosim
 
 bench: setup  ## benchmarks: JSON + Markdown under build/bench, as ratios against baselines run side by side
 	mkdir -p $(BUILD)/bench

@@ -153,14 +153,22 @@ def run(args: argparse.Namespace) -> int:
     root = Path(args.report)
     specs = [(with_overrides(spec, trials=args.trials, camera=camera), faults) for spec, faults in loaded]
     digest = source_digest()
+    n = len(specs)
+    jobs = min(args.jobs or min(3, n), n)
+    if args.fpga == "rtl":  # once here: the scenarios' processes would all build the harness into one folder
+        from sim.rtl.engine import build_harness
+
+        build_harness()
+        if args.waves:
+            build_harness(waves=True)
     elfs: dict[str, Path] = {}
-    if args.dsp == "qemu":  # every scenario's firmware now, from the sources the golden twin was imported from
+    if args.dsp == "qemu" and jobs == 1:  # every scenario's firmware now, from the sources golden was imported from
         print(f"cosim: building the firmware for {', '.join(s.name for s, _ in specs)}", flush=True)
         for spec, _ in specs:
             elfs[spec.name] = D.build_target(spec_config(spec), D.COSIM_BUILD / spec.name)
+    # (a parallel run builds each scenario's firmware in its own process, which imports golden anew: the digests
+    # are then taken there, around the build, while the other scenarios are already running)
     built = source_digest()
-    n = len(specs)
-    jobs = min(args.jobs or min(3, n), n)
     slots = args.rtl_slots or os.cpu_count() or 2
     items = []
     for spec, faults in specs:
@@ -267,8 +275,16 @@ def _worker_init(events: Any, slots: Any, cores: Any) -> None:
 
 
 def _worker(spec: Any, opts: Any, folder: Path, digests: tuple[str, str]) -> dict[str, Any]:
-    from sim.cosim import chain
+    from dataclasses import replace
 
+    from sim.cosim import chain
+    from sim.cosim import dsp as D
+    from sim.fw.pipeline import spec_config
+
+    if opts.dsp == "qemu" and opts.elf is None:  # the scenario's firmware, from the sources golden came from here
+        d0 = chain.source_digest()
+        opts = replace(opts, elf=D.build_target(spec_config(spec), D.COSIM_BUILD / spec.name))
+        digests = (d0, chain.source_digest())
     if chain.PROGRESS_SINK is not None:
         chain.PROGRESS_SINK(spec.name, "start", 0)
     folder.mkdir(parents=True, exist_ok=True)
