@@ -258,6 +258,9 @@ def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], 
                     except BaseException as e:  # noqa: BLE001 -- raised below, once the others have ended
                         errors.append((name, e))
                         view.finished(name, f"  ERROR: {e}")
+        except BaseException:  # Ctrl-C (the workers get it too and close their QEMU): start no further scenario
+            ex.shutdown(wait=False, cancel_futures=True)
+            raise
         finally:
             view.drain(events)
             view.close()

@@ -15,14 +15,16 @@
   dsp_frame         the firmware: QEMU netduinoplus2 (DspQemu) or the host build (DspHost); FRAME_ACK and the
                     frame's HMI bytes
   relay_serial      those bytes through FaultInjector.serial into a real pty at the frame's scenario time plus
-                    its FPGA and firmware latency, 115200 baud (serial_link.SerialRelay), to the HMI device
+                    its FPGA latency, any wait for the firmware to finish earlier frames (one core) and its
+                    firmware time, 115200 baud (serial_link.SerialRelay), to the HMI device
   golden_only_run   the same frames through golden's FPGA side, the same packer and golden's bit-true DSP
                     twin (golden/fixed/app_q.py): the reference HMI byte stream, replayed to a device with the
                     same serial time model
 
 The FPGA stage runs in worker processes while the renderer goes on, and the DSP stage consumes their results
-in frame order in a thread, so rendering, RTL simulation and QEMU overlap. run_chain returns a ChainResult;
-sim/cosim/report.py writes the report.
+in frame order in a thread, so rendering, RTL simulation and QEMU overlap; QEMU is stopped while the DSP stage
+waits (DspQemu.pause) and pinned to one core (in a parallel run, a core it takes from DSP_CORES per frame).
+run_chain returns a ChainResult; sim/cosim/report.py writes the report.
 """
 
 from __future__ import annotations
@@ -76,6 +78,8 @@ class _SinkBar:
 
     def close(self) -> None:
         pass
+
+
 DSP_KINDS = ("qemu", "host", "twin")
 REPO = Path(__file__).resolve().parents[2]
 
@@ -559,6 +563,7 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
         td = time.perf_counter()
         if reset:
             dsp.reset()
+            state["dsp_free_s"] = -math.inf  # a fresh firmware has no frames queued
         chunk, ack = b"", None
         if job.rgb is None:
             send_ticks(job)
