@@ -353,9 +353,11 @@ class _Progress:
                       f"rendered{el}", file=self.out, flush=True)
 
     def finished(self, name: str, line: str) -> None:
-        if self.tty:
-            self.bars[name].set_description(f"{name:<{self.width}} done")
-            self.bars[name].refresh()
+        if self.tty:  # a scenario may end before its nominal frame count (the contact ends the trial)
+            b = self.bars[name]
+            b.total = b.n
+            b.set_description(f"{name:<{self.width}} done")
+            b.refresh()
         self.say(name, f"[{name}] {line.strip()}")
 
     def close(self) -> None:
