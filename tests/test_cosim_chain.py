@@ -73,6 +73,8 @@ def test_rtl_qemu_chain_hmi_bytes_and_records_equal_golden(rtl_qemu: tuple[Chain
     r, summary, out = rtl_qemu
     _check_chain(r, summary, out)
     assert r.dsp_exit == 0
+    # QEMU was stopped while the DSP stage waited for the RTL (SIGSTOP between frames) and still gave golden's bytes
+    assert r.timing["dsp_paused_s"] > 0
     assert r.pty is not None and r.pty.startswith("/dev/")
     lat = summary["latency"]
     assert lat["complete"] and lat["frames"] == 19
