@@ -73,6 +73,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--dsp-slots", type=positive_int, default=None,
                    help="QEMUs running at a time in a parallel run, each pinned to a core of its own, the others "
                         "paused (default: half the cores, at least 1)")
+    p.add_argument("--rtl-nice", type=int, default=None, metavar="N",
+                   help="nice value of the harness processes (default: 5 in a parallel run, so QEMU's latency-bound "
+                        "hand-offs come first on an idle host; 0 when other jobs load it, or one at a time)")
     p.add_argument("--rtl-workers", type=positive_int, default=None,
                    help="harness processes at a time per scenario (default: 2 with --dsp qemu, which is paused "
                         "while it waits for them; a parallel run: --rtl-slots)")
@@ -176,7 +179,8 @@ def run(args: argparse.Namespace) -> int:
         opts = ChainOptions(fpga=args.fpga, dsp=args.dsp, faults=faults + cli_faults, progress=not args.quiet,
                             waves=(out / "waves.fst").resolve() if args.waves else None,
                             rtl_workers=args.rtl_workers or (slots if jobs > 1 else 2),
-                            rtl_nice=RTL_NICE if jobs > 1 else 0, elf=elfs.get(spec.name))
+                            rtl_nice=args.rtl_nice if args.rtl_nice is not None else RTL_NICE if jobs > 1 else 0,
+                            elf=elfs.get(spec.name))
         items.append((spec, replace(opts), out))
     summaries = run_scenarios(items, (digest, built if args.dsp == "qemu" else digest), jobs=jobs, rtl_slots=slots,
                               dsp_slots=args.dsp_slots or max(1, (os.cpu_count() or 2) // 2), progress=not args.quiet)
