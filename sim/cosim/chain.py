@@ -182,6 +182,7 @@ class FpgaOut:
     stats: dict[str, int] | None = None
     state_diff: str | None = None  # the FPGA's state after the frame differs from golden's
     wall_s: float = 0.0
+    video: Any = None  # the engine's frame monitor status (VideoStatus); None: the packer uses golden's monitor
 
 
 @dataclass
@@ -271,17 +272,17 @@ class HlsSide:
         self.state = LocatorState()
 
     def submit(self, job: FrameJob, out: Put) -> None:
-        from sim.hls.engine import hls_records_bytes
+        from sim.hls.engine import hls_records_bytes, read_monitor
 
         fut: Future[FpgaOut] = Future()
         t0 = time.perf_counter()
-        if job.rgb is None or job.aborted:
+        if job.rgb is None or job.aborted:  # the C model takes whole frames: malformed lines never reach it
             fut.set_result(FpgaOut(None, []))
         else:
             wire, new = hls_records_bytes(job.rgb, None, self.state)
             self.state = new
             fut.set_result(FpgaOut(wire, _rois(job.rgb, wire), None, _state_diff(new, job.state_out),
-                                   time.perf_counter() - t0))
+                                   time.perf_counter() - t0, read_monitor()))
         out(job, fut)
 
     def flush(self, out: Put) -> None:
@@ -342,7 +343,7 @@ class RtlSide:
 
     def _run(self, jobs: list[FrameJob], waves: Path | None) -> list[FpgaOut]:
         from golden.locate.config import LocatorConfig
-        from sim.rtl.engine import Job, read_stats, run_jobs
+        from sim.rtl.engine import Job, read_monitor, read_stats, run_jobs
 
         t0 = time.perf_counter()
         d = Path(tempfile.mkdtemp(prefix=f"b{jobs[0].f.number:05d}_", dir=self.work))
@@ -376,10 +377,11 @@ class RtlSide:
                 wire = (x.out_dir / "records.bin").read_bytes()
                 s = read_stats(x.out_dir)
                 got = LocatorState(s["frame_count"], s["prev_mean"] if s["has_prev"] else None)
+                video = read_monitor(x.out_dir)
                 if j.aborted and not wire:  # aborted as golden's rule says: no records, nothing to cut
-                    outs.append(FpgaOut(None, [], s, _state_diff(got, j.state_out), wall))
+                    outs.append(FpgaOut(None, [], s, _state_diff(got, j.state_out), wall, video))
                     continue
-                outs.append(FpgaOut(wire, _rois(j.rgb, wire), s, _state_diff(got, j.state_out), wall))
+                outs.append(FpgaOut(wire, _rois(j.rgb, wire), s, _state_diff(got, j.state_out), wall, video))
             return outs
         finally:
             shutil.rmtree(d, ignore_errors=True)
@@ -568,7 +570,12 @@ def run_chain(spec: Any, opts: ChainOptions, trial: int = 0, *, work_dir: Path |
         if job.rgb is None:
             send_ticks(job)
         else:
-            video = FM.ABORTED_FRAME if job.aborted else f.video if fault_free else FM.monitor(job.rgb)
+            # golden's monitor on the delivered frame; the RTL and HLS engines bring their own (FRAME_END carries
+            # the engine's, a difference is a records-level failure of the frame)
+            want = FM.ABORTED_FRAME if job.aborted else f.video if fault_free else FM.monitor(job.rgb)
+            video = want if out.video is None else out.video
+            if video != want:
+                eq, diff = False, f"frame monitor: fpga {video}, golden {want}" + (f"; {diff}" if diff else "")
             fin = replace(f, records=out.records or b"", rois=out.rois, video=video)
             chunk, state["seq"] = P.pack_frame(fin, state["seq"], tick=tick)
             sent = injector.link(job.t_s, chunk)
