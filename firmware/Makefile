@@ -31,9 +31,10 @@ MCU       := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # -mgeneral-regs-only: with the hard-float ABI gcc otherwise spills integers to s-registers (vpush, vldr/vstr):
 # the FPU would then be part of the algorithm path (context saves in interrupts, an FPU that must be on)
 # TGT_EXTRA_CFLAGS (empty): e.g. the built-in app configuration of the QEMU pipeline test (sim/fw/pipeline.py)
-# -Os (flash) for every module but the per-candidate pixel loops: -Os would cost corners 14 % and charrow 11 % more
-# instructions, rank none (the bench's ROIs); the rest is per plate or per frame
-TGT_FAST := corners charrow
+# -Os (flash) for every module: the image must stay under 64 KB (with corners and charrow at -O2 it is 69.9 KB;
+# -O2 would save them ~14 % and ~11 % of their instructions). TGT_FAST lists modules built -O2 instead,
+# e.g. make firmware TGT_FAST="corners charrow" for a speed-first build over the flash budget
+TGT_FAST ?=
 TGT_OPT = $(if $(filter $(TGT_FAST),$(basename $(notdir $<))),-O2,-Os)
 TGT_CFLAGS := $(MCU) -mgeneral-regs-only -g -ffunction-sections -fdata-sections -ffreestanding -fstack-usage $(WARN) \
               $(INC) -I$(PORT) $(TGT_EXTRA_CFLAGS)
