@@ -1,5 +1,5 @@
 """Per-frame cost of the firmware's DSP pipeline on the Cortex-M4F, counted in QEMU (netduinoplus2,
--icount shift=0), against the budget (5 ms per frame at 168 MHz; flash < 64 KB, static RAM < 64 KB).
+-icount shift=0), against the budget (5 ms per frame at 168 MHz; flash < 64 KB, static RAM + worst-case stack < 64 KB).
 
 With -icount shift=0 every guest instruction takes 1 ns of virtual time and SysTick runs on the 168 MHz
 processor clock, so FRAME_ACK.cycles are 0.168 x the instructions executed. Reported: instructions and what
@@ -142,7 +142,12 @@ def run() -> dict[str, Any]:
             ("track + TTC + warn, per frame (4 candidates)", med("track_warn", four)),
             ("whole frame, 1 candidate (link parsing included)", med("total", one)),
             ("whole frame, 4 candidates (link parsing included)", med("total", four))]
-    size = json.loads((REPO / "build" / "fw" / "bench" / "total" / "stm32f405" / "size.json").read_text())
+    # the budget is the product image's (make firmware: no built-in configuration); the bench builds carry the
+    # scenario's preset configuration on top, shown beside it
+    from sim.fw.qemu import build_target
+    size = json.loads((build_target().parent / "size.json").read_text())
+    bench_size = json.loads((REPO / "build" / "fw" / "bench" / "total" / "stm32f405" / "size.json").read_text())
+    ram = size["ram_static_bytes"] + size["stack_max_bytes"]
     whole4 = rows[-1][1]
     return {
         "bench": "fw", "machine": "qemu netduinoplus2 (STM32F405), -icount shift=0", "scenario": spec.name,
@@ -152,8 +157,10 @@ def run() -> dict[str, Any]:
         "budget": {"frame_ms": BUDGET_MS, "frame_4_candidates_ms": ms(whole4),
                    "frame_ok": ms(whole4) <= BUDGET_MS, "flash_bytes": size["flash_bytes"],
                    "flash_budget": FLASH_BUDGET, "flash_ok": size["flash_bytes"] < FLASH_BUDGET,
-                   "ram_static_bytes": size["ram_static_bytes"], "ram_budget": RAM_BUDGET,
-                   "ram_ok": size["ram_static_bytes"] < RAM_BUDGET, "stack_bytes": size["stack_bytes"],
+                   "flash_bench_build_bytes": bench_size["flash_bytes"],
+                   "ram_static_bytes": size["ram_static_bytes"], "stack_max_bytes": size["stack_max_bytes"],
+                   "ram_bytes": ram, "ram_budget": RAM_BUDGET, "ram_ok": ram < RAM_BUDGET,
+                   "stack_bytes": size["stack_bytes"],
                    "sram_static_bytes": size["sram_static_bytes"], "ccm_bytes": size["ccm_bytes"]},
     }
 
@@ -169,14 +176,17 @@ def markdown(r: dict[str, Any]) -> str:
     ok = {True: "yes", False: "**no**"}
     lines += ["", "| budget | used | limit | within |", "|---|---|---|---|",
               f"| frame, 4 candidates | {b['frame_4_candidates_ms']} ms | {b['frame_ms']} ms | {ok[b['frame_ok']]} |",
-              f"| flash | {b['flash_bytes']} B | {b['flash_budget']} B | {ok[b['flash_ok']]} |",
-              f"| static RAM (SRAM {b['sram_static_bytes']} B + CCM {b['ccm_bytes']} B) | {b['ram_static_bytes']} B "
+              f"| flash (make firmware; the bench's preset builds {b['flash_bench_build_bytes']} B) "
+              f"| {b['flash_bytes']} B | {b['flash_budget']} B | {ok[b['flash_ok']]} |",
+              f"| RAM: static {b['ram_static_bytes']} B (SRAM {b['sram_static_bytes']} B + CCM {b['ccm_bytes']} B) "
+              f"+ worst-case stack {b['stack_max_bytes']} B | {b['ram_bytes']} B "
               f"| {b['ram_budget']} B | {ok[b['ram_ok']]} |", "",
               "Instructions from SysTick under -icount shift=0 (0.168 SysTick cycles per instruction); CPI 1 is a "
               "floor for the real part. Static RAM: the link buffer (LINK_MAX_PAYLOAD) and the one work area of "
-              "rank and corners (sized by LINK_ROI_MAX_PIXELS) are most of it; the stack (what SRAM has left, "
-              f"{b['stack_bytes']} B) is not counted. QEMU's netduinoplus2 does not model the CCM (an access "
-              "faults), so nothing is placed there.", ""]
+              "rank and corners (sized by LINK_ROI_MAX_PIXELS) are most of it; the stack bound is the deepest "
+              "call chain from -fstack-usage and the call graph plus an interrupt and a fault frame "
+              f"(sim/fw/size_report.py; SRAM leaves {b['stack_bytes']} B for it). QEMU's netduinoplus2 does not "
+              "model the CCM (an access faults), so nothing is placed there.", ""]
     return "\n".join(lines)
 
 
