@@ -31,6 +31,10 @@ BAUD = 115200
 BITS_PER_BYTE = 10  # 8N1: start bit, 8 data bits, stop bit
 TICK_S = 0.01  # the device's timers run at least this often in scenario time
 SLICE = 8  # bytes written to the pty before the device reads them
+# a pty that delivers nothing for this long is broken. Host time, so generous: the time model is scenario time,
+# and on a loaded host (three scenarios beside other jobs, load 7-10) one read has taken over 5 s (the old limit,
+# which was also checked after a read that had got every byte)
+PTY_TIMEOUT_S = 120.0
 
 
 def byte_time_s(baud: int = BAUD) -> float:
@@ -111,11 +115,12 @@ class SerialRelay:
             return part
         os.write(self.master, part)
         got = bytearray()
-        end = time.monotonic() + 5.0
+        end = time.monotonic() + PTY_TIMEOUT_S
         while len(got) < len(part):
             got += self.ser.read(len(part) - len(got))
-            if time.monotonic() > end:
-                raise RuntimeError(f"pty {self.port}: {len(got)} of {len(part)} bytes arrived within 5 s")
+            if len(got) < len(part) and time.monotonic() > end:
+                raise RuntimeError(f"pty {self.port}: {len(got)} of {len(part)} bytes arrived within "
+                                   f"{PTY_TIMEOUT_S:g} s")
         self._drain_back()
         return bytes(got)
 
