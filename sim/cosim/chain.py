@@ -332,6 +332,9 @@ class RtlSide:
             fut: Future[FpgaOut] = Future()
 
             def done(bf: Future[list[FpgaOut]], i: int = i, fut: Future[FpgaOut] = fut) -> None:
+                if bf.cancelled():  # the run ended early (close()): nobody waits for this frame any more
+                    fut.cancel()
+                    return
                 e = bf.exception()
                 if e is not None:
                     fut.set_exception(e)
