@@ -182,8 +182,10 @@ def run(args: argparse.Namespace) -> int:
                             rtl_nice=args.rtl_nice if args.rtl_nice is not None else RTL_NICE if jobs > 1 else 0,
                             elf=elfs.get(spec.name))
         items.append((spec, replace(opts), out))
+    errors: list[BaseException] = []
     summaries = run_scenarios(items, (digest, built if args.dsp == "qemu" else digest), jobs=jobs, rtl_slots=slots,
-                              dsp_slots=args.dsp_slots or max(1, (os.cpu_count() or 2) // 2), progress=not args.quiet)
+                              dsp_slots=args.dsp_slots or max(1, (os.cpu_count() or 2) // 2), progress=not args.quiet,
+                              errors=errors)
     root.mkdir(parents=True, exist_ok=True)
     # scenarios of earlier commands into the same DIR stay in the index and the combined summary
     old = json.loads((root / "index.json").read_text()) if (root / "index.json").is_file() else []
@@ -199,6 +201,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"report: {root}/summary.md, one folder per scenario; {len(summaries) - len(failed)} of "
           f"{len(summaries)} passed" + (f"; failed: {', '.join(failed)}" if failed else ""),
           file=sys.stderr if failed else sys.stdout)
+    if errors:  # the scenarios that ended are in the index and the summary; the first error ends the command
+        raise errors[0]
     return 1 if failed else 0
 
 
@@ -214,12 +218,13 @@ def _header(spec: Any, opts: Any) -> str:
 
 def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], *, jobs: int = 1,
                   rtl_slots: int = 2, dsp_slots: int = 1, progress: bool = True,
-                  out: TextIO | None = None) -> list[dict[str, Any]]:
+                  out: TextIO | None = None, errors: list[BaseException] | None = None) -> list[dict[str, Any]]:
     """Each (spec, ChainOptions, report folder) through cosim_scenario; the summaries in the order given.
     jobs > 1: that many scenarios at a time, each in its own process (spawned: its own QEMU, harness jobs, pty
     and HMI device), their harness processes sharing rtl_slots; every scenario's chain is the same as alone,
     so the results are those of jobs=1 (the timing fields apart). A scenario that fails with an error does not
-    stop the others; the first error is raised once all have ended."""
+    stop the others; the first error is raised once all have ended, or, given an `errors` list, appended to it
+    and the other scenarios' summaries returned (serial runs as before: an error ends the run)."""
     stream = out or sys.stdout
     if jobs <= 1 or len(items) <= 1:
         res = []
@@ -244,7 +249,7 @@ def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], 
     for spec, opts, _ in items:
         view.say(spec.name, _header(spec, opts))
     results: list[dict[str, Any] | None] = [None] * len(items)
-    errors: list[tuple[str, BaseException]] = []
+    failures: list[tuple[str, BaseException]] = []
     with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, initializer=_worker_init,
                              initargs=(events, slots, cores)) as ex:
         futs = {ex.submit(_worker, spec, opts, folder, digests): i for i, (spec, opts, folder) in enumerate(items)}
@@ -260,7 +265,7 @@ def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], 
                         results[i] = f.result()
                         view.finished(name, _line(results[i]))
                     except BaseException as e:  # noqa: BLE001 -- raised below, once the others have ended
-                        errors.append((name, e))
+                        failures.append((name, e))
                         view.finished(name, f"  ERROR: {e}")
         except BaseException:  # Ctrl-C (the workers get it too and close their QEMU): start no further scenario
             ex.shutdown(wait=False, cancel_futures=True)
@@ -268,8 +273,10 @@ def run_scenarios(items: list[tuple[Any, Any, Path]], digests: tuple[str, str], 
         finally:
             view.drain(events)
             view.close()
-    if errors:
-        raise errors[0][1]
+    if failures and errors is None:
+        raise failures[0][1]
+    if errors is not None:
+        errors += [e for _, e in failures]
     return [r for r in results if r is not None]
 
 
