@@ -42,7 +42,7 @@ typedef struct pfcw_charrow_stat {
 typedef struct pfcw_charrow_work {
     union {                                            /* never at the same time: */
         uint8_t img[PFCW_RANK_MAX_SEARCH_PIXELS];      /* the search image, */
-        uint32_t planes[PFCW_RANK_MAX_SEARCH_PIXELS / 4]; /* or its grey levels as 3 bit planes */
+        uint32_t planes[PFCW_RANK_MAX_SEARCH_PIXELS / 4]; /* or, where they fit, the thresholds' mask planes */
         uint16_t counts[PFCW_MAX_HEIGHT];              /* per-row counts of a band, for the median (before it) */
     } u;
     pfcw_charrow_stat_t stat[PFCW_RANK_MAX_LABELS + 1];
@@ -53,10 +53,10 @@ typedef struct pfcw_charrow_work {
                                                          * alternate) */
         struct {                                       /* then: character-like components, the kept ones */
             uint16_t blobs[PFCW_RANK_MAX_LABELS];
-            uint16_t tmp[PFCW_RANK_MAX_LABELS];        /* merge-sort buffer */
+            uint16_t tmp[PFCW_RANK_MAX_LABELS];        /* the largest ones (more than RANK_MAX_BLOBS) */
         } sel;
     } v;
-    uint32_t hist[256];                                /* a grey histogram, or the grey -> level code table */
+    uint32_t hist[256];                                /* a grey histogram, or grey -> mask bits (planes) */
 } pfcw_charrow_work_t;
 
 /* char_row of the ROI's grey around the box (x0, y0, x1, y1: ROI pixels, inclusive). rgb: the ROI's top-left

@@ -3,13 +3,15 @@
  * comparisons is an exact cross-multiplication here; medians of counts are halves, exact in rank_count (Q16);
  * percentiles are numpy's linear ones held in exact hundredths.
  *
- * Speed (the M4 runs it per candidate): the texture thirds are only measured when the whole box alone does not
- * reach MIN_TRANSITIONS (the maximum is only compared with it); histograms are read from the end nearer the rank
- * wanted and Otsu stops at the highest level; the search image is labelled at its (at most N_LEVELS) thresholds
- * from 3 bit planes of its grey level index (built once, in place), 32 pixels a word, and labelled in runs: a
- * run's ends come from the mask words (count trailing zeros), and it is joined with the runs of the row above
- * that touch it (8-connected). The results are the pixel-by-pixel labelling's: the same components, the same
- * provisional label count and the same order of roots (see label). */
+ * Speed (the M4 runs it per candidate; results byte for byte those of the straightforward code): the texture
+ * thirds are only measured when the whole box alone stays below MIN_TRANSITIONS (their maximum with it is only
+ * compared with that bar); band histograms note their occupied bins, so Otsu visits those alone, and leave the
+ * histogram cleared; percentiles scan from the end nearer the rank wanted. The search image (f = 1) is not
+ * stored: the mask planes of its (at most N_LEVELS) thresholds are built straight from the RGB, 32 pixels a
+ * word, and each threshold's dark and bright images are labelled together in one pass over the rows, in runs
+ * read off the mask words (count trailing zeros); a row equal to the one above only extends its runs. The
+ * labelling gives the pixel-by-pixel scan's components, provisional label counts and order of roots (see
+ * label). Block means (f > 1) and planes too large for the work area take the slower path through img. */
 #include "pfcw_charrow.h"
 
 #define I(c) ((int32_t)(c))
@@ -31,7 +33,10 @@ typedef struct {
 } src_t;
 
 /* (R + 2G + B) >> 2: golden.plate.rank._grey; the sum is below 2^10, so no rounding question. */
-static inline __attribute__((always_inline)) int32_t grey3(const uint8_t *p) { return (I(p[0]) + 2 * I(p[1]) + I(p[2])) >> 2; }
+static inline __attribute__((always_inline)) int32_t grey3(const uint8_t *p)
+{
+    return (I(p[0]) + 2 * I(p[1]) + I(p[2])) >> 2;
+}
 
 static inline __attribute__((always_inline)) const uint8_t *px_at(const src_t *s, int32_t x, int32_t y)
 {
@@ -134,7 +139,8 @@ static void middle_rows(int32_t h, int32_t *r0, int32_t *r1)
 /* ---- unsigned multi-limb products for the exact Otsu comparison (d^2 w0' w1' up to 2^152) ---- */
 
 /* out[0 .. na + nb) = a x b, little-endian 32-bit limbs. */
-__attribute__((noinline, cold)) static void mul_limbs(const uint32_t *a, int na, const uint32_t *b, int nb, uint32_t *out)
+__attribute__((noinline, cold)) static void mul_limbs(const uint32_t *a, int na, const uint32_t *b, int nb,
+                                                     uint32_t *out)
 {
     for (int i = 0; i < na + nb; i++) {
         out[i] = 0;
@@ -373,7 +379,8 @@ __attribute__((noinline)) static uint16_t find(pfcw_charrow_stat_t *st, uint16_t
 #define LAB_OFF (PFCW_CHARROW_MAX_SEGS + 1) /* a run's label, after its row's edges */
 
 /* A row's mask words (grey > t) from the search image, where the planes are not built. */
-__attribute__((noinline, cold)) static const uint32_t *grey_mask(const uint8_t *row, int32_t W, int32_t t, uint32_t *m)
+__attribute__((noinline, cold)) static const uint32_t *grey_mask(const uint8_t *row, int32_t W, int32_t t,
+                                                                 uint32_t *m)
 {
     for (int32_t x = 0; x < W; x += 32) {
         uint32_t gt = 0;
@@ -552,8 +559,8 @@ __attribute__((noinline)) static int32_t label(pfcw_charrow_work_t *wk, const ma
 /* The mask planes of the nt thresholds from the ROI's grey (search image at f = 1): plane k's row y is nw words at
  * planes[(k H + y) nw], bit x % 32 of word x / 32 set where grey(x, y) > thr[k]. code[v] holds the nt bits of
  * grey v 4 apart (bit 4 k: v > thr[k]), so 4 pixels gather into one word and each plane takes 4 bits from it. */
-__attribute__((noinline)) static void to_planes(const src_t *s, pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_t nw, const int32_t *thr,
-                      int32_t nt)
+__attribute__((noinline)) static void to_planes(const src_t *s, pfcw_charrow_work_t *wk, int32_t W, int32_t H,
+                                                int32_t nw, const int32_t *thr, int32_t nt)
 {
     uint32_t *code = wk->hist;
     int32_t v = 0;
@@ -778,7 +785,8 @@ static int32_t row_in_mask(pfcw_charrow_work_t *wk, int32_t W, int32_t H, int32_
 /* The search image when the mask planes are not built: the grey, or f x f block means rounded to nearest (cv2
  * INTER_AREA at an integer factor: halves up for f = 2, to even otherwise; sums < 2^8 f^2). Not the bench's case:
  * kept small. */
-__attribute__((noinline, cold)) static void search_image(const src_t *s, int32_t f, int32_t W, int32_t H, uint8_t *img)
+__attribute__((noinline, cold)) static void search_image(const src_t *s, int32_t f, int32_t W, int32_t H,
+                                                        uint8_t *img)
 {
     const int32_t area = f * f;
     for (int32_t y = 0; y < H; y++) {

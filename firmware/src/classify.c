@@ -70,7 +70,8 @@ _Static_assert(((int64_t)PFCW_CLASSIFY_V_LO_PM * (GRID_V - 1)) % GB == 0 &&
                    ((int64_t)PFCW_CLASSIFY_V_HI_PM - (int64_t)PFCW_CLASSIFY_V_LO_PM) % GB == 0 && DV % GB == 0,
                "GB divides the v grid");
 _Static_assert((DU / GA) * (DV / GB) < ((int64_t)1 << (31 - Q_POS)), "reduced quad denominator below 2^31");
-_Static_assert(Q_POS > 0 && MAX_BOX_PX << Q_POS <= MAX_COORD, "the reduced denominator is even; a box's corners in Q16");
+_Static_assert(Q_POS > 0 && MAX_BOX_PX << Q_POS <= MAX_COORD,
+               "the reduced denominator is even; a box's corners fit corners_coord");
 
 /* A rational's floor form: the value q den + r with 0 <= r < den, den = k 2^sh < 2^31. The grid numerators are
  * linear in the column and the row index, so a row's points and the rows' starts are stepped by adding such
@@ -447,11 +448,12 @@ pfcw_classify_status_t pfcw_classify_plate(const uint8_t *rgb, int32_t roi_x0, i
             for (int32_t i = 0; same && i < GRID_U; i++) same = x[i] == xs[(j & 1) ^ 1][i];
             if (!same) {
                 for (int k = 0; k < N_CLASSES; k++) rc[k] = 0, rrg[k] = 0, rbl[k] = 0;
-                int32_t last_off = -1, cls = 0;
+                size_t last_off = SIZE_MAX;
+                int32_t cls = 0;
                 uint32_t vrg = 0, vb = 0;
                 for (int32_t i = 0; i < GRID_U; i++) {
                     if ((uint32_t)x[i] >= (uint32_t)roi_w || (uint32_t)ys[i] >= (uint32_t)roi_h) continue;
-                    const int32_t o = ys[i] * stride + 3 * x[i];
+                    const size_t o = (size_t)ys[i] * (size_t)stride + 3 * (size_t)x[i];
                     if (o != last_off) {
                         const uint8_t *p = rgb + o;
                         cls = pixel_class(p[0], p[1], p[2]);
