@@ -47,8 +47,8 @@ static int32_t grey_at(const src_t *s, int32_t x, int32_t y) { return grey3(px_a
 
 static void clear_hist(uint32_t *hist)
 {
-    for (int32_t v = 0; v < 256; v++) {
-        hist[v] = 0;
+    for (int32_t v = 0; v < 256; v += 4) { /* four a step: -Os would not unroll it */
+        hist[v] = hist[v + 1] = hist[v + 2] = hist[v + 3] = 0;
     }
 }
 
