@@ -116,3 +116,16 @@ def test_label_table_overflow(tmp_path: Path) -> None:
 def test_manifest_sizes(suite: tuple[Path, dict]) -> None:
     root, manifest = suite
     assert json.loads((root / "manifest.json").read_text())["cases"]
+
+
+def test_no_taps_run_gives_only_records_and_stats(suite: tuple[Path, dict], tmp_path: Path) -> None:
+    """taps=False (what the co-simulation runs): the same records.bin and stats.txt as golden, no stage images."""
+    root, manifest = suite
+    small = {**manifest, "cases": [c for c in manifest["cases"] if c["width"] * c["height"] <= 320 * 240]}
+    assert small["cases"]
+    run_jobs(_jobs(root, tmp_path, small), taps=False)
+    for c in small["cases"]:
+        out = tmp_path / c["name"]
+        assert sorted(p.name for p in out.iterdir()) == ["records.bin", "stats.txt"], c["name"]
+        assert (out / "records.bin").read_bytes() == (root / c["name"] / "records.bin").read_bytes(), c["name"]
+        assert read_monitor(out) == monitor(_rgb(root, c)), c["name"]

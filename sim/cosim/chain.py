@@ -369,7 +369,7 @@ class RtlSide:
             if real:
                 with RTL_SLOTS if RTL_SLOTS is not None else contextlib.nullcontext():
                     _nice_thread(self.nice)  # the harness process inherits this thread's nice value
-                    run_jobs(real, waves=None if waves is None else str(waves))
+                    run_jobs(real, waves=None if waves is None else str(waves), taps=False)
             outs = []
             wall = (time.perf_counter() - t0) / max(1, len(real))
             for j, x in zip(jobs, rj, strict=True):

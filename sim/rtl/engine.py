@@ -106,8 +106,9 @@ class Job:
 
 
 def run_jobs(jobs: list[Job], max_width: int = 4096, idle: int = 0, bp: int = 0, seed: int = 1,
-             waves: str | None = None, timeout: float = 1200.0) -> str:
-    """Run every job through one harness process; returns the harness's stderr (its speed line)."""
+             waves: str | None = None, timeout: float = 1200.0, taps: bool = True) -> str:
+    """Run every job through one harness process; returns the harness's stderr (its speed line). taps=False:
+    each job's folder gets only records.bin and stats.txt (no stage images)."""
     exe = build_harness(max_width, waves=bool(waves) or None)
     for j in jobs:
         j.out_dir.mkdir(parents=True, exist_ok=True)
@@ -118,6 +119,8 @@ def run_jobs(jobs: list[Job], max_width: int = 4096, idle: int = 0, bp: int = 0,
         cmd = [str(exe), "--idle", str(idle), "--bp", str(bp), "--seed", str(seed)]
         if waves:
             cmd += ["--waves", waves]
+        if not taps:
+            cmd.append("--no-taps")
         res = subprocess.run([*cmd, jobfile], capture_output=True, text=True, timeout=timeout)
     finally:
         os.unlink(jobfile)

@@ -1,7 +1,8 @@
 // File-driven Verilator harness for rtl/pl_top.v: whole frames from the vector files, stage taps and the
 // record stream out in the vector formats (docs/vectors.md).
 //
-// usage: harness [--idle PERCENT] [--bp PERCENT] [--seed N] [--waves FILE] JOBFILE
+// usage: harness [--idle PERCENT] [--bp PERCENT] [--seed N] [--waves FILE] [--no-taps] JOBFILE
+// --no-taps: only records.bin and stats.txt (the co-simulation reads nothing else; saves ~7 % of the CPU)
 // JOBFILE: one frame per line:
 //   INPUT.rgb OUTDIR W H FRAME_NUMBER HAS_PREV PREV_MEAN WORD0 .. WORD13 [lines=N0,N1,...]
 // lines=: the camera's line packets instead of H lines of W pixels (malformed video, sim/cosim/faults.py): packet
@@ -109,6 +110,7 @@ static uint32_t bus_read(uint8_t addr) {
 int main(int argc, char** argv) {
     Verilated::commandArgs(argc, argv);
     int idle = 0, bp = 0;
+    bool taps = true;
     const char* waves = nullptr;
     const char* jobfile = nullptr;
     for (int i = 1; i < argc; i++) {
@@ -116,10 +118,11 @@ int main(int argc, char** argv) {
         else if (!strcmp(argv[i], "--bp") && i + 1 < argc) bp = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--seed") && i + 1 < argc) lcg_state = (uint32_t)atoi(argv[++i]);
         else if (!strcmp(argv[i], "--waves") && i + 1 < argc) waves = argv[++i];
+        else if (!strcmp(argv[i], "--no-taps")) taps = false;
         else if (argv[i][0] != '+') jobfile = argv[i];
     }
     if (!jobfile) {
-        fprintf(stderr, "usage: harness [--idle P] [--bp P] [--seed N] [--waves FILE] JOBFILE\n");
+        fprintf(stderr, "usage: harness [--idle P] [--bp P] [--seed N] [--waves FILE] [--no-taps] JOBFILE\n");
         return 2;
     }
     top = new Vpl_top;
@@ -220,7 +223,7 @@ int main(int argc, char** argv) {
             top->eval();
             // sample the taps and handshakes before the edge
             bool acc = top->s_axis_tvalid && top->s_axis_tready;
-            if (top->t_ce) {
+            if (taps && top->t_ce) {
                 if (top->t_in0) {
                     grey.set(top->t_x0, top->t_y0, top->t_grey);
                     for (int c = 0; c < 4; c++) col[c].set(top->t_x0, top->t_y0, (top->t_colours >> c) & 1);
@@ -259,15 +262,17 @@ int main(int argc, char** argv) {
         const uint32_t monitor_word = bus_read((uint8_t)PFCW_REG_MONITOR_OFFSET);
         const uint32_t signature_word = bus_read((uint8_t)PFCW_REG_SIGNATURE_OFFSET);
         std::string o = outdir + "/";
-        write_pgm(o + "grey.pgm", grey);
-        write_pgm(o + "edge.pgm", edge);
-        const char* cn[4] = {"blue", "yellow", "green", "white"};
-        for (int c = 0; c < 4; c++) write_pbm(o + "colour_" + cn[c] + ".pbm", col[c]);
-        write_pbm(o + "plate_colour.pbm", plate);
-        write_pbm(o + "edge_bin.pbm", ebin);
-        write_pbm(o + "closed.pbm", closed);
-        write_pbm(o + "opened.pbm", opened);
-        write_pbm(o + "candidate.pbm", cand);
+        if (taps) {
+            write_pgm(o + "grey.pgm", grey);
+            write_pgm(o + "edge.pgm", edge);
+            const char* cn[4] = {"blue", "yellow", "green", "white"};
+            for (int c = 0; c < 4; c++) write_pbm(o + "colour_" + cn[c] + ".pbm", col[c]);
+            write_pbm(o + "plate_colour.pbm", plate);
+            write_pbm(o + "edge_bin.pbm", ebin);
+            write_pbm(o + "closed.pbm", closed);
+            write_pbm(o + "opened.pbm", opened);
+            write_pbm(o + "candidate.pbm", cand);
+        }
         {
             std::ofstream f(o + "records.bin", std::ios::binary);
             f.write((const char*)rec.data(), rec.size());
