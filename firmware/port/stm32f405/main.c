@@ -1,5 +1,5 @@
-/* The STM32F405 main loop: USART1 bytes (FPGA link) -> pfcw_app -> USART2 (HMI) and USART1 (replies). Polled:
- * bytes are gathered into a chunk until a delimiter, CHUNK bytes or 1 ms of quiet, so that the app sees frames
+/* The STM32F405 main loop: USART1 bytes (FPGA link, received by interrupt into a ring) -> pfcw_app -> USART2
+ * (HMI) and USART1 (replies); it sleeps while there is nothing to do. Bytes are gathered into a chunk until a delimiter, CHUNK bytes or 1 ms of quiet, so that the app sees frames
  * in few calls and its cycle count (SysTick) measures the app, not the waiting. */
 #include "pfcw_app.h"
 #include "port.h"
@@ -47,6 +47,7 @@ int main(void)
     pfcw_usart_init(PFCW_USART1, 84000000u, BAUD);
     pfcw_usart_init(PFCW_USART2, 42000000u, BAUD);
     pfcw_app_init(&app, (uint8_t)PFCW_HMI_PROFILE_PAPER, pfcw_port_cycles);
+    pfcw_rx_start();
     drain(); /* READY: the receiver is on, the host may send */
 
     uint32_t n = 0;
@@ -54,8 +55,8 @@ int main(void)
     uint32_t last_tick = last_rx - 1u;
     int flushed = 0;
     for (;;) {
-        if (pfcw_usart_rx_ready(PFCW_USART1)) {
-            uint8_t b = pfcw_usart_read(PFCW_USART1);
+        if (pfcw_rx_tail != pfcw_rx_head) {
+            const uint8_t b = pfcw_rx_take();
             chunk[n++] = b;
             last_rx = pfcw_port_ms();
             if (b == 0x00u || n == CHUNK) {
@@ -84,6 +85,7 @@ int main(void)
                 drain();
             }
         }
+        pfcw_rx_wait(); /* the next byte or the next SysTick */
     }
     pfcw_port_exit(app.selftest);
 }

@@ -19,12 +19,17 @@
 #define USART_DR 0x04u
 #define USART_BRR 0x08u
 #define USART_CR1 0x0Cu
+#define USART_CR3 0x14u
 #define SR_RXNE (1u << 5)
 #define SR_TXE (1u << 7)
 #define SR_TC (1u << 6)
 #define CR1_UE (1u << 13)
 #define CR1_TE (1u << 3)
 #define CR1_RE (1u << 2)
+#define CR1_RXNEIE (1u << 5)
+#define NVIC_ISER1 0xE000E104u
+#define NVIC_ICER1 0xE000E184u
+#define USART1_BIT (1u << (PFCW_USART1_IRQ - 32u))
 
 static volatile uint32_t ms_ticks;
 
@@ -99,14 +104,58 @@ void pfcw_usart_init(uint32_t base, uint32_t pclk_hz, uint32_t baud)
     PFCW_REG(base + USART_CR1) = CR1_UE | CR1_TE | CR1_RE;
 }
 
-int pfcw_usart_rx_ready(uint32_t base)
+/* USART1 receives by interrupt into a 256-byte ring (uint8_t indices wrap with it): the main loop is busy
+ * with a frame for milliseconds, longer than a byte time, and sleeps (WFI) while the ring is empty. When the
+ * ring is full the handler leaves the byte in DR and masks the interrupt in the NVIC (QEMU's USART model does
+ * not lower its line when RXNEIE is cleared): with RTS flow control (CR3 RTSE) the sender waits, nothing is
+ * lost; pfcw_rx_take unmasks it again and the waiting byte raises it at once. (Polling instead would lose bytes on a
+ * board, and in QEMU it cost twice the host CPU a byte: the spinning vCPU contends with QEMU's I/O thread.) */
+#define CR3_RTSE (1u << 8)
+volatile uint8_t pfcw_rx_ring[256];
+volatile uint8_t pfcw_rx_head;
+uint8_t pfcw_rx_tail;
+static volatile uint8_t rx_held;
+
+void pfcw_usart1_handler(void)
 {
-    return (PFCW_REG(base + USART_SR) & SR_RXNE) != 0;
+    if (!(PFCW_REG(PFCW_USART1 + USART_SR) & SR_RXNE)) { /* not a byte (QEMU's model raises the line on */
+        return;                                          /* sending too): DR would give the last one again */
+    }
+    const uint8_t h = pfcw_rx_head;
+    if ((uint8_t)(h + 1u) == pfcw_rx_tail) {
+        PFCW_REG(NVIC_ICER1) = USART1_BIT;
+        rx_held = 1;
+        return;
+    }
+    pfcw_rx_ring[h] = (uint8_t)PFCW_REG(PFCW_USART1 + USART_DR); /* reading DR clears RXNE */
+    pfcw_rx_head = (uint8_t)(h + 1u);
 }
 
-uint8_t pfcw_usart_read(uint32_t base)
+uint8_t pfcw_rx_take(void)
 {
-    return (uint8_t)(PFCW_REG(base + USART_DR) & 0xFFu);
+    const uint8_t b = pfcw_rx_ring[pfcw_rx_tail++];
+    if (rx_held) {
+        rx_held = 0;
+        PFCW_REG(NVIC_ISER1) = USART1_BIT;
+    }
+    return b;
+}
+
+void pfcw_rx_start(void)
+{
+    PFCW_REG(PFCW_USART1 + USART_CR3) |= CR3_RTSE;
+    PFCW_REG(PFCW_USART1 + USART_CR1) |= CR1_RXNEIE;
+    PFCW_REG(NVIC_ISER1) = USART1_BIT;
+}
+
+void pfcw_rx_wait(void)
+{
+    /* with interrupts masked a byte between the test and WFI still ends the WFI (it is pending) */
+    __asm volatile("cpsid i" ::: "memory");
+    if (pfcw_rx_tail == pfcw_rx_head) {
+        __asm volatile("wfi" ::: "memory");
+    }
+    __asm volatile("cpsie i" ::: "memory");
 }
 
 void pfcw_usart_write(uint32_t base, const uint8_t *p, uint32_t n)

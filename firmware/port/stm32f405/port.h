@@ -25,8 +25,16 @@ uint32_t pfcw_port_ms(void);
 uint32_t pfcw_port_cycles(void);
 
 void pfcw_usart_init(uint32_t base, uint32_t pclk_hz, uint32_t baud);
-int pfcw_usart_rx_ready(uint32_t base);
-uint8_t pfcw_usart_read(uint32_t base);
+#define PFCW_USART1_IRQ 37u
+
+/* USART1 receive ring, filled by pfcw_usart1_handler: bytes pfcw_rx_tail .. pfcw_rx_head - 1 (mod 256) */
+extern volatile uint8_t pfcw_rx_ring[256];
+extern volatile uint8_t pfcw_rx_head;
+extern uint8_t pfcw_rx_tail;
+void pfcw_usart1_handler(void);
+uint8_t pfcw_rx_take(void);               /* the oldest byte; only when pfcw_rx_tail != pfcw_rx_head */
+void pfcw_rx_start(void);                 /* RTS flow control and the RXNE interrupt on */
+void pfcw_rx_wait(void);                  /* sleep until an interrupt unless the ring has bytes */
 void pfcw_usart_write(uint32_t base, const uint8_t *p, uint32_t n);
 
 /* SYS_EXIT_EXTENDED: QEMU (-semihosting-config enable=on) exits with this code; on a board without a

@@ -1,22 +1,14 @@
-/* Cortex-M4F start-up for the STM32F405: vector table, reset handler (copy .data, zero .bss, FPU on, C runtime
- * init, main), fault handlers that end a QEMU run with a distinct semihosting exit code. */
+/* Cortex-M4F start-up for the STM32F405: vector table, reset handler (copy .data, zero .bss, FPU on, main), fault handlers that end a QEMU run with a distinct semihosting exit code. */
 #include <stdint.h>
 
 #include "port.h"
 
 extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _estack;
-extern void __libc_init_array(void);
 int main(void);
 
 void pfcw_reset_handler(void);
 void pfcw_default_handler(void);
 void pfcw_hardfault_handler(void);
-
-/* -nostartfiles: newlib's __libc_init_array calls these; there is nothing to run in them */
-void _init(void);
-void _fini(void);
-void _init(void) {}
-void _fini(void) {}
 
 void pfcw_reset_handler(void)
 {
@@ -29,7 +21,7 @@ void pfcw_reset_handler(void)
     /* CP10/CP11 full access: the hard-float ABI may save FP registers even in integer code's callers */
     PFCW_REG(0xE000ED88u) |= (0xFu << 20);
     __asm volatile("dsb\n isb" ::: "memory");
-    __libc_init_array();
+    /* no __libc_init_array: C11 code has no constructors (the linker script asserts the init arrays empty) */
     (void)main();
     pfcw_port_exit(PFCW_PORT_EXIT_MAIN_RETURNED);
 }
@@ -46,7 +38,7 @@ void pfcw_hardfault_handler(void)
 
 typedef void (*vector_t)(void);
 
-/* 16 system exceptions and the 82 interrupts of the STM32F405; only SysTick is used */
+/* 16 system exceptions and the 82 interrupts of the STM32F405; SysTick and USART1 are used */
 __attribute__((section(".isr_vector"), used)) static const vector_t vectors[16 + 82] = {
     [0] = (vector_t)(uintptr_t)&_estack,
     [1] = pfcw_reset_handler,
@@ -59,5 +51,7 @@ __attribute__((section(".isr_vector"), used)) static const vector_t vectors[16 +
     [12] = pfcw_default_handler,  /* DebugMon */
     [14] = pfcw_default_handler,  /* PendSV */
     [15] = pfcw_systick_handler,
-    [16 ... 97] = pfcw_default_handler,
+    [16 ... 16 + PFCW_USART1_IRQ - 1] = pfcw_default_handler,
+    [16 + PFCW_USART1_IRQ] = pfcw_usart1_handler,
+    [16 + PFCW_USART1_IRQ + 1 ... 97] = pfcw_default_handler,
 };

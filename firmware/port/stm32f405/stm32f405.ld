@@ -49,5 +49,7 @@ SECTIONS
         _ebss = .;
     } > RAM
 
+    ASSERT(__preinit_array_end == __preinit_array_start && __init_array_end == __init_array_start,
+           "constructors in the image: the reset handler runs none (startup.c)")
     ASSERT(_ebss + _min_stack <= _estack, "static RAM leaves less than _min_stack for the stack")
 }
