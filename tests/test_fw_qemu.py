@@ -13,6 +13,7 @@ same candidates reach pose, fewer bytes), and sends the twin's HMI bytes; the wa
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -80,6 +81,29 @@ def test_qemu_round_trip_equals_twin() -> None:
     assert len(acks) == 45 and all(a["cycles"] > 0 for a in acks)
     kinds = [f.msg.TYPE for f in FrameDecoder().feed(hmi)]  # type: ignore[union-attr]
     assert kinds[0] == protocol.MsgType.CONFIG and protocol.MsgType.ALERT_STATE in kinds
+
+
+def test_qemu_receiver_loses_no_byte_while_the_app_is_busy(tmp_path: Path) -> None:
+    """USART1 is received by interrupt into a 256-byte ring. A test build whose main loop stalls 20 ms after
+    each chunk it hands the app (PFCW_PORT_TEST_RX_STALL_MS), with all frames sent at once: some 600 bytes come
+    in a stall, more than the ring holds. A full ring leaves the byte in the USART (RTS holds the sender) until
+    the main loop takes one: the twin's replies and HMI bytes, no receive error. (Dropping the byte instead
+    fails here: rx_errors and the FRAME_ACKs differ.)"""
+    r = qemu.make_target("target", build=tmp_path, extra_cflags="-DPFCW_PORT_TEST_RX_STALL_MS=20")
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    frames = linkgen.random_frames(24, 4, width=320, height=240, max_records=4, max_rois=4, max_box=(60, 20))
+    chunks, seq = _ticked(linkgen.chunks(frames)[0])
+    assert sum(map(len, chunks)) > 20 * 256
+    with qemu.QemuFirmware(tmp_path / "stm32f405" / "pfcw.elf", build=False) as q:
+        q.wait_ready()
+        q.send_frames(chunks, window=len(chunks))
+        assert q.stop(seq) == 0
+        hmi, replies = q.hmi_bytes(), q.replies()
+    want_hmi, want_replies = twin_run(chunks)
+    assert hmi == want_hmi, first_diff(hmi, want_hmi)
+    assert [_no_cycles(r) for r in replies] == [_no_cycles(r) for r in want_replies]
+    acks = [r[2] for r in replies if r is not None and r[0] == L.T_FRAME_ACK]
+    assert len(acks) == 4 and all(a["rx_errors"] == 0 for a in acks)
 
 
 def test_qemu_corrupted_link_counts_errors_like_the_twin() -> None:

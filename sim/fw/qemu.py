@@ -39,15 +39,19 @@ def tools_missing() -> list[str]:
     return [t for t in ("qemu-system-arm", "arm-none-eabi-gcc") if shutil.which(t) is None]
 
 
-def make_target(goal: str = "target") -> subprocess.CompletedProcess[str]:
+def make_target(goal: str = "target", build: Path | None = None,
+                extra_cflags: str = "") -> subprocess.CompletedProcess[str]:
     """`make -C firmware <goal>` for the target build, one builder at a time (pytest -n 2 runs the QEMU and the
-    no-float tests side by side, and both build into build/fw/stm32f405)."""
+    no-float tests side by side, and both build into build/fw/stm32f405); build: another BUILD folder (its ELF
+    is build/stm32f405/pfcw.elf), extra_cflags: TGT_EXTRA_CFLAGS (test builds)."""
     lock_path = REPO / "build" / "fw" / "stm32f405.lock"
     lock_path.parent.mkdir(parents=True, exist_ok=True)
+    cmd = ["make", "-C", str(REPO / "firmware"), f"BUILD={build or REPO / 'build' / 'fw'}", goal]
+    if extra_cflags:
+        cmd.insert(-1, f"TGT_EXTRA_CFLAGS={extra_cflags}")
     with open(lock_path, "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        return subprocess.run(["make", "-C", str(REPO / "firmware"), f"BUILD={REPO / 'build' / 'fw'}", goal],
-                              capture_output=True, text=True, check=False)
+        return subprocess.run(cmd, capture_output=True, text=True, check=False)
 
 
 def build_target() -> Path:

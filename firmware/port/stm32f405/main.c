@@ -36,6 +36,11 @@ static int flush(uint32_t n)
         if (ev == PFCW_APP_EVENT_STOP) {
             return 1;
         }
+#ifdef PFCW_PORT_TEST_RX_STALL_MS
+        /* test builds only (tests/test_fw_qemu.py): an app this slow a chunk lets the receive ring fill up */
+        for (uint32_t t0 = pfcw_port_ms(); pfcw_port_ms() - t0 < PFCW_PORT_TEST_RX_STALL_MS;) {
+        }
+#endif
     }
     return 0;
 }
