@@ -8,7 +8,7 @@ with the scenario's preset) or the host build (libpfcw through ctypes), behind o
     dsp.reset()                      a cold start (the fault dsp_reset): a fresh QEMU or a fresh app state
     dsp.pin(core)                    QEMU's threads on one core (QEMU only; a parallel run hands cores out)
     dsp.pause()                      nothing to send for a while (waiting for the FPGA stage): QEMU is stopped
-                                     (SIGSTOP) so its busy-polling vCPU gives the core to the RTL; the next
+                                     (SIGSTOP) so its SysTick wake-ups leave the core to the RTL; the next
                                      send/stop/reset resumes it (host: nothing to do)
     dsp.stop()                       STOP; returns the exit code (host: 0)
 
@@ -172,7 +172,7 @@ def boost_io_thread(pid: int, nice: int = -5) -> bool:
     """Raise the priority of QEMU's main thread (its I/O loop; on Linux a nice value is per thread, and the
     main thread's id is the pid) when allowed. The emulated USART takes one byte per main-loop wake-up, so on a
     loaded host the link runs at the pace that thread gets scheduled; it sleeps between bytes, so this costs
-    others little. The vCPU thread (busy polling the USART) keeps its nice value. False when not permitted."""
+    others little. The vCPU thread keeps its nice value. False when not permitted."""
     import os
 
     try:
@@ -222,11 +222,11 @@ class DspQemu:
 
     def pin(self, core: int) -> bool:
         """Both of QEMU's threads (the I/O loop and the vCPU) on one core. Every link byte is a hand-off
-        between them (the I/O thread puts it in the USART's one-byte register, the polling vCPU takes it): on one
+        between them (the I/O thread puts it in the USART's one-byte register, the vCPU's interrupt takes it): on one
         core a hand-off is a local wake-up (the I/O thread, sleeping between bytes and at a higher priority,
         preempts the vCPU at once) instead of a cross-core one, and QEMU takes at most that core. Measured here
-        at a load of 5 (12 frames, 257 kB, 3 runs each): 12-17 kB/s and 48 us of QEMU CPU a byte against
-        10-13 kB/s and 55-66 us unpinned. False when not permitted."""
+        at a load of 5 with the polling firmware of the time (12 frames, 257 kB, 3 runs each): 12-17 kB/s and 48 us
+        of QEMU CPU a byte against 10-13 kB/s and 55-66 us unpinned. False when not permitted."""
         self.core = core
         if self.q is None or self.q.proc.poll() is not None:
             return False
@@ -239,8 +239,8 @@ class DspQemu:
         return True
 
     def pause(self) -> None:
-        """Stop QEMU (SIGSTOP) while the chain has nothing for it. The firmware polls its USART, so an idle QEMU
-        keeps its vCPU thread busy (and its I/O thread waking): most of a core, taken from the RTL harness the
+        """Stop QEMU (SIGSTOP) while the chain has nothing for it. The firmware sleeps in WFI when idle, but QEMU
+        still wakes for its SysTick every ms of guest time; stopped, it takes nothing from the RTL harness the
         DSP stage is waiting for. Only between frames, when every byte sent was taken and answered (send()
         returns after the FRAME_ACK and the frame's HMI bytes), so nothing is in flight. The guest cannot tell:
         with -icount its clock is its instruction count, and the app's clock is the link's TICK time."""

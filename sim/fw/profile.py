@@ -4,7 +4,7 @@ exec,nochain`, so every logged TB is one guest instruction; the log's program co
 (the ELF's symbol table) over the frames asked for.
 
 A frame's window runs from one entry of pfcw_app_process_frame to the next: that frame's pipeline plus the next
-frame's link parsing, so the link bytes are counted once a frame on average. Idle polling in the port's main
+frame's link parsing, so the link bytes are counted once a frame on average. The port's idle main
 loop is shown apart (`port idle`) and left out of the per-frame figures.
 
     python -m sim.fw.profile                       # frames 30-41 (four candidates), top 40 functions
