@@ -4,8 +4,9 @@ exec,nochain`, so every logged TB is one guest instruction; the log's program co
 (the ELF's symbol table) over the frames asked for.
 
 A frame's window runs from one entry of pfcw_app_process_frame to the next: that frame's pipeline plus the next
-frame's link parsing, so the link bytes are counted once a frame on average. The port's idle main
-loop is shown apart (`port idle`) and left out of the per-frame figures.
+frame's link parsing, so the link bytes are counted once a frame on average. The port (the idle
+main loop and the USART transport: the receive interrupt and ring) is shown apart and left out of the
+per-frame figures.
 
     python -m sim.fw.profile                       # frames 30-41 (four candidates), top 40 functions
     python -m sim.fw.profile --frames 10-23 --top 60 --json build/bench/fw-profile.json
@@ -29,8 +30,10 @@ from sim.fw import bench, pipeline
 from sim.fw import qemu as Q
 
 REPO = Path(__file__).resolve().parents[2]
-PORT_IDLE = {"main", "pfcw_port_clock_init", "pfcw_usart_rx_ready", "pfcw_usart_read", "pfcw_port_ms",
-             "pfcw_usart_write", "pfcw_port_cycles", "pfcw_systick_handler"}
+# the port: the idle main loop and the USART transport (the link's receive interrupt and ring: a stand-in for
+# the board's FPGA link, which would not cost a dozen instructions a byte), not the DSP's per-frame work
+PORT_IDLE = {"main", "pfcw_port_clock_init", "pfcw_usart1_handler", "pfcw_rx_take", "pfcw_rx_wait", "pfcw_rx_irq",
+             "pfcw_port_ms", "pfcw_usart_write", "pfcw_port_cycles", "pfcw_systick_handler"}
 
 
 def symbols(elf: Path) -> tuple[list[int], list[tuple[int, int, str]]]:
@@ -122,7 +125,7 @@ def main(argv: list[str] | None = None) -> None:
     work_fns = {k: v for k, v in per_fn.items() if k not in PORT_IDLE}
     total = sum(work_fns.values())
     print(f"frames {lo}-{hi}: {total / n:,.0f} instructions a frame ({total / n / 168e3:.3f} ms at 168 MHz, CPI 1);"
-          f" port idle {idle / n:,.0f} a frame, not counted")
+          f" port (USART transport, idle loop) {idle / n:,.0f} a frame, not counted")
     print(f"{'per frame':>12} {'share':>6}  function")
     for k, v in sorted(work_fns.items(), key=lambda kv: -kv[1])[:a.top]:
         print(f"{v / n:12,.0f} {100 * v / total:5.1f}%  {k}")

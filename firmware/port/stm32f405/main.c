@@ -1,6 +1,8 @@
 /* The STM32F405 main loop: USART1 bytes (FPGA link, received by interrupt into a ring) -> pfcw_app -> USART2
- * (HMI) and USART1 (replies); it sleeps while there is nothing to do. Bytes are gathered into a chunk until a delimiter, CHUNK bytes or 1 ms of quiet, so that the app sees frames
- * in few calls and its cycle count (SysTick) measures the app, not the waiting. */
+ * (HMI) and USART1 (replies); it sleeps while there is nothing to do. Bytes are gathered into a chunk until a
+ * delimiter, CHUNK bytes or 1 ms of quiet, so that the app sees frames in few calls. The app runs with the
+ * receive interrupt masked, so that its cycle counts (FRAME_ACK, SysTick) are its own work, not the next bytes'
+ * interrupts; a byte waits in the USART meanwhile (RTS holds the sender, for at most a frame's work). */
 #include "pfcw_app.h"
 #include "port.h"
 
@@ -30,7 +32,9 @@ static int flush(uint32_t n)
     uint32_t pos = 0;
     while (pos < n) {
         uint32_t used = 0;
+        pfcw_rx_irq(0);
         pfcw_app_event_t ev = pfcw_app_rx(&app, chunk + pos, n - pos, pfcw_port_ms(), &used);
+        pfcw_rx_irq(1);
         pos += used;
         drain();
         if (ev == PFCW_APP_EVENT_STOP) {
@@ -86,7 +90,10 @@ int main(void)
         if (now != last_tick || flushed) {
             last_tick = now;
             flushed = 0;
-            if (pfcw_app_tick(&app, now) == PFCW_APP_EVENT_FRAME) {
+            pfcw_rx_irq(0);
+            const pfcw_app_event_t ev = pfcw_app_tick(&app, now);
+            pfcw_rx_irq(1);
+            if (ev == PFCW_APP_EVENT_FRAME) {
                 drain();
             }
         }

@@ -141,6 +141,11 @@ uint8_t pfcw_rx_take(void)
     return b;
 }
 
+void pfcw_rx_irq(int on)
+{
+    PFCW_REG(on ? NVIC_ISER1 : NVIC_ICER1) = USART1_BIT; /* on with the ring full: the handler masks it again */
+}
+
 void pfcw_rx_start(void)
 {
     PFCW_REG(PFCW_USART1 + USART_CR3) |= CR3_RTSE;

@@ -34,6 +34,7 @@ extern uint8_t pfcw_rx_tail;
 void pfcw_usart1_handler(void);
 uint8_t pfcw_rx_take(void);               /* the oldest byte; only when pfcw_rx_tail != pfcw_rx_head */
 void pfcw_rx_start(void);                 /* RTS flow control and the RXNE interrupt on */
+void pfcw_rx_irq(int on);                 /* unmask / mask the receive interrupt in the NVIC */
 void pfcw_rx_wait(void);                  /* sleep until an interrupt unless the ring has bytes */
 void pfcw_usart_write(uint32_t base, const uint8_t *p, uint32_t n);
 
