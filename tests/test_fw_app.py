@@ -446,6 +446,42 @@ def test_with_ticks_the_heartbeats_keep_their_time_through_a_dropout_before_the_
                for _, u in sent) >= 3  # the dropout's heartbeats
 
 
+def test_on_the_port_clock_the_heartbeats_keep_their_time_through_a_dropout_too() -> None:
+    """A board sends no TICK: the local clock is the port's (SysTick ms), and the main loop calls pfcw_app_tick
+    every ms. A dropout (no frame for 10 frame periods, the port ticking every 10 ms meanwhile) must not leave
+    the line silent until the watchdog trips either: heartbeats within one tick call of their time, no gap of
+    HMI_LINE_SILENCE_MS; C and twin equal at every step."""
+    frames = _plain_frames(41, 40)
+    kept = [f for f in frames if not 20 <= f.number < 30]
+    t0 = frames[0].time_ms
+    sched: list[tuple[int, bytes | None]] = []
+    for (now, chunk), f_next in zip(per_frame(kept), [*kept[1:], None], strict=True):
+        sched.append((now, chunk))
+        end = f_next.time_ms - t0 if f_next is not None else now + 100
+        sched += [(u, None) for u in range(now + 10, end, 10)]
+    c, t = api.CApp(library()), Twin()
+    c.tx_drain(), t.tx_drain()
+    sent = []
+    for k, (now, data) in enumerate(sched):
+        for app in (c, t):
+            if data is None:
+                app.tick(now)
+            else:
+                pos = 0
+                while pos < len(data):
+                    pos += app.rx(data, now, pos)[1]
+        hc, ht = c.hmi_drain(), t.hmi_drain()
+        assert hc == ht, f"step {k} at {now} ms: " + first_diff(hc, ht)
+        sent += [(now, f.msg.uptime_ms) for f in _once(ht) if isinstance(f.msg, protocol.Heartbeat)]
+    assert [u for _, u in sent] == [k * protocol.HEARTBEAT_PERIOD_MS for k in range(len(sent))]
+    late = [now - u for now, u in sent]
+    assert min(late) >= 0 and max(late) < 10, late
+    gaps = [b[0] - a[0] for a, b in zip(sent, sent[1:], strict=False)]
+    assert max(gaps) < protocol.LINE_SILENCE_MS, gaps
+    dropout = (frames[19].time_ms - t0, frames[30].time_ms - t0)
+    assert sum(dropout[0] < u <= dropout[1] for _, u in sent) >= 3  # the dropout's heartbeats
+
+
 def test_tick_jumps_are_counted_and_do_not_flood_the_hmi() -> None:
     frames = _plain_frames(43, 12)
     s = linkgen.LinkSender()

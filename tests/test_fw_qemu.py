@@ -3,7 +3,7 @@ itself, takes a link stream on USART1 and sends on USART2 the HMI bytes its gold
 sends for the same stream, byte for byte; its replies match the twin's but for the cycle counts; the watchdog
 raises and clears its fault in real time. Skipped where arm-none-eabi-gcc or qemu-system-arm is missing.
 
-The emulated UART takes about 3 kB/s, so the streams here are small: few records, small ROIs.
+The emulated UART takes 15-30 kB/s, so the streams here are small: few records, small ROIs.
 
 The whole pipeline on the target: a build configured at boot from a generated preset (sim/fw/pipeline.py
 build_preset_target: the short scenario's camera, plate and golden's parameters) takes the first 24 frames of
@@ -157,18 +157,20 @@ def test_qemu_watchdog_raises_and_clears_the_fault() -> None:
 def test_qemu_scenario_pipeline_equals_twin() -> None:
     spec = pipeline.short_spec()
     r = pipeline.plate_candidates_only(pipeline.record(spec), 24)
-    chunks = pipeline.link_frames(r)
+    chunks, seq = [], 0
+    for f in r.frames:  # each frame after a TICK of its time: the target's clock is the twin's, whatever the
+        c, seq = pipeline.pack_frame(f, seq, tick=True)  # host's pace (the HMI timers run on it)
+        chunks.append(c)
     times = [f.time_ms for f in r.frames]
     cfg = pipeline.spec_config(spec)
     want = pipeline.run_twin(chunks, times, cfg)
     assert [lv for _, lv in pipeline.onsets(want.levels)] == [1, 2]  # the stream reaches both onsets
-    # the host paces the frames here, not a camera: no watchdog trip when a loaded host is slow
-    elf = pipeline.build_preset_target(cfg, extra="-DPFCW_APP_TEST_WATCHDOG_MS=600000")
+    elf = pipeline.build_preset_target(cfg)
     with qemu.QemuFirmware(elf, build=False) as q:
         ready = q.wait_ready()
         assert ready["selftest"] == 0 and ready["stages"] == A.STAGES
         q.send_frames(chunks)
-        code = q.stop(sum(len(f.rois) + 3 for f in r.frames))  # RECORDS, ROIs, OWN_MOTION, FRAME_END: one seq each
+        code = q.stop(seq)
         hmi, replies = q.hmi_bytes(), q.replies()
     assert code == 0, f"semihosting exit code {code:#x}"
     want_hmi = b"".join(want.hmi)

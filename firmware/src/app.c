@@ -735,11 +735,8 @@ pfcw_app_event_t pfcw_app_tick(pfcw_app_t *a, uint32_t now_ms)
     }
     uint32_t quiet = local_ms(a, now_ms) - a->last_frame_local;
     if (!a->watchdog_fault && quiet < APP_WATCHDOG_MS) {
-        if (!a->have_tick) {
-            return PFCW_APP_EVENT_NONE;
-        }
-        /* with the co-simulation clock the heartbeats keep their time between frames too: a camera dropout must
-         * not fall silent until the watchdog trips, or the device would take it for a dead line
+        /* on the local clock (TICK's or the port's) the heartbeats keep their time between frames too: a camera
+         * dropout must not fall silent until the watchdog trips, or the device would take it for a dead line
          * (HMI_LINE_SILENCE_MS). hmi_t stays: the frames' time line is the camera's. */
         uint32_t len0 = a->hmi_out.len;
         uint32_t dropped = a->hmi_out.dropped;

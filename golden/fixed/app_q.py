@@ -586,10 +586,8 @@ def tick(a: App, now_ms: int) -> int:
         return EVENT_NONE
     quiet = (local_ms(a, now_ms) - a.last_frame_local) & 0xFFFFFFFF
     if not a.watchdog_fault and quiet < WATCHDOG_MS:
-        if not a.have_tick:
-            return EVENT_NONE
-        # with the co-simulation clock the heartbeats keep their time between frames too: a camera dropout must
-        # not fall silent until the watchdog trips, or the device would take it for a dead line
+        # on the local clock (TICK's or the port's) the heartbeats keep their time between frames too: a camera
+        # dropout must not fall silent until the watchdog trips, or the device would take it for a dead line
         # (HMI_LINE_SILENCE_MS). hmi_t stays: the frames' time line is the camera's.
         before = len(a.hmi_out.buf)
         dropped = a.hmi_out.dropped
