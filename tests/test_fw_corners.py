@@ -324,9 +324,12 @@ def test_table_holds_the_float_parameters() -> None:
     assert "min_sin: float = 1e-3" in src[glinefit] and K("CORNERS_MIN_SIN_Q30") == round(1e-3 * 2 ** 30)
     assert "abs(fit.line[1]) < 0.5" in src[gcoarse] and K("CORNERS_COARSE_MIN_NORMAL_Q30") == 1 << 29
     assert "max(1.0, 0.1 * abs(yb - yt))" in src[gcoarse] and K("CORNERS_COARSE_TOL_PM") == 100
-    assert "/ 1500.0" in src[gch] and K("CORNERS_LEVEL_SAMPLES") == 1500
+    assert "/ LEVEL_SAMPLES" in src[gch] and gch.LEVEL_SAMPLES == K("CORNERS_LEVEL_SAMPLES")  # one number
     assert "(0.3 + 0.02 * height)" in inspect.getsource(sys.modules[CornerParams.__module__])
     assert K("CORNERS_STRAIGHT_BASE_Q16") == round(0.3 * 65536) and K("CORNERS_STRAIGHT_FRAC_PM") == 20
+
+
+K_LEVEL_SAMPLES = TABLE.const("CORNERS_LEVEL_SAMPLES")
 
 
 def test_integer_rules_equal_the_float_expressions() -> None:
@@ -339,7 +342,8 @@ def test_integer_rules_equal_the_float_expressions() -> None:
         assert round(p.box_frac * n) == cq.round_half_even(cq.C("CORNERS_BOX_FRAC_PM") * n, 1000), n
         assert round(0.5 * (1.0 - 0.6) * n) == cq.round_half_even(400 * n, 2000), n
         assert min(n - 1, int(gch.SURROUND_PERCENTILE / 100.0 * n)) == min(n - 1, 80 * n // 100), n
-        assert max(1, int(np.sqrt(n * 7 / 1500.0))) == max(1, math.isqrt(n * 7 // 1500)), n
+        ls = K_LEVEL_SAMPLES
+        assert max(1, int(np.sqrt(n * 7 / float(ls)))) == max(1, math.isqrt(n * 7 // ls)), n
     for n in range(65, 400):  # the scan-line subsampling is numpy's rounded linspace
         idx = list(range(n))
         assert cq.subsample(idx, 64) == np.linspace(0, n - 1, 64).round().astype(int).tolist()

@@ -39,7 +39,11 @@ from enum import IntEnum
 import numpy as np
 from numpy.typing import NDArray
 
+from golden.formats import TABLE
 from golden.plate.linefit import median
+
+# the level medians' target sample count: the firmware's and the fixed twin's (golden/formats/dsp/corners.yaml)
+LEVEL_SAMPLES = float(TABLE.const("CORNERS_LEVEL_SAMPLES"))
 
 F32 = NDArray[np.float32]
 
@@ -114,10 +118,10 @@ def rank_contrast_channels(roi: NDArray[np.uint8], inner: tuple[int, int, int, i
     h, w = roi.shape[:2]
     r0, r1, c0, c1 = inner
     f = max(1, min(frame_px, (min(h, w) - 1) // 2))
-    # levels from at most ~1500 samples each (a regular subsampling; the firmware's histograms do the same)
-    step_in = max(1, int(np.sqrt((r1 - r0 + 1) * (c1 - c0 + 1) / 1500.0)))
+    # levels from about LEVEL_SAMPLES samples each (a regular subsampling, as the firmware does)
+    step_in = max(1, int(np.sqrt((r1 - r0 + 1) * (c1 - c0 + 1) / LEVEL_SAMPLES)))
     inner_px = roi[r0:r1 + 1:step_in, c0:c1 + 1:step_in]
-    step_fr = max(1, int(np.sqrt(2 * f * (h + w) / 1500.0)))
+    step_fr = max(1, int(np.sqrt(2 * f * (h + w) / LEVEL_SAMPLES)))
     strips = [roi[:f:step_fr, ::step_fr], roi[h - f::step_fr, ::step_fr],
               roi[f:h - f:step_fr, :f:step_fr], roi[f:h - f:step_fr, w - f::step_fr]]
     ring_px = np.concatenate([s_.reshape(-1, *roi.shape[2:]) for s_ in strips if s_.size])
