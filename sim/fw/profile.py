@@ -48,8 +48,10 @@ def symbols(elf: Path) -> tuple[list[int], list[tuple[int, int, str]]]:
     return [s[0] for s in syms], syms
 
 
-def fold(log: Path, elf: Path, first: int, last: int) -> tuple[collections.Counter[str], int]:
-    """Instructions per function between entries `first` and `last + 1` of pfcw_app_process_frame."""
+def fold(log: Path, elf: Path, first: int, last: int) -> tuple[collections.Counter[str], int,
+                                                                 collections.Counter[str]]:
+    """Instructions per function between entries `first` and `last + 1` of pfcw_app_process_frame, the frame
+    count, and calls per function (executions of its first instruction; a loop back to it would count too)."""
     starts, syms = symbols(elf)
     entry = next(s[0] for s in syms if s[2] == "pfcw_app_process_frame")
     names: dict[int, str] = {}
@@ -78,7 +80,8 @@ def fold(log: Path, elf: Path, first: int, last: int) -> tuple[collections.Count
     per_fn: collections.Counter[str] = collections.Counter()
     for pc, n in counts.items():
         per_fn[name(pc)] += n
-    return per_fn, last - first + 1
+    calls: collections.Counter[str] = collections.Counter({nm: counts[a] for a, _, nm in syms if a in counts})
+    return per_fn, last - first + 1, calls
 
 
 def trace(elf: Path, log: Path) -> None:
@@ -118,7 +121,7 @@ def main(argv: list[str] | None = None) -> None:
     log = work / "trace.log"
     print(f"tracing {elf} (every instruction; a few minutes)", file=sys.stderr)
     trace(elf, log)
-    per_fn, n = fold(log, elf, lo, hi)
+    per_fn, n, calls = fold(log, elf, lo, hi)
     if not a.keep:
         log.unlink()
     idle = sum(v for k, v in per_fn.items() if k in PORT_IDLE)
@@ -126,13 +129,16 @@ def main(argv: list[str] | None = None) -> None:
     total = sum(work_fns.values())
     print(f"frames {lo}-{hi}: {total / n:,.0f} instructions a frame ({total / n / 168e3:.3f} ms at 168 MHz, CPI 1);"
           f" port (USART transport, idle loop) {idle / n:,.0f} a frame, not counted")
-    print(f"{'per frame':>12} {'share':>6}  function")
+    print(f"{'per frame':>12} {'share':>6} {'calls':>8} {'per call':>9}  function")
     for k, v in sorted(work_fns.items(), key=lambda kv: -kv[1])[:a.top]:
-        print(f"{v / n:12,.0f} {100 * v / total:5.1f}%  {k}")
+        c = calls.get(k, 0) / n
+        print(f"{v / n:12,.0f} {100 * v / total:5.1f}% {c:8,.1f} {v / n / c if c else 0:9,.0f}  {k}")
     if a.json:
         Path(a.json).parent.mkdir(parents=True, exist_ok=True)
         Path(a.json).write_text(json.dumps({"frames": [lo, hi], "per_frame_total": total / n,
-                                            "per_frame": {k: v / n for k, v in work_fns.items()}}, indent=2) + "\n")
+                                            "per_frame": {k: v / n for k, v in work_fns.items()},
+                                            "calls_per_frame": {k: calls.get(k, 0) / n for k in work_fns}},
+                                           indent=2) + "\n")
 
 
 if __name__ == "__main__":
