@@ -268,10 +268,11 @@ def write_preset(cfg: A.AppConfig, out_dir: Path = PRESET_DIR) -> bool:
 
 
 def build_preset_target(cfg: A.AppConfig, out_dir: Path = PRESET_DIR, extra: str = "") -> Path:
-    """The target ELF configured with cfg at boot, built in out_dir (make -C firmware target with
-    TGT_EXTRA_CFLAGS, plus extra); one builder at a time, as sim/fw/qemu.py does."""
+    """The target ELF configured with cfg at boot, built in out_dir (sim/fw/qemu.make_target with
+    TGT_EXTRA_CFLAGS, plus extra); the preset is written and built under one lock, as make_target builds."""
     import fcntl
-    import subprocess
+
+    from sim.fw.qemu import make_target
 
     repo = Path(__file__).resolve().parents[2]
     lock_path = repo / "build" / "fw" / "preset.lock"
@@ -279,9 +280,7 @@ def build_preset_target(cfg: A.AppConfig, out_dir: Path = PRESET_DIR, extra: str
     with open(lock_path, "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         write_preset(cfg, out_dir)
-        r = subprocess.run(["make", "-C", str(repo / "firmware"), f"BUILD={out_dir}",
-                            f"TGT_EXTRA_CFLAGS=-DPFCW_APP_PRESET -I{out_dir} {extra}".rstrip(), "target"],
-                           capture_output=True, text=True, check=False)
+        r = make_target("target", build=out_dir, extra_cflags=f"-DPFCW_APP_PRESET -I{out_dir} {extra}".rstrip())
     if r.returncode != 0:
         raise RuntimeError(f"preset target build failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
     return out_dir / "stm32f405" / "pfcw.elf"

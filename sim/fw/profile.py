@@ -31,9 +31,9 @@ from sim.fw import qemu as Q
 
 REPO = Path(__file__).resolve().parents[2]
 # the port: the idle main loop and the USART transport (the link's receive interrupt and ring: a stand-in for
-# the board's FPGA link, which would not cost a dozen instructions a byte), not the DSP's per-frame work
-PORT_IDLE = {"main", "pfcw_port_clock_init", "pfcw_usart1_handler", "pfcw_rx_take", "pfcw_rx_wait", "pfcw_rx_irq",
-             "pfcw_port_ms", "pfcw_usart_write", "pfcw_port_cycles", "pfcw_systick_handler"}
+# the board's FPGA link, which would not cost ~28 instructions a byte), not the DSP's per-frame work
+PORT = {"main", "pfcw_port_clock_init", "pfcw_usart1_handler", "pfcw_rx_take", "pfcw_rx_wait", "pfcw_rx_irq",
+        "pfcw_port_ms", "pfcw_usart_write", "pfcw_port_cycles", "pfcw_systick_handler"}
 
 
 def symbols(elf: Path) -> tuple[list[int], list[tuple[int, int, str]]]:
@@ -124,8 +124,8 @@ def main(argv: list[str] | None = None) -> None:
     per_fn, n, calls = fold(log, elf, lo, hi)
     if not a.keep:
         log.unlink()
-    idle = sum(v for k, v in per_fn.items() if k in PORT_IDLE)
-    work_fns = {k: v for k, v in per_fn.items() if k not in PORT_IDLE}
+    idle = sum(v for k, v in per_fn.items() if k in PORT)
+    work_fns = {k: v for k, v in per_fn.items() if k not in PORT}
     total = sum(work_fns.values())
     print(f"frames {lo}-{hi}: {total / n:,.0f} instructions a frame ({total / n / 168e3:.3f} ms at 168 MHz, CPI 1);"
           f" port (USART transport, idle loop) {idle / n:,.0f} a frame, not counted")

@@ -1,4 +1,5 @@
-/* Cortex-M4F start-up for the STM32F405: vector table, reset handler (copy .data, zero .bss, FPU on, main), fault handlers that end a QEMU run with a distinct semihosting exit code. */
+/* Cortex-M4F start-up for the STM32F405: vector table, reset handler (copy .data, zero .bss, FPU on, main),
+ * fault handlers that end a QEMU run with a distinct semihosting exit code. */
 #include <stdint.h>
 
 #include "port.h"
