@@ -20,9 +20,11 @@ from __future__ import annotations
 import argparse
 import bisect
 import collections
+import dataclasses
 import json
 import subprocess
 import sys
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -36,7 +38,8 @@ PORT = {"main", "pfcw_port_clock_init", "pfcw_usart1_handler", "pfcw_rx_take", "
         "pfcw_port_ms", "pfcw_usart_write", "pfcw_port_cycles", "pfcw_systick_handler"}
 
 
-def symbols(elf: Path) -> tuple[list[int], list[tuple[int, int, str]]]:
+def symbols(elf: Path) -> list[tuple[int, int, str]]:
+    """The ELF's functions as (address, size, name), sorted by address (the Thumb bit cleared)."""
     out = subprocess.run(["arm-none-eabi-nm", "-S", "--defined-only", str(elf)], capture_output=True, text=True,
                          check=True).stdout
     syms = []
@@ -45,15 +48,30 @@ def symbols(elf: Path) -> tuple[list[int], list[tuple[int, int, str]]]:
         if len(p) == 4 and p[2] in "tTwW":
             syms.append((int(p[0], 16) & ~1, int(p[1], 16), p[3]))
     syms.sort()
-    return [s[0] for s in syms], syms
+    return syms
 
 
-def fold(log: Path, elf: Path, first: int, last: int) -> tuple[collections.Counter[str], int,
-                                                                 collections.Counter[str]]:
-    """Instructions per function between entries `first` and `last + 1` of pfcw_app_process_frame, the frame
-    count, and calls per function (executions of its first instruction; a loop back to it would count too)."""
-    starts, syms = symbols(elf)
-    entry = next(s[0] for s in syms if s[2] == "pfcw_app_process_frame")
+@dataclasses.dataclass
+class Folded:
+    """What fold_pcs counts over the frames asked for (totals, not per frame)."""
+
+    frames: int
+    exclusive: collections.Counter[str]  # instructions inside each function
+    calls: collections.Counter[str]  # executions of its first instruction (a loop back to it would count too)
+    inclusive: collections.Counter[str]  # instructions while it is on the call stack, its callees included
+
+
+def fold_pcs(pcs: Iterable[int], syms: list[tuple[int, int, str]], first: int, last: int,
+             frame_entry: str = "pfcw_app_process_frame") -> Folded:
+    """Fold program counters per function over the window from entry `first` of frame_entry to entry
+    `last + 1`; syms: (address, size, name) sorted by address.
+
+    The call stack is rebuilt from program counters alone: reaching a function's first instruction from
+    elsewhere is a call (a tail call too: it is popped with its caller); landing inside a function below the
+    top is a return (or the end of an interrupt) to it. The port's instructions (an interrupt's transport) are
+    not added to the inclusive count of the functions they interrupted."""
+    starts = [a for a, _, _ in syms]
+    entry = next(a for a, _, n in syms if n == frame_entry)
     names: dict[int, str] = {}
 
     def name(pc: int) -> str:
@@ -64,24 +82,42 @@ def fold(log: Path, elf: Path, first: int, last: int) -> tuple[collections.Count
             names[pc] = n
         return n
 
+    entries = set(starts)
     counts: collections.Counter[int] = collections.Counter()
+    inclusive: collections.Counter[str] = collections.Counter()
+    stack: list[str] = []
     frame = -1
+    for pc in pcs:
+        if pc == entry:
+            frame += 1
+            if frame > last:
+                break
+        fn = name(pc)
+        if not stack or fn != stack[-1]:
+            if pc in entries or fn not in stack:
+                stack.append(fn)
+            else:
+                while stack[-1] != fn:
+                    stack.pop()
+        if first <= frame <= last:
+            counts[pc] += 1
+            if fn in PORT:
+                continue
+            for g in set(stack):
+                inclusive[g] += 1
+    exclusive: collections.Counter[str] = collections.Counter()
+    for pc, n in counts.items():
+        exclusive[name(pc)] += n
+    calls: collections.Counter[str] = collections.Counter({nm: counts[a] for a, _, nm in syms if a in counts})
+    return Folded(last - first + 1, exclusive, calls, inclusive)
+
+
+def log_pcs(log: Path) -> Iterator[int]:
+    """The guest program counter of every `Trace` line of a QEMU `-d exec` log."""
     with open(log, "rb") as f:
         for line in f:
-            if not line.startswith(b"Trace"):
-                continue
-            pc = int(line.split(b"/", 2)[1], 16)
-            if pc == entry:
-                frame += 1
-                if frame > last:
-                    break
-            if first <= frame <= last:
-                counts[pc] += 1
-    per_fn: collections.Counter[str] = collections.Counter()
-    for pc, n in counts.items():
-        per_fn[name(pc)] += n
-    calls: collections.Counter[str] = collections.Counter({nm: counts[a] for a, _, nm in syms if a in counts})
-    return per_fn, last - first + 1, calls
+            if line.startswith(b"Trace"):
+                yield int(line.split(b"/", 2)[1], 16)
 
 
 def trace(elf: Path, log: Path) -> None:
@@ -121,7 +157,8 @@ def main(argv: list[str] | None = None) -> None:
     log = work / "trace.log"
     print(f"tracing {elf} (every instruction; a few minutes)", file=sys.stderr)
     trace(elf, log)
-    per_fn, n, calls = fold(log, elf, lo, hi)
+    fo = fold_pcs(log_pcs(log), symbols(elf), lo, hi)
+    per_fn, n, calls, inclusive = fo.exclusive, fo.frames, fo.calls, fo.inclusive
     if not a.keep:
         log.unlink()
     idle = sum(v for k, v in per_fn.items() if k in PORT)
@@ -129,15 +166,23 @@ def main(argv: list[str] | None = None) -> None:
     total = sum(work_fns.values())
     print(f"frames {lo}-{hi}: {total / n:,.0f} instructions a frame ({total / n / 168e3:.3f} ms at 168 MHz, CPI 1);"
           f" port (USART transport, idle loop) {idle / n:,.0f} a frame, not counted")
-    print(f"{'per frame':>12} {'share':>6} {'calls':>8} {'per call':>9}  function")
+    print(f"{'per frame':>12} {'share':>6} {'calls':>8} {'per call':>9} {'inclusive':>11}  function")
     for k, v in sorted(work_fns.items(), key=lambda kv: -kv[1])[:a.top]:
+        c = calls.get(k, 0) / n
+        print(f"{v / n:12,.0f} {100 * v / total:5.1f}% {c:8,.1f} {v / n / c if c else 0:9,.0f}"
+              f" {inclusive[k] / n:11,.0f}  {k}")
+    print("\nby inclusive instructions (callees included; the stages of the pipeline):")
+    print(f"{'inclusive':>12} {'share':>6} {'calls':>8} {'per call':>9}  function")
+    for k, v in sorted(((k, v) for k, v in inclusive.items() if k not in PORT), key=lambda kv: -kv[1])[:a.top]:
         c = calls.get(k, 0) / n
         print(f"{v / n:12,.0f} {100 * v / total:5.1f}% {c:8,.1f} {v / n / c if c else 0:9,.0f}  {k}")
     if a.json:
         Path(a.json).parent.mkdir(parents=True, exist_ok=True)
         Path(a.json).write_text(json.dumps({"frames": [lo, hi], "per_frame_total": total / n,
                                             "per_frame": {k: v / n for k, v in work_fns.items()},
-                                            "calls_per_frame": {k: calls.get(k, 0) / n for k in work_fns}},
+                                            "calls_per_frame": {k: calls.get(k, 0) / n for k in work_fns},
+                                            "inclusive_per_frame": {k: v / n for k, v in inclusive.items()
+                                                                    if k not in PORT}},
                                            indent=2) + "\n")
 
 
