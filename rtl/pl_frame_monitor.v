@@ -51,21 +51,12 @@ module pl_frame_monitor #(
 
 `include "pl_params.vh"
 
-function integer clog2(input integer v);
-    integer r;
-    begin
-        r = 0;
-        while ((1 << r) < v) r = r + 1;
-        clog2 = r;
-    end
-endfunction
-
 localparam integer MW = (MAX_WIDTH == 0) ? PL_MAX_WIDTH : MAX_WIDTH;
 localparam integer MH = (MAX_HEIGHT == 0) ? PL_MAX_HEIGHT : MAX_HEIGHT;
 // pixels per frame <= MW * MH <= 2^(clog2 MW + clog2 MH): NW bits hold the count (MW * MH itself included),
 // SW bits the luma sum (< 256 * MW * MH); both from the exponents, so no 32-bit product can overflow
-localparam integer NW = clog2(MW) + clog2(MH) + 1;
-localparam integer SW = clog2(MW) + clog2(MH) + 8;
+localparam integer NW = $clog2(MW) + $clog2(MH) + 1;
+localparam integer SW = $clog2(MW) + $clog2(MH) + 8;
 localparam integer DW = NW + 7;  // the divisor count << k for quotient bit k (k <= 7): SW bits as well
 
 initial begin

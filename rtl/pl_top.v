@@ -86,24 +86,15 @@ module pl_top #(
 
 `include "pl_params.vh"
 
-function integer clog2(input integer v);
-    integer r;
-    begin
-        r = 0;
-        while ((1 << r) < v) r = r + 1;
-        clog2 = r;
-    end
-endfunction
-
 localparam integer MW = (MAX_WIDTH == 0) ? PL_MAX_WIDTH : MAX_WIDTH;
 localparam integer MH = (MAX_HEIGHT == 0) ? PL_MAX_HEIGHT : MAX_HEIGHT;
 localparam integer XW = 13;
 localparam integer YW = 16;
-localparam integer AW = (clog2(MW) < 1) ? 1 : clog2(MW);
-localparam integer RAW = clog2(7 * MW + 129);
-localparam integer CAW = (clog2(MW / 2 + 1) < 1) ? 1 : clog2(MW / 2 + 1);  // run-list index bits
+localparam integer AW = ($clog2(MW) < 1) ? 1 : $clog2(MW);
+localparam integer RAW = $clog2(7 * MW + 129);
+localparam integer CAW = ($clog2(MW / 2 + 1) < 1) ? 1 : $clog2(MW / 2 + 1);  // run-list index bits
 localparam integer LABELS = PL_LABELS_MAX;
-localparam integer LBW = clog2(LABELS + 1);
+localparam integer LBW = $clog2(LABELS + 1);
 
 initial begin
     if (MW < 1 || MW > PL_MAX_WIDTH || MH < 1 || MH > PL_MAX_HEIGHT) begin

@@ -17,16 +17,7 @@ module uart_tx #(
     output wire       txd
 );
 
-function integer clog2(input integer v);
-    integer r;
-    begin
-        r = 0;
-        while ((1 << r) < v) r = r + 1;
-        clog2 = r;
-    end
-endfunction
-
-localparam integer CW = (clog2(CLKS_PER_BIT) < 1) ? 1 : clog2(CLKS_PER_BIT);
+localparam integer CW = ($clog2(CLKS_PER_BIT) < 1) ? 1 : $clog2(CLKS_PER_BIT);
 localparam [CW-1:0] LAST_CLK = CLKS_PER_BIT - 1;
 
 initial begin
