@@ -537,8 +537,12 @@ pfcw_pose_status_t pfcw_pose_ippe(const int32_t corners[8], const pfcw_pose_came
     return PFCW_POSE_STATUS_OK;
 }
 
-pfcw_pose_status_t pfcw_pose_ippe_batch(uint32_t n, const int32_t *corners, const pfcw_pose_camera_t *cam,
-                                        const pfcw_pose_plate_t *plate, pfcw_pose_result_t *out)
+/* n quads through one solver, each result (and its status) in out[i] */
+typedef pfcw_pose_status_t (*solver_t)(const int32_t *corners, const pfcw_pose_camera_t *cam,
+                                       const pfcw_pose_plate_t *plate, pfcw_pose_result_t *out);
+
+static pfcw_pose_status_t batch(solver_t solve, uint32_t n, const int32_t *corners, const pfcw_pose_camera_t *cam,
+                                const pfcw_pose_plate_t *plate, pfcw_pose_result_t *out)
 {
     if (n == 0) {
         return PFCW_POSE_STATUS_OK;
@@ -547,9 +551,15 @@ pfcw_pose_status_t pfcw_pose_ippe_batch(uint32_t n, const int32_t *corners, cons
         return PFCW_POSE_STATUS_BAD_INPUT;
     }
     for (uint32_t i = 0; i < n; i++) {
-        (void)pfcw_pose_ippe(corners + (size_t)8 * i, cam, plate, out + i);
+        (void)solve(corners + (size_t)8 * i, cam, plate, out + i);
     }
     return PFCW_POSE_STATUS_OK;
+}
+
+pfcw_pose_status_t pfcw_pose_ippe_batch(uint32_t n, const int32_t *corners, const pfcw_pose_camera_t *cam,
+                                        const pfcw_pose_plate_t *plate, pfcw_pose_result_t *out)
+{
+    return batch(pfcw_pose_ippe, n, corners, cam, plate, out);
 }
 
 /* ---- the paper's solver ----------------------------------------------------------------------------------- */
@@ -679,14 +689,5 @@ pfcw_pose_status_t pfcw_pose_paper(const int32_t corners[8], const pfcw_pose_cam
 pfcw_pose_status_t pfcw_pose_paper_batch(uint32_t n, const int32_t *corners, const pfcw_pose_camera_t *cam,
                                          const pfcw_pose_plate_t *plate, pfcw_pose_result_t *out)
 {
-    if (n == 0) {
-        return PFCW_POSE_STATUS_OK;
-    }
-    if (corners == NULL || out == NULL) {
-        return PFCW_POSE_STATUS_BAD_INPUT;
-    }
-    for (uint32_t i = 0; i < n; i++) {
-        (void)pfcw_pose_paper(corners + (size_t)8 * i, cam, plate, out + i);
-    }
-    return PFCW_POSE_STATUS_OK;
+    return batch(pfcw_pose_paper, n, corners, cam, plate, out);
 }
