@@ -166,23 +166,25 @@ def main(argv: list[str] | None = None) -> None:
     total = sum(work_fns.values())
     print(f"frames {lo}-{hi}: {total / n:,.0f} instructions a frame ({total / n / 168e3:.3f} ms at 168 MHz, CPI 1);"
           f" port (USART transport, idle loop) {idle / n:,.0f} a frame, not counted")
+    stages = {k: v for k, v in inclusive.items() if k not in PORT}
+
+    def row(k: str, v: int, extra: str = "") -> str:
+        c = calls.get(k, 0) / n
+        return f"{v / n:12,.0f} {100 * v / total:5.1f}% {c:8,.1f} {v / n / c if c else 0:9,.0f}{extra}  {k}"
+
     print(f"{'per frame':>12} {'share':>6} {'calls':>8} {'per call':>9} {'inclusive':>11}  function")
     for k, v in sorted(work_fns.items(), key=lambda kv: -kv[1])[:a.top]:
-        c = calls.get(k, 0) / n
-        print(f"{v / n:12,.0f} {100 * v / total:5.1f}% {c:8,.1f} {v / n / c if c else 0:9,.0f}"
-              f" {inclusive[k] / n:11,.0f}  {k}")
+        print(row(k, v, f" {inclusive[k] / n:11,.0f}"))
     print("\nby inclusive instructions (callees included; the stages of the pipeline):")
     print(f"{'inclusive':>12} {'share':>6} {'calls':>8} {'per call':>9}  function")
-    for k, v in sorted(((k, v) for k, v in inclusive.items() if k not in PORT), key=lambda kv: -kv[1])[:a.top]:
-        c = calls.get(k, 0) / n
-        print(f"{v / n:12,.0f} {100 * v / total:5.1f}% {c:8,.1f} {v / n / c if c else 0:9,.0f}  {k}")
+    for k, v in sorted(stages.items(), key=lambda kv: -kv[1])[:a.top]:
+        print(row(k, v))
     if a.json:
         Path(a.json).parent.mkdir(parents=True, exist_ok=True)
         Path(a.json).write_text(json.dumps({"frames": [lo, hi], "per_frame_total": total / n,
                                             "per_frame": {k: v / n for k, v in work_fns.items()},
                                             "calls_per_frame": {k: calls.get(k, 0) / n for k in work_fns},
-                                            "inclusive_per_frame": {k: v / n for k, v in inclusive.items()
-                                                                    if k not in PORT}},
+                                            "inclusive_per_frame": {k: v / n for k, v in stages.items()}},
                                            indent=2) + "\n")
 
 
